@@ -3,7 +3,8 @@ file(GLOB PASILLO_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scip/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/filter/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/nav/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/nav/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/link/*.cpp)
 
 add_library(pasillo_core STATIC ${PASILLO_CORE_SOURCES})
 add_library(pasillo::core ALIAS pasillo_core)

@@ -1,0 +1,119 @@
+// pasillo application messages carried as XBee RF data (or over a direct
+// UART inside the same frames). Layout (little-endian, see docs/LINK.md):
+//   version u8 | flags u8 | type u8 | sequence u16 | length u8 | payload | crc16 u16
+// The CRC-16 (core/link/crc16.hpp) covers every byte before it. A message is
+// at most kMaxRfPayload bytes. flags bit 0 is reserved for signed messages.
+#ifndef PASILLO_CORE_LINK_MESSAGES_HPP
+#define PASILLO_CORE_LINK_MESSAGES_HPP
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "core/common/status.hpp"
+
+namespace pasillo {
+namespace core {
+namespace link {
+
+/// Version byte of this layout.
+constexpr uint8_t kProtocolVersion = 1u;
+/// Largest RF payload of one message [bytes] (XBee 802.15.4 / ZigBee limit kept).
+constexpr size_t kMaxRfPayload = 84u;
+/// Header bytes before the payload, and CRC bytes after it [bytes].
+constexpr size_t kMessageHeaderSize = 6u;
+constexpr size_t kMessageCrcSize = 2u;
+
+enum class MessageType : uint8_t {
+  kYawSetpoint = 1u,        ///< ground -> firmware: the yaw to hold
+  kHeartbeat = 2u,          ///< both ways: link alive, round-trip time
+  kLaserCommand = 3u,       ///< ground -> firmware: init / start / stop
+  kFirmwareTelemetry = 4u,  ///< firmware -> ground: mode, pulse, counters
+  kNavSummary = 5u,         ///< firmware -> ground (standalone): axis, yaw, situation
+};
+
+/// Yaw set-point of the navigator that owns rt/yaw_cmd.
+struct YawSetpoint {
+  float yaw_rad;               ///< desired yaw relative to the current heading [rad], CCW +
+  float yaw_rate_limit_rad_s;  ///< rate limit the navigator applied [rad/s]
+  uint32_t stamp_ms;           ///< ground time of the command (low 32 bits) [ms]
+  uint8_t situation;           ///< core::nav situation code
+  uint8_t method;              ///< 0 axis, 1 potential, 2 nd
+};
+
+/// Heartbeat: the sender's clock and the last heartbeat time it heard (for RTT).
+struct Heartbeat {
+  uint32_t sender_ms;  ///< sender's clock [ms]
+  uint32_t echo_ms;    ///< sender_ms of the last heartbeat received from the peer [ms]
+};
+
+/// Laser commands, as the thesis's state machine.
+enum class LaserAction : uint8_t { kInit = 0u, kStart = 1u, kStop = 2u };
+struct LaserCommand {
+  LaserAction action;
+};
+
+/// Firmware modes.
+enum class FirmwareMode : uint8_t { kCompanion = 0u, kStandalone = 1u };
+/// Laser states: uninitialised / stopped / sending (as LaserState in the IDL).
+enum class LaserStateCode : uint8_t { kUninitialised = 0u, kStopped = 1u, kSending = 2u };
+/// FirmwareTelemetry flag bits.
+constexpr uint8_t kTelemetryFailsafe = 0x01u;  ///< neutral pulse: no valid set-point
+constexpr uint8_t kTelemetryBadState = 0x02u;  ///< neutral pulse: bad state
+
+struct FirmwareTelemetry {
+  FirmwareMode mode;
+  LaserStateCode laser_state;
+  uint8_t flags;              ///< kTelemetry* bits
+  uint16_t pulse_us;          ///< yaw pulse being generated [us]
+  uint16_t setpoint_age_ms;   ///< age of the last valid set-point, saturates at 65535 [ms]
+  uint16_t watchdog_trips;    ///< failsafe entries since boot
+  uint32_t frames_good;       ///< link frames accepted
+  uint32_t frames_bad;        ///< link frames and messages rejected
+  uint32_t uptime_ms;         ///< since boot [ms]
+};
+
+/// Standalone mode: what the on-chip ND computed for the last scan.
+struct NavSummary {
+  float axis_rad;       ///< principal axis direction [rad]
+  float yaw_rad;        ///< commanded yaw [rad]
+  float confidence;     ///< axis confidence 0..1
+  uint16_t compute_us;  ///< on-chip navigation time [us]
+  uint8_t situation;    ///< core::nav situation code
+};
+
+/// One decoded or to-be-encoded message.
+struct Message {
+  MessageType type;
+  uint8_t flags;      ///< header flags (0 unless signed)
+  uint16_t sequence;  ///< per-sender counter, wraps
+  union {
+    YawSetpoint yaw_setpoint;
+    Heartbeat heartbeat;
+    LaserCommand laser_command;
+    FirmwareTelemetry firmware_telemetry;
+    NavSummary nav_summary;
+  };
+};
+
+/// Why a message was rejected.
+enum class MessageReject : uint8_t {
+  kTooShort = 0,  ///< fewer bytes than header + CRC
+  kVersion,       ///< unknown version byte
+  kCrc,           ///< CRC-16 did not match
+  kUnknownType,   ///< type byte not in MessageType
+  kLength,        ///< length byte disagrees with the bytes or the type's payload
+  kValue,         ///< a field is out of range (NaN yaw, unknown enum)
+};
+constexpr size_t kMessageRejectCount = 6;
+const char* message_reject_name(MessageReject reason);
+
+/// Encodes `msg` into `out`; sets *written (<= kMaxRfPayload).
+Status encode_message(const Message& msg, uint8_t* out, size_t capacity, size_t* written);
+/// Decodes `n` bytes; on failure returns kMalformed/kChecksum and sets *why.
+Status decode_message(const uint8_t* data, size_t n, Message* out, MessageReject* why);
+
+}  // namespace link
+}  // namespace core
+}  // namespace pasillo
+
+#endif  // PASILLO_CORE_LINK_MESSAGES_HPP
