@@ -63,13 +63,13 @@ constexpr uint8_t kTelemetryBadState = 0x02u;  ///< neutral pulse: bad state
 struct FirmwareTelemetry {
   FirmwareMode mode;
   LaserStateCode laser_state;
-  uint8_t flags;              ///< kTelemetry* bits
-  uint16_t pulse_us;          ///< yaw pulse being generated [us]
-  uint16_t setpoint_age_ms;   ///< age of the last valid set-point, saturates at 65535 [ms]
-  uint16_t watchdog_trips;    ///< failsafe entries since boot
-  uint32_t frames_good;       ///< link frames accepted
-  uint32_t frames_bad;        ///< link frames and messages rejected
-  uint32_t uptime_ms;         ///< since boot [ms]
+  uint8_t flags;             ///< kTelemetry* bits
+  uint16_t pulse_us;         ///< yaw pulse being generated [us]
+  uint16_t setpoint_age_ms;  ///< age of the last valid set-point, saturates at 65535 [ms]
+  uint16_t watchdog_trips;   ///< failsafe entries since boot
+  uint32_t frames_good;      ///< link frames accepted
+  uint32_t frames_bad;       ///< link frames and messages rejected
+  uint32_t uptime_ms;        ///< since boot [ms]
 };
 
 /// Standalone mode: what the on-chip ND computed for the last scan.

@@ -72,9 +72,12 @@ struct AtResponse {
 };
 
 // Encoders write frame data (not yet framed: see encode_frame) into `out`.
-Status encode_transmit_request(const TransmitRequest& msg, uint8_t* out, size_t capacity, size_t* written);
-Status encode_receive_packet(const ReceivePacket& msg, uint8_t* out, size_t capacity, size_t* written);
-Status encode_transmit_status(const TransmitStatus& msg, uint8_t* out, size_t capacity, size_t* written);
+Status encode_transmit_request(const TransmitRequest& msg, uint8_t* out, size_t capacity,
+                               size_t* written);
+Status encode_receive_packet(const ReceivePacket& msg, uint8_t* out, size_t capacity,
+                             size_t* written);
+Status encode_transmit_status(const TransmitStatus& msg, uint8_t* out, size_t capacity,
+                              size_t* written);
 Status encode_at_command(const AtCommand& msg, uint8_t* out, size_t capacity, size_t* written);
 Status encode_at_response(const AtResponse& msg, uint8_t* out, size_t capacity, size_t* written);
 

@@ -55,14 +55,25 @@ const char* frame_reject_name(FrameReject reason);
 
 /// Counters of a FrameParser since construction or reset().
 struct FrameStats {
-  uint32_t good;                          ///< frames whose checksum matched
-  uint32_t rejected[kFrameRejectCount];   ///< rejections, indexed by FrameReject
-  uint32_t discarded_bytes;               ///< bytes that did not end in a good frame
-  uint32_t total_rejected() const;        ///< sum of rejected[]
+  uint32_t good;                         ///< frames whose checksum matched
+  uint32_t rejected[kFrameRejectCount];  ///< rejections, indexed by FrameReject
+  uint32_t discarded_bytes;              ///< bytes that did not end in a good frame
+  uint32_t good_bytes;                   ///< wire bytes of good frames, delimiter included
+  uint32_t total_rejected() const;       ///< sum of rejected[]
 };
 
 /// Byte-at-a-time XBee API frame parser. Resynchronises on every 0x7E, drops
 /// a partial frame when more than `timeout_ms` pass between two of its bytes.
+/// API mode 2: a 0x7E anywhere inside a frame rejects it (kInterrupted) and
+/// starts a new frame. API mode 1: a 0x7E cannot be told from data, so the
+/// parser trusts the length field: a 0x7E starts a new frame only while idle
+/// or in place of the length high byte (always 0x00 for lengths <= 128);
+/// inside the length low byte, data and checksum it is data. When such a
+/// frame then fails (kChecksum or kLength) the parser replays its bytes from
+/// the first 0x7E among them, so a frame swallowed by a damaged one is still
+/// found (if a replay completes a frame with bytes left over, the rest is
+/// parsed by the next feed(), so feed() still returns one frame at a time).
+/// Every wire byte ends up in good_bytes, discarded_bytes or pending_bytes().
 class FrameParser {
  public:
   /// Default inter-byte timeout [ms].
@@ -84,6 +95,10 @@ class FrameParser {
   const FrameStats& stats() const { return stats_; }
   /// Reason of the most recent rejection (valid once stats().total_rejected() > 0).
   FrameReject last_reject() const { return last_reject_; }
+  /// Bytes received but not yet counted as good or discarded: the partial
+  /// frame, plus (mode 1) bytes replayed after a recovered frame that the next
+  /// feed() parses [bytes]. bytes fed == good_bytes + discarded_bytes + this.
+  size_t pending_bytes() const;
   /// Forgets the partial frame and the counters.
   void reset();
   /// The API mode in use.
@@ -91,8 +106,16 @@ class FrameParser {
 
  private:
   enum class State : uint8_t { kIdle, kLengthHigh, kLengthLow, kData, kChecksum };
+  /// What one byte did to the state machine.
+  enum class Step : uint8_t { kNone, kStarted, kGood, kReplay };
+  /// Mode 1 byte queue: the current frame's bytes after its delimiter (kept
+  /// for a replay) and bytes not yet parsed. At most one frame plus one frame
+  /// of backlog is ever held (see feed_unescaped) [bytes].
+  static constexpr size_t kQueueCapacity = 2u * (2u + kMaxFrameData + 1u) + 2u;
+  Step step(uint8_t byte);
+  bool feed_unescaped(uint8_t byte);
+  void start_frame();
   void reject(FrameReject reason);
-  bool accept(uint8_t byte);
 
   ApiMode mode_;
   uint32_t timeout_ms_;
@@ -100,13 +123,18 @@ class FrameParser {
   bool escape_next_ = false;
   bool in_garbage_ = false;
   uint32_t last_byte_ms_ = 0;
-  uint16_t length_ = 0;
-  size_t size_ = 0;
-  uint32_t frame_bytes_ = 0;
+  uint16_t length_ = 0;       ///< length field of the frame being parsed [bytes]
+  size_t size_ = 0;           ///< bytes of the last good frame in buffer_ [bytes]
+  size_t work_size_ = 0;      ///< bytes of the frame being parsed in buffer_ [bytes]
+  uint32_t frame_bytes_ = 0;  ///< wire bytes of the frame being parsed, delimiter included
   uint8_t sum_ = 0;
   FrameReject last_reject_ = FrameReject::kChecksum;
   FrameStats stats_{};
-  uint8_t buffer_[kMaxFrameData];
+  uint8_t buffer_[kMaxFrameData] = {};
+  size_t queue_n_ = 0;     ///< bytes in queue_
+  size_t queue_pos_ = 0;   ///< next queue_ byte to parse
+  size_t queue_from_ = 0;  ///< first byte after the current frame's delimiter
+  uint8_t queue_[kQueueCapacity] = {};
 };
 
 }  // namespace link

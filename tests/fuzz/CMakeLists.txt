@@ -16,3 +16,13 @@ target_compile_options(fuzz_scip_parser PRIVATE -fsanitize=fuzzer,address,undefi
   -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 target_link_options(fuzz_scip_parser PRIVATE -fsanitize=fuzzer,address,undefined)
 pasillo_target_warnings(fuzz_scip_parser)
+
+# Serial link: XBee frame parser (both API modes), API frames and messages.
+file(GLOB PASILLO_FUZZ_LINK_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/link/*.cpp)
+add_executable(fuzz_link_parser fuzz_link_parser.cpp ${PASILLO_FUZZ_LINK_SOURCES}
+  ${PROJECT_SOURCE_DIR}/core/common/status.cpp)
+target_include_directories(fuzz_link_parser PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(fuzz_link_parser PRIVATE -fsanitize=fuzzer,address,undefined
+  -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+target_link_options(fuzz_link_parser PRIVATE -fsanitize=fuzzer,address,undefined)
+pasillo_target_warnings(fuzz_link_parser)
