@@ -17,7 +17,11 @@ set(PASILLO_IDL_FILES
   pasillo/msg/NavTelemetry.idl
   pasillo/msg/NavigatorSelect.idl
   pasillo/msg/LaserCommand.idl
-  pasillo/msg/LaserState.idl)
+  pasillo/msg/LaserState.idl
+  pasillo/msg/FirmwareTelemetry.idl
+  pasillo/msg/LinkStatus.idl
+  pasillo/msg/SimState.idl
+  pasillo/msg/SimWorld.idl)
 
 set(PASILLO_IDL_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/gen)
 set(PASILLO_IDL_SCRATCH_DIR ${CMAKE_CURRENT_BINARY_DIR}/scratch)

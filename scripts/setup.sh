@@ -13,8 +13,10 @@ packages=(
   clang-format valgrind
   # DDS components: Fast DDS 2.9, its IDL generator and tools, config, logs, ptys
   libfastrtps-dev fastddsgen fastdds-tools libyaml-cpp-dev libspdlog-dev socat
+  # viewer: OpenCV; a virtual display, screenshots (xwd) and key presses for its window test
+  libopencv-dev xvfb x11-apps xdotool
   # portable-core cross check (Cortex-M4 as a stand-in for a non-x86 target)
-  gcc-arm-none-eabi binutils-arm-none-eabi
+  gcc-arm-none-eabi binutils-arm-none-eabi libnewlib-arm-none-eabi
 )
 
 missing=()

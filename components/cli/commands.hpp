@@ -87,6 +87,12 @@ struct NavSelectOptions {
   double linger_s = 1.0;   ///< [s] keep the transient-local selection for late navigators
 };
 
+/// Options of `pasillo rta`.
+struct RtaOptions {
+  std::string path;              ///< task table CSV (name,priority,C_ms,T_ms,D_ms,B_ms)
+  std::string format = "table";  ///< table | json | csv
+};
+
 /// `pasillo scip decode`: returns the process exit status.
 int run_scip_decode(const ScipDecodeOptions& options);
 /// `pasillo nav offline`: returns the process exit status.
@@ -103,6 +109,8 @@ int run_topic_pub(const TopicPubOptions& options);
 int run_laser_command(const LaserCommandOptions& options);
 /// `pasillo nav select`: returns the process exit status.
 int run_nav_select(const NavSelectOptions& options);
+/// `pasillo rta`: 0 all tasks meet their deadlines, 1 some miss, 2 bad input.
+int run_rta(const RtaOptions& options);
 
 }  // namespace cli
 }  // namespace pasillo

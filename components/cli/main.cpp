@@ -6,6 +6,7 @@
 #include <string>
 
 #include "components/cli/commands.hpp"
+#include "components/cli/launch_command.hpp"
 
 namespace {
 
@@ -95,6 +96,23 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   add_dds_options(laser_cmd, &laser.dds);
 
+  LaunchOptions launch;
+  CLI::App* launch_cmd = app.add_subcommand(
+      "launch", "start the processes of a launch file; Ctrl-C stops them all (docs/LAUNCH.md)");
+  launch_cmd->add_option("FILE", launch.path, "launch file (YAML)")->required();
+  launch_cmd->add_option("--arg", launch.args,
+                         "override a launch argument: name=value (repeatable)");
+  launch_cmd->add_option("--domain", launch.domain_id, "ROS_DOMAIN_ID for every process")
+      ->check(CLI::Range(0, 232));
+  launch_cmd->add_flag("--dry-run", launch.dry_run, "print the expanded processes and exit");
+
+  RtaOptions rta;
+  CLI::App* rta_cmd = app.add_subcommand(
+      "rta", "response-time analysis of a fixed-priority task table (thesis eq. 5.2, 5.7)");
+  rta_cmd->add_option("TABLE", rta.path, "CSV: name,priority,C_ms,T_ms,D_ms,B_ms")->required();
+  rta_cmd->add_option("--format", rta.format, "output format (default table)")
+      ->check(CLI::IsMember({"table", "json", "csv"}));
+
   CLI::App* topic = app.add_subcommand("topic", "DDS topic tools (like ros2 topic)");
   topic->require_subcommand(1);
 
@@ -156,6 +174,8 @@ int main(int argc, char** argv) {
   if (*nav_offline) return run_nav_offline(nav);
   if (*nav_select) return run_nav_select(select);
   if (*laser_cmd) return run_laser_command(laser);
+  if (*rta_cmd) return run_rta(rta);
+  if (*launch_cmd) return run_launch(launch);
   if (*topic_list) return run_topic_list(list);
   if (*topic_echo) return run_topic_echo(echo);
   if (*topic_hz) return run_topic_hz(hz);

@@ -161,6 +161,77 @@ struct Fields<pasillo::msg::LaserState> {
   }
 };
 
+template <>
+struct Fields<pasillo::msg::FirmwareTelemetry> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("stamp", m.stamp());
+    v("mode", m.mode());
+    v("laser_state", m.laser_state());
+    v("flags", m.flags());
+    v("failsafe", m.failsafe());
+    v("pulse_us", m.pulse_us());
+    v("setpoint_age_ms", m.setpoint_age_ms());
+    v("watchdog_trips", m.watchdog_trips());
+    v("frames_good", m.frames_good());
+    v("frames_bad", m.frames_bad());
+    v("uptime_ms", m.uptime_ms());
+    v("link_sequence", m.link_sequence());
+    v("received", m.received());
+    v("sequence_gaps", m.sequence_gaps());
+  }
+};
+
+template <>
+struct Fields<pasillo::msg::LinkStatus> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("stamp", m.stamp());
+    v("transport", m.transport());
+    v("device", m.device());
+    v("connected", m.connected());
+    v("reconnects", m.reconnects());
+    v("frames_sent", m.frames_sent());
+    v("frames_good", m.frames_good());
+    v("frames_bad", m.frames_bad());
+    v("frames_rejected_checksum", m.frames_rejected_checksum());
+    v("frames_rejected_length", m.frames_rejected_length());
+    v("frames_rejected_interrupted", m.frames_rejected_interrupted());
+    v("frames_rejected_timeout", m.frames_rejected_timeout());
+    v("frames_rejected_bad_escape", m.frames_rejected_bad_escape());
+    v("frames_rejected_garbage", m.frames_rejected_garbage());
+    v("frames_ignored", m.frames_ignored());
+    v("messages_good", m.messages_good());
+    v("messages_bad", m.messages_bad());
+    v("messages_rejected_too_short", m.messages_rejected_too_short());
+    v("messages_rejected_version", m.messages_rejected_version());
+    v("messages_rejected_crc", m.messages_rejected_crc());
+    v("messages_rejected_type", m.messages_rejected_type());
+    v("messages_rejected_length", m.messages_rejected_length());
+    v("messages_rejected_value", m.messages_rejected_value());
+    v("setpoints_sent", m.setpoints_sent());
+    v("neutral_sent", m.neutral_sent());
+    v("heartbeats_sent", m.heartbeats_sent());
+    v("laser_commands_sent", m.laser_commands_sent());
+    v("commands_received", m.commands_received());
+    v("commands_rejected", m.commands_rejected());
+    v("laser_commands_rejected", m.laser_commands_rejected());
+    v("retries", m.retries());
+    v("tx_failures", m.tx_failures());
+    v("tx_status_timeouts", m.tx_status_timeouts());
+    v("tx_delivered", m.tx_delivered());
+    v("rtt_last_ms", m.rtt_last_ms());
+    v("rtt_mean_ms", m.rtt_mean_ms());
+    v("rtt_samples", m.rtt_samples());
+    v("yaw_owner_source", m.yaw_owner_source());
+    v("yaw_owner_strength", m.yaw_owner_strength());
+    v("deadline_alarm", m.deadline_alarm());
+    v("deadline_alarms", m.deadline_alarms());
+    v("deadline_missed_dds", m.deadline_missed_dds());
+    v("last_command_age_ms", m.last_command_age_ms());
+  }
+};
+
 template <class T>
 struct IsVector : std::false_type {};
 template <class E>
@@ -363,6 +434,13 @@ ordered_json to_json(const pasillo::msg::LaserState& msg, NonFinite non_finite) 
   return write_value(msg, non_finite);
 }
 
+ordered_json to_json(const pasillo::msg::FirmwareTelemetry& msg, NonFinite non_finite) {
+  return write_value(msg, non_finite);
+}
+ordered_json to_json(const pasillo::msg::LinkStatus& msg, NonFinite non_finite) {
+  return write_value(msg, non_finite);
+}
+
 void from_json(const json& value, sensor_msgs::msg::LaserScan* msg) {
   read_value(value, "", msg);
 }
@@ -379,6 +457,12 @@ void from_json(const json& value, pasillo::msg::LaserCommand* msg) {
   read_value(value, "", msg);
 }
 void from_json(const json& value, pasillo::msg::LaserState* msg) {
+  read_value(value, "", msg);
+}
+void from_json(const json& value, pasillo::msg::FirmwareTelemetry* msg) {
+  read_value(value, "", msg);
+}
+void from_json(const json& value, pasillo::msg::LinkStatus* msg) {
   read_value(value, "", msg);
 }
 

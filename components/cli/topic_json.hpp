@@ -9,8 +9,10 @@
 
 #include <stdexcept>
 
+#include "pasillo/msg/FirmwareTelemetry.h"
 #include "pasillo/msg/LaserCommand.h"
 #include "pasillo/msg/LaserState.h"
+#include "pasillo/msg/LinkStatus.h"
 #include "pasillo/msg/NavTelemetry.h"
 #include "pasillo/msg/NavigatorSelect.h"
 #include "pasillo/msg/YawCommand.h"
@@ -44,6 +46,10 @@ nlohmann::ordered_json to_json(const pasillo::msg::NavigatorSelect& msg, NonFini
 nlohmann::ordered_json to_json(const pasillo::msg::LaserCommand& msg, NonFinite non_finite);
 /// pasillo/msg/LaserState as a JSON object.
 nlohmann::ordered_json to_json(const pasillo::msg::LaserState& msg, NonFinite non_finite);
+/// pasillo/msg/FirmwareTelemetry as a JSON object.
+nlohmann::ordered_json to_json(const pasillo::msg::FirmwareTelemetry& msg, NonFinite non_finite);
+/// pasillo/msg/LinkStatus as a JSON object.
+nlohmann::ordered_json to_json(const pasillo::msg::LinkStatus& msg, NonFinite non_finite);
 
 /// Sets the fields of msg present in json (others keep their values); throws
 /// JsonFieldError on an unknown field, a wrong type or an out-of-range number.
@@ -58,6 +64,10 @@ void from_json(const nlohmann::json& json, pasillo::msg::NavigatorSelect* msg);
 void from_json(const nlohmann::json& json, pasillo::msg::LaserCommand* msg);
 /// As above, for pasillo/msg/LaserState.
 void from_json(const nlohmann::json& json, pasillo::msg::LaserState* msg);
+/// As above, for pasillo/msg/FirmwareTelemetry.
+void from_json(const nlohmann::json& json, pasillo::msg::FirmwareTelemetry* msg);
+/// As above, for pasillo/msg/LinkStatus.
+void from_json(const nlohmann::json& json, pasillo::msg::LinkStatus* msg);
 
 }  // namespace cli
 }  // namespace pasillo

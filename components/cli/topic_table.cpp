@@ -13,6 +13,9 @@ constexpr TopicInfo kTopics[] = {
     {"rt/nav_select", TopicType::kNavigatorSelect, "pasillo/msg/NavigatorSelect", "select"},
     {"rt/laser_cmd", TopicType::kLaserCommand, "pasillo/msg/LaserCommand", "command"},
     {"rt/laser_state", TopicType::kLaserState, "pasillo/msg/LaserState", "state"},
+    {"rt/firmware_telemetry", TopicType::kFirmwareTelemetry, "pasillo/msg/FirmwareTelemetry",
+     "telemetry"},
+    {"rt/link_status", TopicType::kLinkStatus, "pasillo/msg/LinkStatus", "telemetry"},
 };
 
 }  // namespace

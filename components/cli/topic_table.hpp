@@ -6,8 +6,10 @@
 
 #include <string>
 
+#include "pasillo/msg/FirmwareTelemetryPubSubTypes.h"
 #include "pasillo/msg/LaserCommandPubSubTypes.h"
 #include "pasillo/msg/LaserStatePubSubTypes.h"
+#include "pasillo/msg/LinkStatusPubSubTypes.h"
 #include "pasillo/msg/NavTelemetryPubSubTypes.h"
 #include "pasillo/msg/NavigatorSelectPubSubTypes.h"
 #include "pasillo/msg/YawCommandPubSubTypes.h"
@@ -18,12 +20,14 @@ namespace cli {
 
 /// The message type of a known topic.
 enum class TopicType {
-  kLaserScan,        ///< sensor_msgs/msg/LaserScan
-  kYawCommand,       ///< pasillo/msg/YawCommand
-  kNavTelemetry,     ///< pasillo/msg/NavTelemetry
-  kNavigatorSelect,  ///< pasillo/msg/NavigatorSelect
-  kLaserCommand,     ///< pasillo/msg/LaserCommand
-  kLaserState,       ///< pasillo/msg/LaserState
+  kLaserScan,          ///< sensor_msgs/msg/LaserScan
+  kYawCommand,         ///< pasillo/msg/YawCommand
+  kNavTelemetry,       ///< pasillo/msg/NavTelemetry
+  kNavigatorSelect,    ///< pasillo/msg/NavigatorSelect
+  kLaserCommand,       ///< pasillo/msg/LaserCommand
+  kLaserState,         ///< pasillo/msg/LaserState
+  kFirmwareTelemetry,  ///< pasillo/msg/FirmwareTelemetry
+  kLinkStatus,         ///< pasillo/msg/LinkStatus
 };
 
 /// One known topic.
@@ -55,6 +59,9 @@ int with_topic_type(TopicType type, F&& f) {
     case TopicType::kNavigatorSelect: return f(TypeTag<pasillo::msg::NavigatorSelectPubSubType>{});
     case TopicType::kLaserCommand: return f(TypeTag<pasillo::msg::LaserCommandPubSubType>{});
     case TopicType::kLaserState: return f(TypeTag<pasillo::msg::LaserStatePubSubType>{});
+    case TopicType::kFirmwareTelemetry:
+      return f(TypeTag<pasillo::msg::FirmwareTelemetryPubSubType>{});
+    case TopicType::kLinkStatus: return f(TypeTag<pasillo::msg::LinkStatusPubSubType>{});
   }
   return f(TypeTag<pasillo::msg::LaserStatePubSubType>{});
 }

@@ -11,8 +11,12 @@
 namespace pasillo {
 namespace core {
 
-/// Largest scan the fixed-capacity workspaces hold [readings].
-constexpr size_t kMaxScanReadings = 2880;
+/// Largest scan the fixed-capacity workspaces hold [readings]; a build for one
+/// sensor may define PASILLO_MAX_SCAN_READINGS smaller (the firmware: 682).
+#ifndef PASILLO_MAX_SCAN_READINGS
+#define PASILLO_MAX_SCAN_READINGS 2880
+#endif
+constexpr size_t kMaxScanReadings = PASILLO_MAX_SCAN_READINGS;
 
 /// A planar point in the robot frame (REP-103: x forward, y left) [m].
 struct Point2 {

@@ -7,6 +7,7 @@ find_package(spdlog REQUIRED)
 add_library(pasillo_dds STATIC
   node.cpp
   conversions.cpp
+  link_conversions.cpp
   config.cpp
   shutdown_signal.cpp
   logging.cpp)

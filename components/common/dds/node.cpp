@@ -89,9 +89,16 @@ Node::Node(const NodeOptions& options) {
                    options.profile + ".xml");
   }
   if (!options.name.empty()) qos.name(options.name);
-  participant_ = factory->create_participant(
-      static_cast<fdds::DomainId_t>(domain_id_), qos, options.listener,
-      options.listener != nullptr ? fdds::StatusMask::all() : fdds::StatusMask::none());
+  // The participant listener gets discovery and the other statuses, but never the
+  // data statuses: a participant listener that takes DATA_ON_READERS or
+  // DATA_AVAILABLE would keep the readers' own on_data_available from firing.
+  fdds::StatusMask mask = fdds::StatusMask::none();
+  if (options.listener != nullptr) {
+    mask = fdds::StatusMask::all();
+    mask >> fdds::StatusMask::data_on_readers() >> fdds::StatusMask::data_available();
+  }
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), qos,
+                                             options.listener, mask);
   if (participant_ == nullptr) {
     throw DdsError("cannot create a participant with profile '" + options.profile + "' on domain " +
                    std::to_string(domain_id_));

@@ -1,0 +1,62 @@
+// The one place that converts between the IDL topic types and the core link
+// messages (core/link/messages.hpp) for the gateway: YawCommand -> YawSetpoint
+// (non-finite values rejected), LaserCommand -> link LaserCommand, and the
+// firmware's FirmwareTelemetry / NavSummary -> their topics.
+#ifndef PASILLO_COMPONENTS_COMMON_DDS_LINK_CONVERSIONS_HPP
+#define PASILLO_COMPONENTS_COMMON_DDS_LINK_CONVERSIONS_HPP
+
+#include <cstdint>
+
+#include "builtin_interfaces/msg/Time.h"
+#include "core/link/messages.hpp"
+#include "pasillo/msg/FirmwareTelemetry.h"
+#include "pasillo/msg/LaserCommand.h"
+#include "pasillo/msg/NavTelemetry.h"
+#include "pasillo/msg/YawCommand.h"
+
+namespace pasillo {
+namespace dds {
+
+/// NavTelemetry.source of what the firmware navigated itself (standalone mode).
+constexpr const char* kFirmwareSource = "firmware";
+
+/// The low 32 bits of a ROS 2 time in milliseconds since the epoch [ms].
+uint32_t stamp_ms(const builtin_interfaces::msg::Time& t);
+
+/// Why a YawCommand cannot be sent to the firmware.
+enum class YawCheck : uint8_t {
+  kOk = 0,
+  kNonFiniteYaw,   ///< yaw_rad is NaN or infinite
+  kNonFiniteRate,  ///< yaw_rate_limit_rad_s is NaN or infinite
+  kBadSituation,   ///< situation is not a YawCommand_Constants::SITUATION_* code
+  kBadMethod,      ///< method is not a YawCommand_Constants::METHOD_* code
+};
+/// Stable lower-case name of a check result, for logs ("ok", "non_finite_yaw", ...).
+const char* yaw_check_name(YawCheck check);
+
+/// The set-point of a command; *out is written only when the result is kOk.
+YawCheck to_yaw_setpoint(const pasillo::msg::YawCommand& cmd, core::link::YawSetpoint* out);
+
+/// The neutral set-point sent when no valid command arrived within the deadline: yaw 0,
+/// no rate limit, situation NO_VALID_DATA, method axis, stamp `stamp` [ms].
+core::link::YawSetpoint neutral_setpoint(uint32_t stamp);
+
+/// The link laser command of an rt/laser_cmd sample; false for an unknown command code.
+bool to_link_laser_command(const pasillo::msg::LaserCommand& cmd, core::link::LaserCommand* out);
+
+/// rt/firmware_telemetry from one FirmwareTelemetry message with link `sequence`, the
+/// receive time and the gateway's counters (telemetry received, sequence gaps).
+void to_firmware_telemetry(const core::link::FirmwareTelemetry& in, uint16_t sequence,
+                           const builtin_interfaces::msg::Time& received_at, uint32_t received,
+                           uint32_t sequence_gaps, pasillo::msg::FirmwareTelemetry* out);
+
+/// rt/nav_telemetry from the firmware's NavSummary (standalone mode): source "firmware",
+/// method ND, axis, confidence, situation, yaw (target = sent), compute time; gaps and
+/// grid empty, chosen_gap -1, nearest_m NaN (not carried by the link).
+void to_nav_telemetry(const core::link::NavSummary& in, const builtin_interfaces::msg::Time& stamp,
+                      uint32_t sequence_number, pasillo::msg::NavTelemetry* out);
+
+}  // namespace dds
+}  // namespace pasillo
+
+#endif  // PASILLO_COMPONENTS_COMMON_DDS_LINK_CONVERSIONS_HPP

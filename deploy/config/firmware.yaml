@@ -1,0 +1,37 @@
+# pasillo-firmware-host / F28335 firmware. Every key is optional; unknown keys are rejected.
+mode: companion                 # companion (yaw set-points from the link) | standalone (laser + ND on-chip)
+companion_start_sending: true   # companion: boot in state sending (false: stopped until a LaserCommand start)
+pwm:
+  sysclkout_hz: 150000000       # [Hz] F28335 SYSCLKOUT
+  frequency_hz: 73              # [Hz] yaw pulse frame rate (13.7 ms, thesis 5.3.3)
+  pulse_min_us: 1000            # [us] clamp low (>= 1000)
+  pulse_max_us: 2000            # [us] clamp high (<= 2000)
+  neutral_us: 1500              # [us] no yaw; also the failsafe pulse
+  gain_us_per_rad: 500          # [us/rad] CCW-positive (left) yaw -> longer pulse; negative if the channel is reversed
+  dead_band_rad: 0.01           # [rad] |yaw| at or below -> neutral
+failsafe:
+  timeout_ms: 300               # [ms] no valid set-point for this long -> neutral pulse
+link:
+  api_mode: 2                   # XBee AP: 2 escaped, 1 unescaped
+  ground_address64: 0x000000000000FFFF  # destination of every frame sent (broadcast)
+  frame_timeout_ms: 100         # [ms] inter-byte timeout of a partial frame
+  telemetry_period_ms: 200      # [ms] FirmwareTelemetry period (5 Hz)
+laser:                          # standalone mode only
+  start_step: 44                # [step] MS first step (AMIN)
+  end_step: 725                 # [step] MS last step (AMAX)
+  reply_timeout_ms: 400         # [ms] wait for a command reply
+  attempts: 3                   # sends of a command before giving up
+  scan_timeout_ms: 1000         # [ms] no scan while streaming: session lost (uninitialised)
+  autostart: false              # init + start at boot without a ground command
+  baud: 115200                  # [bit/s] operating rate of the laser port
+  power_on_baud: 19200          # [bit/s] URG rate after power-on: no QT reply at `baud` -> QT here, then SS<baud> (0: never)
+median:
+  half_window: 2                # K of the 2K+1 median window (thesis 5.3.1.1)
+nav:                            # standalone mode only; method is always nd
+  safety_radius_m: 1.0          # [m] obstacles nearer trigger ND
+  nd:
+    vehicle_diameter_m: 0.7     # [m]
+    margin_m: 0.1               # [m]
+  yaw:
+    max_yaw_rad: 1.0            # [rad] set-point clamp
+    max_rate_rad_s: 3.0         # [rad/s] set-point rate limit

@@ -1,0 +1,36 @@
+// Failsafe: set-point age against the timeout, state check, trip counting.
+#include "firmware/app/failsafe.hpp"
+
+#include "core/link/messages.hpp"
+
+namespace pasillo {
+namespace firmware {
+
+core::ConfigCheck FailsafeConfig::validate() const {
+  if (timeout_ms < 20u || timeout_ms > 10000u) {
+    return core::ConfigCheck::fail("failsafe.timeout_ms", "must be in [20, 10000] ms");
+  }
+  return core::ConfigCheck::ok();
+}
+
+void Failsafe::on_valid_setpoint(uint32_t now_ms) {
+  have_setpoint_ = true;
+  last_ms_ = now_ms;
+}
+
+FailsafeDecision Failsafe::evaluate(uint32_t now_ms, bool state_ok) {
+  FailsafeDecision d;
+  const uint32_t age = have_setpoint_ ? now_ms - last_ms_ : 0xFFFFFFFFu;
+  d.age_ms = age > 0xFFFFu ? static_cast<uint16_t>(0xFFFFu) : static_cast<uint16_t>(age);
+  d.flags = 0u;
+  const bool fresh = have_setpoint_ && age <= config_.timeout_ms;
+  if (!state_ok) d.flags = static_cast<uint8_t>(d.flags | core::link::kTelemetryBadState);
+  if (!fresh) d.flags = static_cast<uint8_t>(d.flags | core::link::kTelemetryFailsafe);
+  d.drive = state_ok && fresh;
+  if (driving_ && !d.drive && trips_ < 0xFFFFu) ++trips_;
+  driving_ = d.drive;
+  return d;
+}
+
+}  // namespace firmware
+}  // namespace pasillo

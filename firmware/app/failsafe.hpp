@@ -1,0 +1,56 @@
+// Failsafe of the yaw output: the neutral pulse when no valid set-point came
+// for timeout_ms or the state forbids driving, with telemetry flags and a
+// count of watchdog trips; a valid stream resumes the output.
+#ifndef PASILLO_FIRMWARE_APP_FAILSAFE_HPP
+#define PASILLO_FIRMWARE_APP_FAILSAFE_HPP
+
+#include <stdint.h>
+
+#include "core/common/status.hpp"
+
+namespace pasillo {
+namespace firmware {
+
+/// Failsafe parameters.
+struct FailsafeConfig {
+  uint32_t timeout_ms = 300u;  ///< [ms] set-point age that trips the failsafe, [20, 10000]
+
+  /// Ok, or the offending field and why.
+  core::ConfigCheck validate() const;
+};
+
+/// What the output does now.
+struct FailsafeDecision {
+  bool drive;       ///< true: use the set-point; false: neutral pulse
+  uint8_t flags;    ///< core::link::kTelemetryFailsafe / kTelemetryBadState bits
+  uint16_t age_ms;  ///< age of the last valid set-point, saturated at 65535 [ms]
+};
+
+/// Tracks set-point freshness. A trip is counted on each change from driving
+/// to neutral (stale set-point or bad state).
+class Failsafe {
+ public:
+  explicit Failsafe(const FailsafeConfig& config) : config_(config) {}
+
+  /// A valid set-point arrived at now_ms [ms].
+  void on_valid_setpoint(uint32_t now_ms);
+  /// Decides at now_ms [ms]; state_ok is false when the state forbids driving.
+  FailsafeDecision evaluate(uint32_t now_ms, bool state_ok);
+  /// Forgets the last set-point (e.g. on a state change): the next one is needed.
+  void invalidate() { have_setpoint_ = false; }
+
+  /// Failsafe entries since construction.
+  uint16_t trips() const { return trips_; }
+
+ private:
+  FailsafeConfig config_;
+  bool have_setpoint_ = false;
+  uint32_t last_ms_ = 0u;
+  bool driving_ = false;
+  uint16_t trips_ = 0u;
+};
+
+}  // namespace firmware
+}  // namespace pasillo
+
+#endif  // PASILLO_FIRMWARE_APP_FAILSAFE_HPP

@@ -1,0 +1,31 @@
+// FirmwareConfig::validate: each section in turn, then the cross-checks.
+#include "firmware/app/firmware_config.hpp"
+
+namespace pasillo {
+namespace firmware {
+
+core::ConfigCheck FirmwareConfig::validate() const {
+  if (mode != core::link::FirmwareMode::kCompanion &&
+      mode != core::link::FirmwareMode::kStandalone) {
+    return core::ConfigCheck::fail("mode", "must be companion or standalone");
+  }
+  core::ConfigCheck check = pwm.validate();
+  if (!check.is_ok()) return check;
+  check = failsafe.validate();
+  if (!check.is_ok()) return check;
+  check = link.validate();
+  if (!check.is_ok()) return check;
+  check = laser.validate();
+  if (!check.is_ok()) return check;
+  check = median.validate();
+  if (!check.is_ok()) return core::ConfigCheck::fail("median.half_window", check.reason);
+  check = nav.validate();
+  if (!check.is_ok()) return check;
+  if (nav.method != core::Method::kNd) {
+    return core::ConfigCheck::fail("nav.method", "must be nd on the F28335 (thesis 4.2.2)");
+  }
+  return core::ConfigCheck::ok();
+}
+
+}  // namespace firmware
+}  // namespace pasillo

@@ -1,0 +1,39 @@
+// The firmware's whole configuration: mode, yaw PWM, failsafe, link, laser
+// session, median filter and navigator (standalone), with one validate().
+#ifndef PASILLO_FIRMWARE_APP_FIRMWARE_CONFIG_HPP
+#define PASILLO_FIRMWARE_APP_FIRMWARE_CONFIG_HPP
+
+#include "core/common/status.hpp"
+#include "core/filter/median_filter.hpp"
+#include "core/link/messages.hpp"
+#include "core/nav/navigator.hpp"
+#include "firmware/app/failsafe.hpp"
+#include "firmware/app/laser_driver.hpp"
+#include "firmware/app/link_endpoint.hpp"
+#include "firmware/app/yaw_pwm.hpp"
+
+namespace pasillo {
+namespace firmware {
+
+/// Everything the app needs; defaults are the thesis's set-up.
+struct FirmwareConfig {
+  /// companion: yaw set-points from the link; standalone: laser + ND on-chip.
+  core::link::FirmwareMode mode = core::link::FirmwareMode::kCompanion;
+  /// Companion mode boots in state sending (the laser is not ours); false: stopped until a
+  /// LaserCommand start.
+  bool companion_start_sending = true;
+  PwmConfig pwm;                    ///< yaw channel
+  FailsafeConfig failsafe;          ///< set-point timeout
+  LinkConfig link;                  ///< XBee link
+  LaserConfig laser;                ///< standalone: URG-04LX session
+  core::MedianFilterConfig median;  ///< standalone: filter (thesis K = 2)
+  core::NavigatorConfig nav;        ///< standalone: navigator; method must be nd
+
+  /// The first bad field ("pwm.neutral_us", "nav.method", ...) and why, or ok.
+  core::ConfigCheck validate() const;
+};
+
+}  // namespace firmware
+}  // namespace pasillo
+
+#endif  // PASILLO_FIRMWARE_APP_FIRMWARE_CONFIG_HPP

@@ -1,0 +1,222 @@
+// YAML loading of the firmware configuration with yaml-cpp.
+#include "firmware/port/host/firmware_config_loader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdint>
+#include <set>
+
+namespace pasillo {
+namespace firmware {
+namespace host {
+
+namespace {
+
+std::string where(const std::string& file, const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  if (mark.line < 0) return file;
+  return file + ":" + std::to_string(mark.line + 1);
+}
+
+[[noreturn]] void fail(const std::string& file, const YAML::Node& node, const std::string& key,
+                       const std::string& reason) {
+  throw FirmwareConfigError(where(file, node) + ": key '" + key + "': " + reason);
+}
+
+// One mapping: typed reads of known keys; finish() rejects the others.
+class Section {
+ public:
+  Section(const YAML::Node& node, const std::string& file, const std::string& prefix)
+      : node_(node), file_(file), prefix_(prefix) {
+    if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
+      fail(file_, node_, prefix_.empty() ? "(top level)" : prefix_.substr(0, prefix_.size() - 1),
+           "expected a mapping of keys to values");
+    }
+  }
+  bool present() const { return node_.IsDefined() && node_.IsMap(); }
+  Section child(const char* key) {
+    known_.insert(key);
+    return Section(present() ? node_[key] : YAML::Node(YAML::NodeType::Undefined), file_,
+                   prefix_ + key + ".");
+  }
+  void read(const char* key, float* out) {
+    YAML::Node v = scalar(key);
+    if (!v.IsDefined()) return;
+    double value = 0.0;
+    try {
+      value = v.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(file_, v, prefix_ + key, "expected a number, got '" + v.Scalar() + "'");
+    }
+    if (!std::isfinite(value)) fail(file_, v, prefix_ + key, "expected a finite number");
+    *out = static_cast<float>(value);
+  }
+  template <class T>
+  void read_int(const char* key, T* out, long long lo, long long hi) {
+    YAML::Node v = scalar(key);
+    if (!v.IsDefined()) return;
+    long long value = 0;
+    try {
+      value = v.as<long long>();
+    } catch (const YAML::Exception&) {
+      fail(file_, v, prefix_ + key, "expected an integer, got '" + v.Scalar() + "'");
+    }
+    if (value < lo || value > hi) {
+      fail(file_, v, prefix_ + key,
+           "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got '" +
+               v.Scalar() + "'");
+    }
+    *out = static_cast<T>(value);
+  }
+  void read(const char* key, bool* out) {
+    YAML::Node v = scalar(key);
+    if (!v.IsDefined()) return;
+    try {
+      *out = v.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(file_, v, prefix_ + key, "expected true or false, got '" + v.Scalar() + "'");
+    }
+  }
+  void read_address(const char* key, uint64_t* out) {
+    YAML::Node v = scalar(key);
+    if (!v.IsDefined()) return;
+    const std::string text = v.Scalar();
+    std::size_t used = 0;
+    unsigned long long value = 0;
+    try {
+      value = std::stoull(text, &used, 0);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != text.size()) {
+      fail(file_, v, prefix_ + key,
+           "expected a 64-bit address such as 0x0013A20040A1B2C3, got '" + text + "'");
+    }
+    *out = static_cast<uint64_t>(value);
+  }
+  std::string read_text(const char* key) {
+    YAML::Node v = scalar(key);
+    return v.IsDefined() ? v.Scalar() : std::string();
+  }
+  void finish() const {
+    if (!present()) return;
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.Scalar();
+      if (known_.count(key) == 0) fail(file_, kv.first, prefix_ + key, "unknown key");
+    }
+  }
+  const std::string& file() const { return file_; }
+  const std::string& prefix() const { return prefix_; }
+  YAML::Node raw(const char* key) const {
+    return present() ? node_[key] : YAML::Node(YAML::NodeType::Undefined);
+  }
+
+ private:
+  YAML::Node scalar(const char* key) {
+    known_.insert(key);
+    if (!present()) return YAML::Node(YAML::NodeType::Undefined);
+    YAML::Node v = node_[key];
+    if (!v.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
+    if (!v.IsScalar()) fail(file_, v, prefix_ + key, "expected a single value");
+    return v;
+  }
+  YAML::Node node_;
+  std::string file_;
+  std::string prefix_;
+  std::set<std::string> known_;
+};
+
+}  // namespace
+
+bool parse_mode(const std::string& text, core::link::FirmwareMode* mode) {
+  if (text == "companion") {
+    *mode = core::link::FirmwareMode::kCompanion;
+    return true;
+  }
+  if (text == "standalone") {
+    *mode = core::link::FirmwareMode::kStandalone;
+    return true;
+  }
+  return false;
+}
+
+FirmwareConfig load_firmware_config(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw FirmwareConfigError(path + ": cannot read the file");
+  } catch (const YAML::ParserException& e) {
+    throw FirmwareConfigError(path + ":" + std::to_string(e.mark.line + 1) +
+                              ": not valid YAML: " + e.msg);
+  }
+  FirmwareConfig c;
+  Section top(root, path, "");
+  const std::string mode = top.read_text("mode");
+  if (!mode.empty() && !parse_mode(mode, &c.mode)) {
+    fail(path, top.raw("mode"), "mode", "expected companion or standalone, got '" + mode + "'");
+  }
+  top.read("companion_start_sending", &c.companion_start_sending);
+
+  Section pwm = top.child("pwm");
+  pwm.read_int("sysclkout_hz", &c.pwm.sysclkout_hz, 1, 4000000000LL);
+  pwm.read("frequency_hz", &c.pwm.frequency_hz);
+  pwm.read_int("pulse_min_us", &c.pwm.pulse_min_us, 0, 65535);
+  pwm.read_int("pulse_max_us", &c.pwm.pulse_max_us, 0, 65535);
+  pwm.read_int("neutral_us", &c.pwm.neutral_us, 0, 65535);
+  pwm.read("gain_us_per_rad", &c.pwm.gain_us_per_rad);
+  pwm.read("dead_band_rad", &c.pwm.dead_band_rad);
+  pwm.finish();
+
+  Section failsafe = top.child("failsafe");
+  failsafe.read_int("timeout_ms", &c.failsafe.timeout_ms, 0, 4000000000LL);
+  failsafe.finish();
+
+  Section link = top.child("link");
+  int api_mode = static_cast<int>(c.link.api_mode);
+  link.read_int("api_mode", &api_mode, 1, 2);
+  c.link.api_mode = static_cast<core::link::ApiMode>(api_mode);
+  link.read_address("ground_address64", &c.link.ground_address64);
+  link.read_int("frame_timeout_ms", &c.link.frame_timeout_ms, 0, 4000000000LL);
+  link.read_int("telemetry_period_ms", &c.link.telemetry_period_ms, 0, 4000000000LL);
+  link.finish();
+
+  Section laser = top.child("laser");
+  laser.read_int("start_step", &c.laser.start_step, 0, 65535);
+  laser.read_int("end_step", &c.laser.end_step, 0, 65535);
+  laser.read_int("reply_timeout_ms", &c.laser.reply_timeout_ms, 0, 4000000000LL);
+  laser.read_int("attempts", &c.laser.attempts, 0, 255);
+  laser.read_int("scan_timeout_ms", &c.laser.scan_timeout_ms, 0, 4000000000LL);
+  laser.read("autostart", &c.laser.autostart);
+  laser.read_int("baud", &c.laser.baud, 0, 4000000000LL);
+  laser.read_int("power_on_baud", &c.laser.power_on_baud, 0, 4000000000LL);
+  laser.finish();
+
+  Section median = top.child("median");
+  median.read_int("half_window", &c.median.half_window, 0, 65535);
+  median.finish();
+
+  Section nav = top.child("nav");
+  nav.read("safety_radius_m", &c.nav.safety_radius_m);
+  Section nd = nav.child("nd");
+  nd.read("vehicle_diameter_m", &c.nav.nd.vehicle_diameter_m);
+  nd.read("margin_m", &c.nav.nd.margin_m);
+  nd.finish();
+  Section yaw = nav.child("yaw");
+  yaw.read("max_yaw_rad", &c.nav.yaw.max_yaw_rad);
+  yaw.read("max_rate_rad_s", &c.nav.yaw.max_rate_rad_s);
+  yaw.finish();
+  nav.finish();
+  top.finish();
+
+  const core::ConfigCheck check = c.validate();
+  if (!check.is_ok()) {
+    throw FirmwareConfigError(path + ": key '" + check.field + "': " + check.reason);
+  }
+  return c;
+}
+
+}  // namespace host
+}  // namespace firmware
+}  // namespace pasillo

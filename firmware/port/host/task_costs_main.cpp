@@ -1,0 +1,248 @@
+// pasillo-firmware-task-costs: measures on this host what each firmware task
+// costs per activation, running the app in standalone mode over an in-process
+// URG-04LX that replays a recorded log as SCIP bytes, and prints the table
+// `name,priority,C_ms,T_ms,D_ms,B_ms` that `pasillo rta` reads.
+//   C_ms: the longest activation seen (laser: the bytes of one scan; decode,
+//         navigation: one scan; xbee: one YawSetpoint frame in + telemetry and
+//         NavSummary out); B_ms: the longest gate hold of a lower-priority task.
+//   T_ms/D_ms: the thesis's 127 ms scan period (chapter 5 equations) for the
+//         scan tasks; XBee runs every 10 ms with a 100 ms deadline (docs/FIRMWARE.md).
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "components/urg_emulator/log_scan_source.hpp"
+#include "core/link/messages.hpp"
+#include "core/link/xbee_api.hpp"
+#include "core/link/xbee_frame.hpp"
+#include "core/scip/command.hpp"
+#include "core/scip/reply_encoder.hpp"
+#include "firmware/app/app.hpp"
+
+namespace {
+
+using namespace pasillo;
+using namespace pasillo::firmware;
+using Clock = std::chrono::steady_clock;
+
+double now_ms_d() {
+  return std::chrono::duration<double, std::milli>(Clock::now().time_since_epoch()).count();
+}
+
+class SteadyClock : public hal::Clock {
+ public:
+  uint32_t now_us() override {
+    return static_cast<uint32_t>(static_cast<uint64_t>(now_ms_d() * 1000.0));
+  }
+  uint32_t now_ms() override { return static_cast<uint32_t>(static_cast<uint64_t>(now_ms_d())); }
+};
+
+class BufferSci : public hal::SciPort {
+ public:
+  size_t read(uint8_t* out, size_t capacity) override {
+    size_t n = 0;
+    while (n < capacity && !rx.empty()) {
+      out[n++] = rx.front();
+      rx.pop_front();
+    }
+    return n;
+  }
+  size_t write(const uint8_t* data, size_t n) override {
+    tx.insert(tx.end(), data, data + n);
+    return n;
+  }
+  std::deque<uint8_t> rx;
+  std::vector<uint8_t> tx;
+};
+
+class NullPwm : public hal::Epwm {
+ public:
+  void configure(const hal::EpwmSetup&) override {}
+  void set_compare_a(uint16_t) override {}
+};
+
+// Times gate holds, attributed to the task that is running.
+class TimingGate : public hal::Gate {
+ public:
+  uint32_t enter() override {
+    entered_ = now_ms_d();
+    return 0u;
+  }
+  void leave(uint32_t) override {
+    const double held = now_ms_d() - entered_;
+    if (held > max_hold[running]) max_hold[running] = held;
+  }
+  int running = 0;  // index into max_hold: 0 laser, 1 decode, 2 navigation, 3 xbee
+  double max_hold[4] = {0, 0, 0, 0};
+
+ private:
+  double entered_ = 0.0;
+};
+
+// Answers the SCIP session (QT, SCIP2.0, PP, MS) the laser task starts.
+void answer_commands(BufferSci& laser, core::scip::Command* ms) {
+  std::string line;
+  for (uint8_t b : laser.tx) {
+    if (b != '\n') {
+      line.push_back(static_cast<char>(b));
+      continue;
+    }
+    core::scip::Command c;
+    if (core::scip::parse_command(reinterpret_cast<const uint8_t*>(line.data()), line.size(), &c) ==
+        core::Status::kOk) {
+      uint8_t out[512];
+      size_t n = 0;
+      if (c.id == core::scip::CommandId::kPp) {
+        const char* lines[] = {"DMIN:20",  "DMAX:5600", "ARES:1024", "AMIN:44",
+                               "AMAX:725", "AFRT:384",  "SCAN:600"};
+        core::scip::encode_param_reply(c, lines, 7, out, sizeof(out), &n);
+      } else {
+        const uint8_t s1 = c.id == core::scip::CommandId::kScip20 ? 'E' : '0';
+        core::scip::encode_status_reply(c, '0', s1, out, sizeof(out), &n);
+        if (c.id == core::scip::CommandId::kMs) *ms = c;
+      }
+      laser.rx.insert(laser.rx.end(), out, out + n);
+    }
+    line.clear();
+  }
+  laser.tx.clear();
+}
+
+std::vector<uint8_t> setpoint_frame(float yaw) {
+  core::link::Message m{};
+  m.type = core::link::MessageType::kYawSetpoint;
+  m.yaw_setpoint.yaw_rad = yaw;
+  uint8_t rf[core::link::kMaxRfPayload];
+  size_t rn = 0;
+  core::link::encode_message(m, rf, sizeof(rf), &rn);
+  core::link::ReceivePacket p{0x0013A20040A1B2C3ull, 0x1234, 0, rf, rn};
+  uint8_t data[core::link::kMaxFrameData];
+  size_t dn = 0;
+  core::link::encode_receive_packet(p, data, sizeof(data), &dn);
+  uint8_t out[core::link::kMaxEncodedFrame];
+  size_t on = 0;
+  core::link::encode_frame(data, dn, core::link::ApiMode::kEscaped, out, sizeof(out), &on);
+  return std::vector<uint8_t>(out, out + on);
+}
+
+struct Cost {
+  double max_ms = 0.0;
+  double sum_ms = 0.0;
+  int n = 0;
+  void add(double ms) {
+    if (ms > max_ms) max_ms = ms;
+    sum_ms += ms;
+    ++n;
+  }
+  double mean() const { return n > 0 ? sum_ms / n : 0.0; }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string log;
+  int scans = 200;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--log" && i + 1 < argc) {
+      log = argv[++i];
+    } else if (a == "--scans" && i + 1 < argc) {
+      scans = std::atoi(argv[++i]);
+    } else {
+      std::fprintf(stderr,
+                   "pasillo-firmware-task-costs: unknown option '%s' (usage: --log FILE "
+                   "[--scans N])\n",
+                   a.c_str());
+      return 2;
+    }
+  }
+  if (log.empty() || scans <= 0) {
+    std::fprintf(stderr, "pasillo-firmware-task-costs: --log FILE is required, --scans N > 0\n");
+    return 2;
+  }
+  std::string error;
+  std::unique_ptr<urg::LogScanSource> source = urg::LogScanSource::open(log, &error);
+  if (!source) {
+    std::fprintf(stderr, "pasillo-firmware-task-costs: %s\n", error.c_str());
+    return 2;
+  }
+  SteadyClock clock;
+  BufferSci link;
+  BufferSci laser;
+  NullPwm pwm;
+  TimingGate gate;
+  FirmwareConfig config;
+  config.mode = core::link::FirmwareMode::kStandalone;
+  config.laser.autostart = true;
+  std::unique_ptr<App> app(
+      new App(config, hal::Hal{&clock, &link, &laser, &pwm, &gate, nullptr, nullptr}));
+  if (!app->start().is_ok()) return 1;
+  core::scip::Command ms{};
+  for (int i = 0; i < 20 && app->status().laser_state != core::link::LaserStateCode::kSending;
+       ++i) {
+    app->laser_task();
+    answer_commands(laser, &ms);
+  }
+  app->laser_task();
+  if (app->status().laser_state != core::link::LaserStateCode::kSending) {
+    std::fprintf(stderr, "pasillo-firmware-task-costs: the SCIP session did not start\n");
+    return 1;
+  }
+  Cost laser_cost, decode_cost, nav_cost, xbee_cost;
+  size_t bytes_total = 0;
+  const std::vector<uint8_t> frame = setpoint_frame(0.1f);
+  for (int k = 0; k < scans; ++k) {
+    std::vector<uint32_t> raw;
+    if (!source->next_scan(&raw, &error)) break;
+    for (auto& v : raw) v = v > 4095u ? 0u : v;
+    std::vector<uint8_t> bytes(core::scip::scan_reply_size(ms, raw.size()) + 16);
+    size_t n = 0;
+    core::scip::encode_scan_reply(ms, static_cast<uint32_t>(k * 100), raw.data(), raw.size(),
+                                  bytes.data(), bytes.size(), &n);
+    laser.rx.insert(laser.rx.end(), bytes.begin(), bytes.begin() + static_cast<long>(n));
+    bytes_total += n;
+    gate.running = 0;
+    double t0 = now_ms_d();
+    while (!laser.rx.empty()) app->laser_task();
+    laser_cost.add(now_ms_d() - t0);
+    gate.running = 1;
+    t0 = now_ms_d();
+    app->decode_task();
+    decode_cost.add(now_ms_d() - t0);
+    gate.running = 2;
+    t0 = now_ms_d();
+    app->navigation_task();
+    nav_cost.add(now_ms_d() - t0);
+    link.rx.insert(link.rx.end(), frame.begin(), frame.end());
+    gate.running = 3;
+    t0 = now_ms_d();
+    app->xbee_task();
+    xbee_cost.add(now_ms_d() - t0);
+    link.tx.clear();
+  }
+  if (app->status().scans_navigated == 0) {
+    std::fprintf(stderr, "pasillo-firmware-task-costs: no scan was navigated\n");
+    return 1;
+  }
+  const double* h = gate.max_hold;
+  const double b_laser = std::max(h[1], std::max(h[2], h[3]));
+  const double b_decode = std::max(h[2], h[3]);
+  const double b_nav = h[3];
+  std::printf(
+      "# pasillo-firmware-task-costs: %d scans of %s on this host; C = max (mean in "
+      "brackets): laser %.4f (%.4f) ms = %.3f us/byte, decode %.4f (%.4f), navigation "
+      "%.4f (%.4f), xbee %.4f (%.4f)\n",
+      laser_cost.n, log.c_str(), laser_cost.max_ms, laser_cost.mean(),
+      1000.0 * laser_cost.sum_ms / static_cast<double>(bytes_total), decode_cost.max_ms,
+      decode_cost.mean(), nav_cost.max_ms, nav_cost.mean(), xbee_cost.max_ms, xbee_cost.mean());
+  std::printf("name,priority,C_ms,T_ms,D_ms,B_ms\n");
+  std::printf("laser,%u,%.4f,127,127,%.4f\n", kLaserTaskPriority, laser_cost.max_ms, b_laser);
+  std::printf("decode,%u,%.4f,127,127,%.4f\n", kDecodeTaskPriority, decode_cost.max_ms, b_decode);
+  std::printf("navigation,%u,%.4f,127,127,%.4f\n", kNavigationTaskPriority, nav_cost.max_ms, b_nav);
+  std::printf("xbee,%u,%.4f,10,100,0\n", kXbeeTaskPriority, xbee_cost.max_ms);
+  return 0;
+}

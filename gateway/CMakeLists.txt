@@ -1,0 +1,20 @@
+# pasillo-gateway: DDS <-> the firmware over XBee API frames (radio or direct UART).
+# The link logic (scheduling, delivery, framing) is a library of its own so that it
+# is tested with a fake clock and without DDS or a device.
+add_library(pasillo_gateway_link STATIC
+  gateway_config.cpp
+  setpoint_scheduler.cpp
+  delivery_tracker.cpp
+  link_session.cpp)
+target_link_libraries(pasillo_gateway_link PUBLIC pasillo::dds pasillo_serial)
+target_include_directories(pasillo_gateway_link PUBLIC ${PROJECT_SOURCE_DIR})
+pasillo_target_warnings(pasillo_gateway_link)
+
+find_package(CLI11 CONFIG REQUIRED)
+add_library(pasillo_gateway_node STATIC gateway_node.cpp)
+target_link_libraries(pasillo_gateway_node PUBLIC pasillo_gateway_link)
+pasillo_target_warnings(pasillo_gateway_node)
+
+add_executable(pasillo-gateway main.cpp)
+target_link_libraries(pasillo-gateway PRIVATE pasillo_gateway_node CLI11::CLI11)
+pasillo_target_warnings(pasillo-gateway)

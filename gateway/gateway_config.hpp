@@ -1,0 +1,53 @@
+// Settings of pasillo-gateway: transport, serial line, XBee addressing and
+// retries, the set-point / heartbeat / deadline timing and the reconnect
+// back-off, with defaults, units and a validate() naming the offending field.
+#ifndef PASILLO_GATEWAY_GATEWAY_CONFIG_HPP
+#define PASILLO_GATEWAY_GATEWAY_CONFIG_HPP
+
+#include <cstdint>
+#include <string>
+
+#include "core/common/status.hpp"
+#include "core/link/xbee_frame.hpp"
+
+namespace pasillo {
+namespace gateway {
+
+/// How the frames reach the firmware.
+enum class Transport : uint8_t {
+  kXbee,  ///< through a local XBee radio: Transmit Request with frame ids, Transmit Status, retries
+  kUart,  ///< a direct UART to the firmware: the same frames, frame id 0, no status
+};
+/// "xbee" or "uart".
+const char* transport_name(Transport transport);
+/// Parses "xbee" or "uart"; false leaves *out unchanged.
+bool parse_transport(const std::string& text, Transport* out);
+
+struct GatewayConfig {
+  Transport transport = Transport::kXbee;                        ///< xbee or uart
+  std::string device;                                            ///< serial device (required)
+  uint32_t baud = 115200;                                        ///< serial rate [bit/s]
+  core::link::ApiMode api_mode = core::link::ApiMode::kEscaped;  ///< AP of the radio (1 or 2)
+  uint64_t destination64 = 0x0013A20040000002ull;  ///< the firmware radio's 64-bit address
+  uint8_t max_retries = 2;             ///< XBee: re-sends after a failed or missing status, 0..10
+  uint32_t status_timeout_ms = 200;    ///< XBee: wait for a Transmit Status [ms], 10..5000
+  uint32_t setpoint_period_ms = 100;   ///< re-send of the last set-point, 10..100 (>= 10 Hz) [ms]
+  uint32_t heartbeat_period_ms = 200;  ///< heartbeat period [ms], 20..10000
+  uint32_t deadline_ms = 300;          ///< no valid command for this long: neutral [ms], 50..10000
+  uint32_t status_period_ms = 200;     ///< rt/link_status period [ms], 20..10000
+  uint32_t frame_timeout_ms = 100;     ///< inter-byte timeout of a partial frame [ms], 5..10000
+  uint32_t backoff_min_ms = 200;       ///< first reconnect delay [ms], 10..60000
+  uint32_t backoff_max_ms = 5000;      ///< longest reconnect delay [ms], backoff_min_ms..60000
+
+  /// ok, or the first field out of its range.
+  core::ConfigCheck validate() const;
+};
+
+/// Reads a gateway settings file (deploy/config/gateway.yaml) over `config` (keys absent keep
+/// their values); throws dds::ConfigError "<file>[:<line>]: key '<key>': <reason>".
+void load_gateway_config(const std::string& path, GatewayConfig* config);
+
+}  // namespace gateway
+}  // namespace pasillo
+
+#endif  // PASILLO_GATEWAY_GATEWAY_CONFIG_HPP

@@ -1,0 +1,404 @@
+// GatewayNode: DDS edges and the link thread (see gateway_node.hpp).
+#include "gateway/gateway_node.hpp"
+
+#include <poll.h>
+#include <sys/eventfd.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "components/common/dds/conversions.hpp"
+#include "components/common/dds/link_conversions.hpp"
+
+namespace pasillo {
+namespace gateway {
+namespace {
+
+namespace link = core::link;
+namespace fdds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+
+constexpr int kWriteTimeoutMs = 100;  // a frame is < 300 bytes: 26 ms at 115200 baud [ms]
+
+uint32_t wall_ms() {
+  return dds::stamp_ms(dds::now_time());
+}
+
+// The first ten, then one in a hundred: line noise cannot flood the log.
+bool worth_logging(uint32_t before, uint32_t now) {
+  return now <= 10 || now / 100 != before / 100;
+}
+
+}  // namespace
+
+void YawWriterStrengths::on_publisher_discovery(fdds::DomainParticipant* /*participant*/,
+                                                rtps::WriterDiscoveryInfo&& info) {
+  if (info.info.topicName().to_string() != kYawTopic) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  switch (info.status) {
+    case rtps::WriterDiscoveryInfo::DISCOVERED_WRITER:
+    case rtps::WriterDiscoveryInfo::CHANGED_QOS_WRITER:
+      strengths_[info.info.guid()] =
+          static_cast<int32_t>(info.info.m_qos.m_ownershipStrength.value);
+      break;
+    case rtps::WriterDiscoveryInfo::REMOVED_WRITER: strengths_.erase(info.info.guid()); break;
+  }
+}
+
+void YawWriterStrengths::on_data_on_readers(fdds::Subscriber* subscriber) {
+  subscriber->notify_datareaders();
+}
+
+int32_t YawWriterStrengths::strength_of(const rtps::InstanceHandle_t& publication) const {
+  const rtps::GUID_t guid = rtps::iHandle2GUID(publication);
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = strengths_.find(guid);
+  return it == strengths_.end() ? -1 : it->second;
+}
+
+GatewayNode::GatewayNode(const GatewayConfig& config, const dds::NodeOptions& options,
+                         std::shared_ptr<spdlog::logger> logger)
+    : config_(config), log_(std::move(logger)), start_(std::chrono::steady_clock::now()) {
+  wake_fd_ = ::eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
+  if (wake_fd_ < 0) throw std::runtime_error("cannot create an eventfd");
+  backoff_ms_ = config_.backoff_min_ms;
+  const uint32_t now = now_ms();
+  next_open_ms_ = now;
+  LinkHandlers handlers;
+  handlers.on_telemetry = [this](const link::FirmwareTelemetry& t, uint16_t sequence) {
+    const LinkCounters& c = session_->counters();
+    dds::to_firmware_telemetry(t, sequence, dds::now_time(), c.telemetry_received, c.telemetry_gaps,
+                               &telemetry_msg_);
+    telemetry_writer_->write(telemetry_msg_);
+  };
+  handlers.on_nav_summary = [this](const link::NavSummary& s, uint16_t /*sequence*/) {
+    dds::to_nav_telemetry(s, dds::now_time(), nav_sequence_++, &nav_msg_);
+    nav_writer_->write(nav_msg_);
+  };
+  session_ = std::make_unique<LinkSession>(
+      config_, now, [this](const uint8_t* data, size_t n) { return write_line(data, n); },
+      std::move(handlers));
+
+  dds::NodeOptions node_options = options;
+  node_options.listener = &strengths_;
+  try {
+    node_ = std::make_unique<dds::Node>(node_options);
+    make_entities();
+  } catch (...) {
+    node_.reset();
+    ::close(wake_fd_);
+    throw;
+  }
+  const eprosima::fastrtps::Duration_t period = yaw_reader_->get()->get_qos().deadline().period;
+  const double qos_deadline_ms = static_cast<double>(period.to_ns()) * 1e-6;
+  if (std::fabs(qos_deadline_ms - static_cast<double>(config_.deadline_ms)) > 0.5) {
+    log_->warn("deadline_mismatch qos_deadline_ms={} timing.deadline_ms={} (keep them equal)",
+               qos_deadline_ms, config_.deadline_ms);
+  }
+  log_->info(
+      "started transport={} device={} baud={} api_mode={} destination64={:016X} deadline_ms={} "
+      "setpoint_period_ms={} domain={}",
+      transport_name(config_.transport), config_.device, config_.baud,
+      static_cast<int>(config_.api_mode), config_.destination64, config_.deadline_ms,
+      config_.setpoint_period_ms, node_->domain_id());
+  thread_ = std::thread([this] { run(); });
+}
+
+void GatewayNode::make_entities() {
+  telemetry_writer_ = node_->make_writer<pasillo::msg::FirmwareTelemetryPubSubType>(
+      kFirmwareTelemetryTopic, "telemetry");
+  nav_writer_ =
+      node_->make_writer<pasillo::msg::NavTelemetryPubSubType>(kNavTelemetryTopic, "telemetry");
+  status_writer_ =
+      node_->make_writer<pasillo::msg::LinkStatusPubSubType>(kLinkStatusTopic, "telemetry");
+  laser_reader_ = node_->make_reader<pasillo::msg::LaserCommandPubSubType>(
+      kLaserCommandTopic, "command",
+      [this](const pasillo::msg::LaserCommand& msg, const fdds::SampleInfo&) {
+        on_laser_command(msg);
+      });
+  yaw_reader_ = node_->make_reader<pasillo::msg::YawCommandPubSubType>(
+      kYawTopic, "yaw_cmd",
+      [this](const pasillo::msg::YawCommand& msg, const fdds::SampleInfo& info) {
+        on_yaw_command(msg, info);
+      });
+}
+
+GatewayNode::~GatewayNode() {
+  stop_ = true;
+  wake();
+  if (thread_.joinable()) thread_.join();
+  node_.reset();
+  if (wake_fd_ >= 0) ::close(wake_fd_);
+  const LinkCounters& c = session_->counters();
+  const DeliveryCounters& d = session_->delivery();
+  log_->info(
+      "stopped setpoints={} neutral={} heartbeats={} frames_sent={} frames_good={} "
+      "frames_bad={} messages_bad={} commands={} rejected={} retries={} tx_failures={} "
+      "reconnects={}",
+      c.setpoints_sent, c.neutral_sent, c.heartbeats_sent, c.frames_sent,
+      session_->frame_stats().good, session_->frame_stats().total_rejected(), c.messages_bad(),
+      commands_received_.load(), commands_rejected_.load(), d.retries, d.given_up, reconnects_);
+}
+
+uint32_t GatewayNode::now_ms() const {
+  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(
+                      std::chrono::steady_clock::now() - start_)
+                      .count();
+  return static_cast<uint32_t>(static_cast<uint64_t>(ms) + 1u);
+}
+
+void GatewayNode::wake() {
+  const uint64_t one = 1;
+  const ssize_t n = ::write(wake_fd_, &one, sizeof(one));
+  (void)n;
+}
+
+void GatewayNode::on_yaw_command(const pasillo::msg::YawCommand& msg,
+                                 const fdds::SampleInfo& info) {
+  link::YawSetpoint setpoint{};
+  const dds::YawCheck check = dds::to_yaw_setpoint(msg, &setpoint);
+  if (check != dds::YawCheck::kOk) {
+    const uint32_t n = ++commands_rejected_;
+    if (worth_logging(n - 1, n)) {
+      log_->warn("command_rejected reason={} source={} yaw_rad={} rejected_total={}",
+                 dds::yaw_check_name(check), msg.source(), msg.yaw_rad(), n);
+    }
+    return;
+  }
+  ++commands_received_;
+  const int32_t strength = strengths_.strength_of(info.publication_handle);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    yaw_mail_.fresh = true;
+    yaw_mail_.setpoint = setpoint;
+    if (yaw_mail_.source != msg.source()) yaw_mail_.source = msg.source();
+    yaw_mail_.strength = strength;
+  }
+  wake();
+}
+
+void GatewayNode::on_laser_command(const pasillo::msg::LaserCommand& msg) {
+  link::LaserCommand cmd{};
+  if (!dds::to_link_laser_command(msg, &cmd)) {
+    ++laser_rejected_;
+    log_->warn("laser_command_rejected code={}", msg.command());
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    laser_mail_.push_back(cmd.action);
+  }
+  wake();
+}
+
+void GatewayNode::drain_mail(uint32_t now_ms) {
+  YawMail yaw;
+  std::deque<link::LaserAction> laser;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (yaw_mail_.fresh) {
+      yaw = yaw_mail_;
+      yaw_mail_.fresh = false;
+    }
+    laser.swap(laser_mail_);
+  }
+  if (yaw.fresh) {
+    const bool was_alarm = session_->scheduler().alarm();
+    session_->on_yaw_command(yaw.setpoint, now_ms);
+    if (owner_source_ != yaw.source || owner_strength_ != yaw.strength) {
+      log_->info("owner source={} strength={}", yaw.source, yaw.strength);
+      owner_source_ = yaw.source;
+      owner_strength_ = yaw.strength;
+    }
+    if (was_alarm) log_->info("alarm_cleared source={}", yaw.source);
+  }
+  for (link::LaserAction action : laser) {
+    if (!session_->send_laser_command(action, now_ms)) {
+      log_->warn("laser_command_dropped action={} connected={}", static_cast<int>(action),
+                 session_->connected());
+    }
+  }
+}
+
+bool GatewayNode::write_line(const uint8_t* data, size_t n) {
+  if (line_failed_ || !port_.is_open()) return false;
+  std::string error;
+  if (!port_.write(data, n, kWriteTimeoutMs, &error)) {
+    line_failed_ = true;
+    line_error_ = error;
+    return false;
+  }
+  return true;
+}
+
+void GatewayNode::try_open(uint32_t now_ms) {
+  std::string error;
+  if (port_.open(config_.device, config_.baud, &error)) {
+    if (opened_once_) ++reconnects_;
+    opened_once_ = true;
+    line_failed_ = false;
+    backoff_ms_ = config_.backoff_min_ms;
+    open_failures_ = 0;
+    session_->set_connected(true);
+    log_->info("connected device={} baud={} reconnects={}", config_.device, config_.baud,
+               reconnects_);
+    return;
+  }
+  ++open_failures_;
+  if (worth_logging(open_failures_ - 1, open_failures_)) {
+    log_->warn("open_failed error=\"{}\" retry_in_ms={}", error, backoff_ms_);
+  }
+  next_open_ms_ = now_ms + backoff_ms_;
+  backoff_ms_ = std::min(backoff_ms_ * 2u, config_.backoff_max_ms);
+}
+
+void GatewayNode::lose_line(const std::string& error, uint32_t now_ms) {
+  log_->warn("device_lost error=\"{}\" reconnect_in_ms={}", error, backoff_ms_);
+  port_.close();
+  session_->set_connected(false);
+  line_failed_ = false;
+  next_open_ms_ = now_ms + backoff_ms_;
+  backoff_ms_ = std::min(backoff_ms_ * 2u, config_.backoff_max_ms);
+}
+
+void GatewayNode::log_rejections() {
+  const uint32_t frames = session_->frame_stats().total_rejected();
+  if (frames != logged_frame_rejects_) {
+    if (worth_logging(logged_frame_rejects_, frames)) {
+      log_->warn("frame_rejected reason={} rejected_total={}",
+                 link::frame_reject_name(session_->last_frame_reject()), frames);
+    }
+    logged_frame_rejects_ = frames;
+  }
+  const uint32_t messages = session_->counters().messages_bad();
+  if (messages != logged_message_rejects_) {
+    if (worth_logging(logged_message_rejects_, messages)) {
+      log_->warn("message_rejected reason={} rejected_total={}",
+                 link::message_reject_name(session_->last_message_reject()), messages);
+    }
+    logged_message_rejects_ = messages;
+  }
+}
+
+void GatewayNode::publish_status(uint32_t now_ms) {
+  const LinkCounters& c = session_->counters();
+  const link::FrameStats& f = session_->frame_stats();
+  const DeliveryCounters& d = session_->delivery();
+  const RoundTrip& rtt = session_->round_trip();
+  const SetpointScheduler& s = session_->scheduler();
+  pasillo::msg::LinkStatus& m = status_msg_;
+  m.stamp(dds::now_time());
+  m.transport(transport_name(config_.transport));
+  m.device(config_.device);
+  m.connected(port_.is_open());
+  m.reconnects(reconnects_);
+  m.frames_sent(c.frames_sent);
+  m.frames_good(f.good);
+  m.frames_bad(f.total_rejected());
+  using FR = link::FrameReject;
+  auto fr = [&](FR r) { return f.rejected[static_cast<size_t>(r)]; };
+  m.frames_rejected_checksum(fr(FR::kChecksum));
+  m.frames_rejected_length(fr(FR::kLength));
+  m.frames_rejected_interrupted(fr(FR::kInterrupted));
+  m.frames_rejected_timeout(fr(FR::kTimeout));
+  m.frames_rejected_bad_escape(fr(FR::kBadEscape));
+  m.frames_rejected_garbage(fr(FR::kGarbage));
+  m.frames_ignored(c.frames_ignored);
+  m.messages_good(c.messages_good);
+  m.messages_bad(c.messages_bad());
+  using MR = link::MessageReject;
+  auto mr = [&](MR r) { return c.messages_rejected[static_cast<size_t>(r)]; };
+  m.messages_rejected_too_short(mr(MR::kTooShort));
+  m.messages_rejected_version(mr(MR::kVersion));
+  m.messages_rejected_crc(mr(MR::kCrc));
+  m.messages_rejected_type(mr(MR::kUnknownType));
+  m.messages_rejected_length(mr(MR::kLength));
+  m.messages_rejected_value(mr(MR::kValue));
+  m.setpoints_sent(c.setpoints_sent);
+  m.neutral_sent(c.neutral_sent);
+  m.heartbeats_sent(c.heartbeats_sent);
+  m.laser_commands_sent(c.laser_commands_sent);
+  m.commands_received(commands_received_.load());
+  m.commands_rejected(commands_rejected_.load());
+  m.laser_commands_rejected(laser_rejected_.load());
+  m.retries(d.retries);
+  m.tx_failures(d.given_up);
+  m.tx_status_timeouts(d.timeouts);
+  m.tx_delivered(d.delivered);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  m.rtt_last_ms(rtt.samples() > 0 ? static_cast<float>(rtt.last_ms()) : nan);
+  m.rtt_mean_ms(rtt.samples() > 0 ? static_cast<float>(rtt.mean_ms()) : nan);
+  m.rtt_samples(rtt.samples());
+  m.yaw_owner_source(owner_source_);
+  m.yaw_owner_strength(owner_strength_);
+  m.deadline_alarm(s.alarm());
+  m.deadline_alarms(s.alarms());
+  fdds::RequestedDeadlineMissedStatus missed;
+  if (yaw_reader_ != nullptr && yaw_reader_->get()->get_requested_deadline_missed_status(missed) ==
+                                    ReturnCode_t::RETCODE_OK) {
+    m.deadline_missed_dds(static_cast<uint32_t>(missed.total_count));
+  }
+  m.last_command_age_ms(s.has_command()
+                            ? static_cast<float>(elapsed_ms(s.last_command_ms(), now_ms))
+                            : std::numeric_limits<float>::infinity());
+  status_writer_->write(m);
+}
+
+void GatewayNode::run() {
+  PeriodicTimer status_timer(config_.status_period_ms, now_ms(), true);
+  bool alarm = session_->scheduler().alarm();
+  uint8_t buf[512];
+  while (!stop_.load()) {
+    uint32_t now = now_ms();
+    if (!port_.is_open() && static_cast<int32_t>(now - next_open_ms_) >= 0) try_open(now);
+    drain_mail(now);
+    session_->tick(now, wall_ms());
+    if (line_failed_) lose_line(line_error_, now);
+    log_rejections();
+    bool publish = status_timer.due(now);
+    if (session_->scheduler().alarm() != alarm) {
+      alarm = session_->scheduler().alarm();
+      if (alarm) {
+        log_->warn("alarm_raised reason=deadline deadline_ms={} neutral=yes", config_.deadline_ms);
+      }
+      publish = true;
+    }
+    if (publish) publish_status(now);
+
+    now = now_ms();
+    uint32_t wait = std::min(session_->wait_ms(now), status_timer.wait_ms(now));
+    if (!port_.is_open()) {
+      const int32_t left = static_cast<int32_t>(next_open_ms_ - now);
+      wait = std::min(wait, left < 0 ? 0u : static_cast<uint32_t>(left));
+    }
+    pollfd fds[2] = {{wake_fd_, POLLIN, 0}, {port_.fd(), POLLIN, 0}};
+    const nfds_t nfds = port_.is_open() ? 2 : 1;
+    const int r = ::poll(fds, nfds, static_cast<int>(wait));
+    if (r <= 0) continue;
+    if ((fds[0].revents & POLLIN) != 0) {
+      uint64_t value = 0;
+      const ssize_t n = ::read(wake_fd_, &value, sizeof(value));
+      (void)n;
+    }
+    if (nfds == 2 && fds[1].revents != 0) {
+      std::string error;
+      const long got = port_.read(buf, sizeof(buf), 0, &error);
+      if (got > 0) {
+        session_->on_bytes(buf, static_cast<size_t>(got), now_ms());
+      } else if (got < 0) {
+        lose_line(error, now_ms());
+      }
+    }
+  }
+  if (port_.is_open()) {
+    session_->send_neutral(now_ms(), wall_ms());
+    port_.close();
+  }
+  publish_status(now_ms());
+}
+
+}  // namespace gateway
+}  // namespace pasillo

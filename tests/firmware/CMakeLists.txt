@@ -1,0 +1,44 @@
+# The firmware: unit tests of the app over a fake HAL, the host port on ptys,
+# the static RAM report for the Cortex-M4 image and the F28335 port's compile check.
+pasillo_add_test(test_firmware_pwm SOURCES test_yaw_pwm.cpp LIBS pasillo_firmware_app)
+pasillo_add_test(test_firmware_failsafe SOURCES test_failsafe.cpp LIBS pasillo_firmware_app)
+pasillo_add_test(test_firmware_link SOURCES test_link_endpoint.cpp LIBS pasillo_firmware_app)
+pasillo_add_test(test_firmware_app_companion SOURCES test_app_companion.cpp LIBS pasillo_firmware_app)
+pasillo_add_test(test_firmware_app_standalone SOURCES test_app_standalone.cpp
+  LIBS pasillo_firmware_app pasillo_urg_emulator)
+
+# The real pasillo-firmware-host on ptys (and against pasillo-urg-emulator).
+pasillo_add_test(test_firmware_host SOURCES test_firmware_host.cpp
+  LIBS pasillo_firmware_app pasillo_serial pasillo_testkit)
+target_compile_definitions(test_firmware_host PRIVATE
+  PASILLO_FIRMWARE_HOST="$<TARGET_FILE:pasillo-firmware-host>"
+  PASILLO_URG_EMULATOR="$<TARGET_FILE:pasillo-urg-emulator>"
+  PASILLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_firmware_host pasillo-firmware-host pasillo-urg-emulator)
+
+# Static RAM of app + core for a Cortex-M4 (< 32 KiB) and no heap/exceptions/stdio.
+find_program(PASILLO_ARM_GXX arm-none-eabi-g++)
+if(PASILLO_ARM_GXX)
+  add_test(NAME firmware_static_ram
+    COMMAND ${PROJECT_SOURCE_DIR}/scripts/firmware_ram_report.sh ${PROJECT_SOURCE_DIR}
+            ${CMAKE_BINARY_DIR}/firmware-ram 32768)
+  set_tests_properties(firmware_static_ram PROPERTIES TIMEOUT 600)
+endif()
+
+# The F28335 port: register values by hand, and every file compiled without TI's tools.
+pasillo_add_test(test_firmware_f28335_registers SOURCES test_f28335_registers.cpp
+  ${PROJECT_SOURCE_DIR}/firmware/port/f28335/register_values.cpp LIBS pasillo_firmware_app)
+add_test(NAME firmware_f28335_compile
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/firmware_f28335_check.sh ${PROJECT_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR}/firmware-f28335-check)
+
+# deploy/config/firmware.yaml and its loader.
+pasillo_add_test(test_firmware_config SOURCES test_firmware_config.cpp
+  LIBS pasillo_firmware_host_port)
+target_compile_definitions(test_firmware_config PRIVATE PASILLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME firmware_task_costs
+  COMMAND pasillo-firmware-task-costs --log ${PASILLO_SHARED_DIR}/data/real/urg04lx-breezyslam/exp1.dat --scans 50)
+set_tests_properties(firmware_task_costs PROPERTIES
+  PASS_REGULAR_EXPRESSION "name,priority,C_ms,T_ms,D_ms,B_ms\nlaser,4,[0-9.]+,127,127,[0-9.]+\ndecode,3,[0-9.]+,127,127,[0-9.]+\nnavigation,2,[0-9.]+,127,127,[0-9.]+\nxbee,1,[0-9.]+,10,100,0")
+pasillo_add_test(test_firmware_nd_pipeline SOURCES test_nd_pipeline.cpp
+  LIBS pasillo_firmware_app pasillo_urg_emulator)

@@ -1,0 +1,37 @@
+# The gateway and the XBee emulator: link logic on a fake clock, conversions and
+# settings, one virtual radio in process; then the real processes on ptys.
+pasillo_add_test(test_gateway_link
+  SOURCES test_setpoint_scheduler.cpp test_link_session.cpp test_link_conversions.cpp
+  LIBS pasillo_gateway_link)
+target_compile_definitions(test_gateway_link PRIVATE PASILLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+pasillo_add_test(test_xbee_radio SOURCES test_xbee_radio.cpp LIBS pasillo_xbee_emulator)
+
+if(TARGET pasillo_testkit_dds)
+  pasillo_add_test(test_gateway_process SOURCES test_gateway_process.cpp
+    LIBS pasillo_testkit_dds pasillo_serial)
+  target_compile_definitions(test_gateway_process PRIVATE
+    PASILLO_GATEWAY="$<TARGET_FILE:pasillo-gateway>"
+    PASILLO_XBEE_EMULATOR="$<TARGET_FILE:pasillo-xbee-emulator>")
+  add_dependencies(test_gateway_process pasillo-gateway pasillo-xbee-emulator)
+endif()
+
+# End to end with the firmware on the host (issue 4, section 5).
+if(TARGET pasillo_testkit_dds AND TARGET pasillo-firmware-host)
+  pasillo_add_test(test_end_to_end SOURCES test_end_to_end.cpp
+    LIBS pasillo_testkit_dds pasillo_serial pasillo::firmware_app)
+  target_compile_definitions(test_end_to_end PRIVATE
+    PASILLO_GATEWAY="$<TARGET_FILE:pasillo-gateway>"
+    PASILLO_FIRMWARE_HOST="$<TARGET_FILE:pasillo-firmware-host>"
+    PASILLO_URG_EMULATOR="$<TARGET_FILE:pasillo-urg-emulator>"
+    PASILLO_XBEE_EMULATOR="$<TARGET_FILE:pasillo-xbee-emulator>")
+  add_dependencies(test_end_to_end pasillo-gateway pasillo-firmware-host pasillo-urg-emulator
+    pasillo-xbee-emulator)
+endif()
+
+# `pasillo topic echo/pub` of the two gateway topic types (the CLI's JSON code, compiled in).
+find_package(nlohmann_json 3 REQUIRED)
+pasillo_add_test(test_gateway_topic_json
+  SOURCES test_topic_json.cpp ${PROJECT_SOURCE_DIR}/components/cli/topic_json.cpp
+          ${PROJECT_SOURCE_DIR}/components/cli/topic_table.cpp
+  LIBS pasillo::dds nlohmann_json::nlohmann_json)

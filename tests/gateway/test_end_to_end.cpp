@@ -1,0 +1,393 @@
+// End to end (issue 4, section 5): DDS -> pasillo-gateway -> a serial line ->
+// pasillo-firmware-host -> its yaw PWM log, as real processes. The line is two
+// ptys joined by this test (LineTap), which can also spoil bytes on the wire.
+// (1) a yaw command gives the expected pulse; (2) the gateway killed or
+// stopped: the firmware goes neutral (measured), restarted: control resumes;
+// (3) corrupted bytes: counted by the firmware, the next good frame accepted,
+// never a wrong pulse; (4) standalone: the firmware navigates the URG
+// emulator's scans (ND), and its NavSummary reaches rt/nav_telemetry.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "components/common/dds/conversions.hpp"
+#include "core/link/messages.hpp"
+#include "core/link/xbee_api.hpp"
+#include "core/link/xbee_frame.hpp"
+#include "firmware/app/yaw_pwm.hpp"
+#include "pasillo/msg/FirmwareTelemetryPubSubTypes.h"
+#include "pasillo/msg/LaserCommandPubSubTypes.h"
+#include "pasillo/msg/LinkStatusPubSubTypes.h"
+#include "pasillo/msg/NavTelemetryPubSubTypes.h"
+#include "pasillo/msg/YawCommandPubSubTypes.h"
+#include "tests/gateway/line_tap.hpp"
+#include "tests/kit/loopback_domain.hpp"
+
+namespace pasillo {
+namespace {
+
+namespace link = core::link;
+using WallClock = std::chrono::system_clock;
+
+const std::string kLog = std::string(PASILLO_SHARED_DIR) + "/data/real/urg04lx-breezyslam/exp1.dat";
+
+double now_s() {
+  return std::chrono::duration<double>(WallClock::now().time_since_epoch()).count();
+}
+
+// One row of the firmware's PWM log.
+struct PwmRow {
+  double t_s;
+  long pulse_us;
+};
+
+std::vector<PwmRow> read_pwm_log(const std::string& path) {
+  std::vector<PwmRow> rows;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || !std::isdigit(static_cast<unsigned char>(line[0]))) continue;
+    const size_t comma = line.find(',');
+    if (comma == std::string::npos) continue;
+    rows.push_back({std::stod(line.substr(0, comma)), std::stol(line.substr(comma + 1))});
+  }
+  return rows;
+}
+
+long expected_pulse(float yaw) {
+  return static_cast<long>(firmware::yaw_to_pulse_us(firmware::PwmConfig{}, yaw));
+}
+
+class EndToEnd : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    domain_ = std::make_unique<kit::LoopbackDomain>("e2e-test");
+    status_ = domain_->sample<pasillo::msg::LinkStatusPubSubType>("rt/link_status", "telemetry");
+    telemetry_ = domain_->sample<pasillo::msg::FirmwareTelemetryPubSubType>("rt/firmware_telemetry",
+                                                                            "telemetry");
+    nav_ = domain_->sample<pasillo::msg::NavTelemetryPubSubType>("rt/nav_telemetry", "telemetry");
+    yaw_writer_ = domain_->writer<pasillo::msg::YawCommandPubSubType>("rt/yaw_cmd", "yaw_cmd");
+    laser_writer_ =
+        domain_->writer<pasillo::msg::LaserCommandPubSubType>("rt/laser_cmd", "command");
+    const std::string base = ::testing::TempDir() + "e2e-" + std::to_string(getpid()) + "-" +
+                             ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    a_link_ = base + "-gw";
+    b_link_ = base + "-fw";
+    laser_link_ = base + "-urg";
+    pwm_log_ = base + "-pwm.csv";
+    tap_ = std::make_unique<test::LineTap>(a_link_, b_link_);
+    ASSERT_TRUE(tap_->ok()) << tap_->error();
+  }
+  void TearDown() override {
+    stop_publishing();
+    for (auto* p : {&gateway_, &firmware_, &urg_}) {
+      if (*p && (*p)->running()) {
+        EXPECT_EQ((*p)->terminate(), 0) << (*p)->stderr_text();
+      }
+    }
+    tap_.reset();
+    domain_.reset();
+    std::remove(pwm_log_.c_str());
+    EXPECT_TRUE(shm_.new_files().empty()) << "Fast DDS files left in /dev/shm";
+  }
+
+  void start_firmware(const std::string& mode) {
+    std::vector<std::string> argv = {PASILLO_FIRMWARE_HOST, "--link", b_link_, "--mode", mode,
+                                     "--pwm-log",           pwm_log_};
+    if (mode == "standalone") {
+      argv.push_back("--laser");
+      argv.push_back(laser_link_);
+    }
+    firmware_ = std::make_unique<kit::ChildProcess>(argv);
+    ASSERT_TRUE(kit::wait_until([&] { return ::access(pwm_log_.c_str(), F_OK) == 0; }, 10.0))
+        << firmware_->stderr_text();
+  }
+  void start_gateway() {
+    gateway_ = std::make_unique<kit::ChildProcess>(
+        std::vector<std::string>{PASILLO_GATEWAY, "--port", a_link_, "--transport", "uart"},
+        domain_->env());
+    ASSERT_TRUE(kit::LoopbackDomain::wait_matched(yaw_writer_, 1, 20.0)) << gateway_->stderr_text();
+  }
+  void publish_every(float yaw, int period_ms) {
+    stop_publishing();
+    publishing_ = true;
+    publisher_ = std::thread([this, yaw, period_ms] {
+      uint32_t seq = 0;
+      while (publishing_) {
+        pasillo::msg::YawCommand c;
+        c.stamp(dds::now_time());
+        c.yaw_rad(yaw);
+        c.yaw_rate_limit_rad_s(3.0f);
+        c.method(2);
+        c.situation(2);
+        c.source("nav-e2e");
+        c.sequence_number(seq++);
+        yaw_writer_->write(c);
+        std::this_thread::sleep_for(std::chrono::milliseconds(period_ms));
+      }
+    });
+  }
+  void stop_publishing() {
+    publishing_ = false;
+    if (publisher_.joinable()) publisher_.join();
+  }
+  // The first PWM row at or after t_s with this pulse; t < 0 when none within timeout_s.
+  double wait_pulse(long pulse, double after_s, double timeout_s) {
+    double at = -1.0;
+    kit::wait_until(
+        [&] {
+          for (const PwmRow& r : read_pwm_log(pwm_log_)) {
+            if (r.t_s >= after_s && r.pulse_us == pulse) {
+              at = r.t_s;
+              return true;
+            }
+          }
+          return false;
+        },
+        timeout_s);
+    return at;
+  }
+  std::string logs() const {
+    std::string s;
+    if (gateway_) s += "--- gateway\n" + gateway_->stderr_text();
+    if (firmware_) s += "--- firmware\n" + firmware_->stderr_text() + firmware_->stdout_text();
+    return s;
+  }
+
+  kit::ShmGuard shm_;
+  std::unique_ptr<kit::LoopbackDomain> domain_;
+  std::shared_ptr<kit::Sampler<pasillo::msg::LinkStatusPubSubType>> status_;
+  std::shared_ptr<kit::Sampler<pasillo::msg::FirmwareTelemetryPubSubType>> telemetry_;
+  std::shared_ptr<kit::Sampler<pasillo::msg::NavTelemetryPubSubType>> nav_;
+  dds::Writer<pasillo::msg::YawCommandPubSubType>* yaw_writer_ = nullptr;
+  dds::Writer<pasillo::msg::LaserCommandPubSubType>* laser_writer_ = nullptr;
+  std::string a_link_, b_link_, laser_link_, pwm_log_;
+  std::unique_ptr<test::LineTap> tap_;
+  std::unique_ptr<kit::ChildProcess> firmware_;
+  std::unique_ptr<kit::ChildProcess> gateway_;
+  std::unique_ptr<kit::ChildProcess> urg_;
+  std::atomic<bool> publishing_{false};
+  std::thread publisher_;
+};
+
+TEST_F(EndToEnd, YawCommandGivesTheExpectedPulse) {
+  start_firmware("companion");
+  start_gateway();
+  for (float yaw : {0.3f, -0.2f}) {
+    const long want = expected_pulse(yaw);
+    ASSERT_NE(want, 1500) << "pick a yaw outside the dead band";
+    const double t0 = now_s();
+    publish_every(yaw, 50);
+    const double at = wait_pulse(want, t0, 15.0);
+    ASSERT_GT(at, 0.0) << "no " << want << " us pulse for yaw " << yaw << "\n" << logs();
+    std::printf("[ figures  ] yaw %.2f rad -> %ld us pulse, %.1f ms after the first command\n", yaw,
+                want, (at - t0) * 1e3);
+  }
+  ASSERT_TRUE(kit::wait_until(
+      [&] {
+        auto t = telemetry_->last();
+        return t && t->pulse_us() == expected_pulse(-0.2f) && !t->failsafe();
+      },
+      10.0))
+      << logs();
+  ASSERT_TRUE(kit::wait_until(
+      [&] {
+        auto s = status_->last();
+        return s && s->rtt_samples() > 3;
+      },
+      10.0));
+  std::printf("[ figures  ] round trip gateway <-> firmware-host: mean %.1f ms\n",
+              status_->last()->rtt_mean_ms());
+}
+
+TEST_F(EndToEnd, GatewayLossGoesNeutralAndRestartResumes) {
+  start_firmware("companion");
+  start_gateway();
+  const float yaw = 0.4f;
+  const long want = expected_pulse(yaw);
+  publish_every(yaw, 50);
+  ASSERT_GT(wait_pulse(want, 0.0, 15.0), 0.0) << logs();
+
+  // kill -9: only the firmware's own watchdog can save the day.
+  const double killed = now_s();
+  gateway_->signal(SIGKILL);
+  ASSERT_TRUE(gateway_->wait_exit(10.0).has_value());
+  const double neutral_kill = wait_pulse(1500, killed, 5.0);
+  ASSERT_GT(neutral_kill, 0.0) << logs();
+  std::printf("[ figures  ] gateway kill -9 -> neutral pulse after %.1f ms (failsafe 300 ms)\n",
+              (neutral_kill - killed) * 1e3);
+  EXPECT_LT(neutral_kill - killed, 0.3 + 0.5);
+
+  // Restarted: control resumes.
+  double t = now_s();
+  start_gateway();
+  const double resumed = wait_pulse(want, t, 20.0);
+  ASSERT_GT(resumed, 0.0) << logs();
+  std::printf("[ figures  ] gateway restarted -> control resumed after %.1f ms\n",
+              (resumed - t) * 1e3);
+
+  // SIGTERM: the gateway's last neutral set-point (or the watchdog) goes neutral.
+  t = now_s();
+  EXPECT_EQ(gateway_->terminate(), 0) << gateway_->stderr_text();
+  const double neutral_term = wait_pulse(1500, t, 5.0);
+  ASSERT_GT(neutral_term, 0.0) << logs();
+  std::printf("[ figures  ] gateway SIGTERM -> neutral pulse after %.1f ms\n",
+              (neutral_term - t) * 1e3);
+  EXPECT_LT(neutral_term - t, 0.3 + 0.5);
+}
+
+TEST_F(EndToEnd, CorruptedBytesAreCountedAndNeverGiveAWrongPulse) {
+  start_firmware("companion");
+  start_gateway();
+  const float yaw = 0.3f;
+  const long want = expected_pulse(yaw);
+  publish_every(yaw, 50);
+  ASSERT_GT(wait_pulse(want, 0.0, 15.0), 0.0) << logs();
+  ASSERT_TRUE(telemetry_->wait_for(1, 10.0));
+  const uint32_t bad_before = telemetry_->last()->frames_bad();
+  const double t0 = now_s();
+
+  // Bit errors on the wire, garbage, and a well-framed set-point whose CRC-16 is wrong
+  // (its XBee checksum is right): a yaw that must never reach the PWM.
+  tap_->corrupt_to_b(30, 4);
+  tap_->inject_to_b({0x00, 0x7E, 0x00, 0x03, 0x11, 0x22, 0xFF, 0x13, 0x7D});
+  link::Message evil{};
+  evil.type = link::MessageType::kYawSetpoint;
+  evil.sequence = 999;
+  evil.yaw_setpoint.yaw_rad = -0.9f;
+  evil.yaw_setpoint.situation = 2;
+  evil.yaw_setpoint.method = 2;
+  uint8_t rf[link::kMaxRfPayload];
+  size_t rf_n = 0;
+  ASSERT_EQ(link::encode_message(evil, rf, sizeof(rf), &rf_n), core::Status::kOk);
+  rf[rf_n - 2] ^= 0x10u;
+  link::TransmitRequest tx{0, link::kBroadcast64, link::kUnknown16, 0, 0, rf, rf_n};
+  uint8_t data[link::kMaxFrameData];
+  size_t n = 0;
+  ASSERT_EQ(link::encode_transmit_request(tx, data, sizeof(data), &n), core::Status::kOk);
+  uint8_t framed[link::kMaxEncodedFrame];
+  size_t framed_n = 0;
+  ASSERT_EQ(link::encode_frame(data, n, link::ApiMode::kEscaped, framed, sizeof(framed), &framed_n),
+            core::Status::kOk);
+  for (int i = 0; i < 3; ++i) {
+    tap_->inject_to_b(std::vector<uint8_t>(framed, framed + framed_n));
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  ASSERT_TRUE(kit::wait_until(
+      [&] {
+        auto t = telemetry_->last();
+        return t && t->frames_bad() >= bad_before + 3;
+      },
+      10.0))
+      << logs();
+  // The next good frames are accepted: the pulse is (back) at the command's.
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  const auto t = *telemetry_->last();
+  EXPECT_EQ(t.pulse_us(), want);
+  std::set<long> pulses;
+  for (const PwmRow& r : read_pwm_log(pwm_log_)) {
+    if (r.t_s >= t0) pulses.insert(r.pulse_us);
+  }
+  for (long p : pulses) EXPECT_TRUE(p == want || p == 1500) << "wrong pulse " << p;
+  EXPECT_EQ(pulses.count(expected_pulse(-0.9f)), 0u);
+  std::printf(
+      "[ figures  ] corruption: %llu bytes spoiled, firmware frames_bad %u -> %u, pulse %u "
+      "us (want %ld)\n",
+      static_cast<unsigned long long>(tap_->corrupted()), bad_before, t.frames_bad(), t.pulse_us(),
+      want);
+}
+
+TEST_F(EndToEnd, OverThePairOfXbeeRadiosWithLoss) {
+  tap_.reset();  // the radios replace the wire
+  kit::ChildProcess radios({PASILLO_XBEE_EMULATOR, "--a-link", a_link_, "--b-link", b_link_,
+                            "--loss", "0.2", "--seed", "11"});
+  ASSERT_TRUE(kit::wait_until(
+      [&] { return ::access(a_link_.c_str(), F_OK) == 0 && ::access(b_link_.c_str(), F_OK) == 0; },
+      10.0));
+  start_firmware("companion");
+  gateway_ = std::make_unique<kit::ChildProcess>(
+      std::vector<std::string>{PASILLO_GATEWAY, "--port", a_link_, "--transport", "xbee"},
+      domain_->env());
+  ASSERT_TRUE(kit::LoopbackDomain::wait_matched(yaw_writer_, 1, 20.0)) << gateway_->stderr_text();
+  const float yaw = -0.35f;
+  const double t0 = now_s();
+  publish_every(yaw, 50);
+  const double at = wait_pulse(expected_pulse(yaw), t0, 15.0);
+  ASSERT_GT(at, 0.0) << logs();
+  ASSERT_TRUE(telemetry_->wait_for(3, 10.0)) << logs();
+  ASSERT_TRUE(kit::wait_until(
+      [&] {
+        auto s = status_->last();
+        return s && s->retries() >= 2 && s->rtt_samples() >= 2;
+      },
+      15.0))
+      << logs();
+  // Under 20 % loss the pulse holds: no failsafe trip while commands flow.
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  const auto s = *status_->last();
+  std::set<long> pulses;
+  for (const PwmRow& r : read_pwm_log(pwm_log_)) {
+    if (r.t_s > at) pulses.insert(r.pulse_us);
+  }
+  std::printf(
+      "[ figures  ] xbee pair, 20 %% loss: pulse %ld us after %.1f ms; retries %u, "
+      "given up %u, rtt mean %.1f ms; pulses since: %zu distinct\n",
+      expected_pulse(yaw), (at - t0) * 1e3, s.retries(), s.tx_failures(), s.rtt_mean_ms(),
+      pulses.size());
+  for (long p : pulses) EXPECT_EQ(p, expected_pulse(yaw)) << "the pulse left the command";
+  stop_publishing();
+  EXPECT_EQ(gateway_->terminate(), 0);
+  EXPECT_EQ(firmware_->terminate(), 0) << firmware_->stderr_text();
+  EXPECT_EQ(radios.terminate(), 0);
+}
+
+TEST_F(EndToEnd, StandaloneNavigatesTheLaserAndPublishesNavSummaries) {
+  urg_ = std::make_unique<kit::ChildProcess>(std::vector<std::string>{
+      PASILLO_URG_EMULATOR, "--log", kLog, "--pty-link", laser_link_, "--baud", "115200"});
+  ASSERT_TRUE(kit::wait_until([&] { return ::access(laser_link_.c_str(), F_OK) == 0; }, 10.0));
+  start_firmware("standalone");
+  start_gateway();
+  ASSERT_TRUE(kit::LoopbackDomain::wait_matched(laser_writer_, 1, 20.0));
+  for (uint8_t code :
+       {pasillo::msg::LaserCommand_Constants::INIT, pasillo::msg::LaserCommand_Constants::START}) {
+    pasillo::msg::LaserCommand c;
+    c.stamp(dds::now_time());
+    c.command(code);
+    laser_writer_->write(c);
+  }
+  ASSERT_TRUE(nav_->wait_for(10, 30.0)) << logs();
+  const auto summaries = nav_->samples();
+  std::set<long> nav_pulses;
+  for (const auto& m : summaries) {
+    EXPECT_EQ(m.source(), "firmware");
+    EXPECT_TRUE(std::isfinite(m.yaw_rad()));
+    nav_pulses.insert(expected_pulse(m.yaw_rad()));
+  }
+  // The PWM follows the on-chip ND: its pulses are those of the summaries' yaws.
+  std::set<long> log_pulses;
+  for (const PwmRow& r : read_pwm_log(pwm_log_)) log_pulses.insert(r.pulse_us);
+  size_t matched = 0;
+  for (long p : nav_pulses) matched += log_pulses.count(p);
+  std::printf(
+      "[ figures  ] standalone: %zu NavSummary on rt/nav_telemetry, compute %u us, %zu "
+      "distinct pulses, %zu of them in the PWM log\n",
+      summaries.size(), summaries.back().compute_us(), nav_pulses.size(), matched);
+  EXPECT_GE(matched, 1u) << logs();
+  ASSERT_TRUE(telemetry_->wait_for(1, 10.0));
+  EXPECT_EQ(telemetry_->last()->mode(), 1u);
+  EXPECT_EQ(telemetry_->last()->laser_state(), 2u);
+}
+
+}  // namespace
+}  // namespace pasillo

@@ -1,0 +1,197 @@
+// IDL <-> link message conversions (components/common/dds/link_conversions)
+// and the gateway's settings (defaults valid, deploy/config/gateway.yaml equal
+// to them, every error one line naming the key).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <string>
+
+#include "components/common/dds/config.hpp"
+#include "components/common/dds/link_conversions.hpp"
+#include "gateway/gateway_config.hpp"
+
+namespace pasillo {
+namespace {
+
+pasillo::msg::YawCommand command(float yaw) {
+  pasillo::msg::YawCommand c;
+  c.stamp().sec(1700000000);
+  c.stamp().nanosec(250000000);
+  c.yaw_rad(yaw);
+  c.yaw_rate_limit_rad_s(3.0f);
+  c.method(2);
+  c.situation(2);
+  c.source("nav-a");
+  return c;
+}
+
+TEST(LinkConversions, YawCommandToSetpoint) {
+  core::link::YawSetpoint sp{};
+  ASSERT_EQ(dds::to_yaw_setpoint(command(-0.4f), &sp), dds::YawCheck::kOk);
+  EXPECT_FLOAT_EQ(sp.yaw_rad, -0.4f);
+  EXPECT_FLOAT_EQ(sp.yaw_rate_limit_rad_s, 3.0f);
+  EXPECT_EQ(sp.method, 2u);
+  EXPECT_EQ(sp.situation, 2u);
+  const uint64_t ms = 1700000000ull * 1000ull + 250ull;
+  EXPECT_EQ(sp.stamp_ms, static_cast<uint32_t>(ms & 0xFFFFFFFFull));
+}
+
+TEST(LinkConversions, NonFiniteOrUnknownCodesAreRejectedAndNothingWritten) {
+  core::link::YawSetpoint sp{};
+  sp.yaw_rad = 9.0f;
+  EXPECT_EQ(dds::to_yaw_setpoint(command(std::numeric_limits<float>::quiet_NaN()), &sp),
+            dds::YawCheck::kNonFiniteYaw);
+  EXPECT_EQ(dds::to_yaw_setpoint(command(std::numeric_limits<float>::infinity()), &sp),
+            dds::YawCheck::kNonFiniteYaw);
+  auto c = command(0.1f);
+  c.yaw_rate_limit_rad_s(std::numeric_limits<float>::quiet_NaN());
+  EXPECT_EQ(dds::to_yaw_setpoint(c, &sp), dds::YawCheck::kNonFiniteRate);
+  c = command(0.1f);
+  c.situation(6);
+  EXPECT_EQ(dds::to_yaw_setpoint(c, &sp), dds::YawCheck::kBadSituation);
+  c = command(0.1f);
+  c.method(3);
+  EXPECT_EQ(dds::to_yaw_setpoint(c, &sp), dds::YawCheck::kBadMethod);
+  EXPECT_EQ(sp.yaw_rad, 9.0f);
+  EXPECT_STREQ(dds::yaw_check_name(dds::YawCheck::kNonFiniteYaw), "non_finite_yaw");
+}
+
+TEST(LinkConversions, NeutralSetpoint) {
+  const core::link::YawSetpoint n = dds::neutral_setpoint(77);
+  EXPECT_EQ(n.yaw_rad, 0.0f);
+  EXPECT_EQ(n.yaw_rate_limit_rad_s, 0.0f);
+  EXPECT_EQ(n.situation, pasillo::msg::YawCommand_Constants::SITUATION_NO_VALID_DATA);
+  EXPECT_EQ(n.stamp_ms, 77u);
+}
+
+TEST(LinkConversions, LaserCommands) {
+  pasillo::msg::LaserCommand c;
+  core::link::LaserCommand out{};
+  c.command(pasillo::msg::LaserCommand_Constants::INIT);
+  ASSERT_TRUE(dds::to_link_laser_command(c, &out));
+  EXPECT_EQ(out.action, core::link::LaserAction::kInit);
+  c.command(pasillo::msg::LaserCommand_Constants::START);
+  ASSERT_TRUE(dds::to_link_laser_command(c, &out));
+  EXPECT_EQ(out.action, core::link::LaserAction::kStart);
+  c.command(pasillo::msg::LaserCommand_Constants::STOP);
+  ASSERT_TRUE(dds::to_link_laser_command(c, &out));
+  EXPECT_EQ(out.action, core::link::LaserAction::kStop);
+  c.command(0);
+  EXPECT_FALSE(dds::to_link_laser_command(c, &out));
+  c.command(4);
+  EXPECT_FALSE(dds::to_link_laser_command(c, &out));
+}
+
+TEST(LinkConversions, FirmwareTelemetryEveryField) {
+  core::link::FirmwareTelemetry t{};
+  t.mode = core::link::FirmwareMode::kStandalone;
+  t.laser_state = core::link::LaserStateCode::kSending;
+  t.flags = core::link::kTelemetryFailsafe | core::link::kTelemetryBadState;
+  t.pulse_us = 1234;
+  t.setpoint_age_ms = 65535;
+  t.watchdog_trips = 9;
+  t.frames_good = 100000;
+  t.frames_bad = 17;
+  t.uptime_ms = 4000000000u;
+  builtin_interfaces::msg::Time at;
+  at.sec(5);
+  pasillo::msg::FirmwareTelemetry m;
+  dds::to_firmware_telemetry(t, 321, at, 40, 2, &m);
+  EXPECT_EQ(m.stamp().sec(), 5);
+  EXPECT_EQ(m.mode(), 1u);
+  EXPECT_EQ(m.laser_state(), 2u);
+  EXPECT_EQ(m.flags(), 3u);
+  EXPECT_TRUE(m.failsafe());
+  EXPECT_EQ(m.pulse_us(), 1234u);
+  EXPECT_EQ(m.setpoint_age_ms(), 65535u);
+  EXPECT_EQ(m.watchdog_trips(), 9u);
+  EXPECT_EQ(m.frames_good(), 100000u);
+  EXPECT_EQ(m.frames_bad(), 17u);
+  EXPECT_EQ(m.uptime_ms(), 4000000000u);
+  EXPECT_EQ(m.link_sequence(), 321u);
+  EXPECT_EQ(m.received(), 40u);
+  EXPECT_EQ(m.sequence_gaps(), 2u);
+}
+
+TEST(LinkConversions, NavSummaryAsNavTelemetryFromTheFirmware) {
+  core::link::NavSummary s{0.25f, -0.5f, 0.75f, 28000, 2};
+  builtin_interfaces::msg::Time at;
+  pasillo::msg::NavTelemetry m;
+  m.gaps().resize(3);
+  dds::to_nav_telemetry(s, at, 12, &m);
+  EXPECT_EQ(m.source(), "firmware");
+  EXPECT_EQ(m.method(), pasillo::msg::YawCommand_Constants::METHOD_ND);
+  EXPECT_EQ(m.situation(), 2u);
+  EXPECT_TRUE(m.axis_valid());
+  EXPECT_FLOAT_EQ(m.axis_angle_rad(), 0.25f);
+  EXPECT_FLOAT_EQ(m.axis_confidence(), 0.75f);
+  EXPECT_FLOAT_EQ(m.yaw_rad(), -0.5f);
+  EXPECT_EQ(m.compute_us(), 28000u);
+  EXPECT_TRUE(m.gaps().empty());
+  EXPECT_EQ(m.chosen_gap(), -1);
+  EXPECT_TRUE(m.grid().values().empty());
+  EXPECT_EQ(m.sequence_number(), 12u);
+}
+
+TEST(GatewayConfig, DefaultsAreValidAndTheDeployedFileHoldsThem) {
+  gateway::GatewayConfig defaults;
+  EXPECT_TRUE(defaults.validate().is_ok());
+  gateway::GatewayConfig loaded;
+  loaded.transport = gateway::Transport::kUart;
+  loaded.deadline_ms = 1000;
+  gateway::load_gateway_config(std::string(PASILLO_SOURCE_DIR) + "/deploy/config/gateway.yaml",
+                               &loaded);
+  EXPECT_EQ(loaded.transport, defaults.transport);
+  EXPECT_EQ(loaded.baud, defaults.baud);
+  EXPECT_EQ(loaded.api_mode, defaults.api_mode);
+  EXPECT_EQ(loaded.destination64, defaults.destination64);
+  EXPECT_EQ(loaded.max_retries, defaults.max_retries);
+  EXPECT_EQ(loaded.status_timeout_ms, defaults.status_timeout_ms);
+  EXPECT_EQ(loaded.setpoint_period_ms, defaults.setpoint_period_ms);
+  EXPECT_EQ(loaded.heartbeat_period_ms, defaults.heartbeat_period_ms);
+  EXPECT_EQ(loaded.deadline_ms, defaults.deadline_ms);
+  EXPECT_EQ(loaded.status_period_ms, defaults.status_period_ms);
+  EXPECT_EQ(loaded.frame_timeout_ms, defaults.frame_timeout_ms);
+  EXPECT_EQ(loaded.backoff_min_ms, defaults.backoff_min_ms);
+  EXPECT_EQ(loaded.backoff_max_ms, defaults.backoff_max_ms);
+}
+
+std::string load_error(const std::string& text) {
+  const std::string path = ::testing::TempDir() + "gateway-config-test.yaml";
+  {
+    std::ofstream out(path);
+    out << text;
+  }
+  gateway::GatewayConfig c;
+  try {
+    gateway::load_gateway_config(path, &c);
+  } catch (const dds::ConfigError& e) {
+    std::remove(path.c_str());
+    return e.what();
+  }
+  std::remove(path.c_str());
+  return "";
+}
+
+TEST(GatewayConfig, ErrorsNameTheKey) {
+  EXPECT_NE(load_error("transport: radio\n").find("key 'transport'"), std::string::npos);
+  EXPECT_NE(load_error("xbee:\n  api_mode: 3\n").find("key 'xbee.api_mode'"), std::string::npos);
+  EXPECT_NE(load_error("timing:\n  deadline: 3\n").find("key 'timing.deadline': unknown key"),
+            std::string::npos);
+  EXPECT_NE(load_error("timing:\n  setpoint_period_ms: 250\n").find("timing.setpoint_period_ms"),
+            std::string::npos);
+  EXPECT_NE(load_error("serial:\n  baud: 12345\n").find("key 'serial.baud'"), std::string::npos);
+  EXPECT_NE(load_error("xbee:\n  max_retries: -1\n").find("xbee.max_retries"), std::string::npos);
+  EXPECT_NE(load_error("reconnect:\n  backoff_min_ms: 500\n  backoff_max_ms: 100\n")
+                .find("reconnect.backoff_max_ms"),
+            std::string::npos);
+  const std::string e = load_error("xbee: [1, 2\n");
+  EXPECT_NE(e.find("not valid YAML"), std::string::npos) << e;
+  EXPECT_EQ(load_error("xbee:\n  destination64: 0x000000000000FFFF\n"), "");
+}
+
+}  // namespace
+}  // namespace pasillo
