@@ -9,4 +9,4 @@ shared=${PASILLO_SHARED_DIR:-$root/../shared}
 bash "$root/scripts/setup.sh" >/dev/null
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build "$build" -j "$(nproc)" --target pasillo >/dev/null
-"$build/components/cli/pasillo" nav offline --method "${1:-nd}" "$shared/data/real/urg04lx-breezyslam/exp1.dat"
+"$build/bin/pasillo" nav offline --method "${1:-nd}" "$shared/data/real/urg04lx-breezyslam/exp1.dat"

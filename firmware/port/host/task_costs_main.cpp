@@ -5,8 +5,9 @@
 //   C_ms: the longest activation seen (laser: the bytes of one scan; decode,
 //         navigation: one scan; xbee: one YawSetpoint frame in + telemetry and
 //         NavSummary out); B_ms: the longest gate hold of a lower-priority task.
-//   T_ms/D_ms: the thesis's 127 ms scan period (chapter 5 equations) for the
-//         scan tasks; XBee runs every 10 ms with a 100 ms deadline (docs/FIRMWARE.md).
+//   T_ms/D_ms: the URG-04LX scan period (100 ms, one MS scan each) for the
+//         scan tasks, deadline = period; XBee runs every 10 ms, deadline = period
+//         (docs/FIRMWARE.md). The thesis's own table used 126/127 ms.
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -240,9 +241,9 @@ int main(int argc, char** argv) {
       1000.0 * laser_cost.sum_ms / static_cast<double>(bytes_total), decode_cost.max_ms,
       decode_cost.mean(), nav_cost.max_ms, nav_cost.mean(), xbee_cost.max_ms, xbee_cost.mean());
   std::printf("name,priority,C_ms,T_ms,D_ms,B_ms\n");
-  std::printf("laser,%u,%.4f,127,127,%.4f\n", kLaserTaskPriority, laser_cost.max_ms, b_laser);
-  std::printf("decode,%u,%.4f,127,127,%.4f\n", kDecodeTaskPriority, decode_cost.max_ms, b_decode);
-  std::printf("navigation,%u,%.4f,127,127,%.4f\n", kNavigationTaskPriority, nav_cost.max_ms, b_nav);
-  std::printf("xbee,%u,%.4f,10,100,0\n", kXbeeTaskPriority, xbee_cost.max_ms);
+  std::printf("laser,%u,%.4f,100,100,%.4f\n", kLaserTaskPriority, laser_cost.max_ms, b_laser);
+  std::printf("decode,%u,%.4f,100,100,%.4f\n", kDecodeTaskPriority, decode_cost.max_ms, b_decode);
+  std::printf("navigation,%u,%.4f,100,100,%.4f\n", kNavigationTaskPriority, nav_cost.max_ms, b_nav);
+  std::printf("xbee,%u,%.4f,10,10,0\n", kXbeeTaskPriority, xbee_cost.max_ms);
   return 0;
 }
