@@ -1,0 +1,26 @@
+# pasillo-viewer: the ground station (issue 6). The rendering is a library of
+# its own (a pure function of a ViewModel to a cv::Mat), tested without DDS;
+# the node and the main loop sit on top.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio highgui)
+find_package(CLI11 CONFIG REQUIRED)
+
+add_library(pasillo_viewer_render STATIC
+  render.cpp
+  render_status.cpp
+  render_world.cpp
+  labels.cpp
+  keys.cpp
+  field_estimate.cpp)
+target_include_directories(pasillo_viewer_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(pasillo_viewer_render SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(pasillo_viewer_render PUBLIC pasillo::dds opencv_core opencv_imgproc)
+pasillo_target_warnings(pasillo_viewer_render)
+
+add_library(pasillo_viewer_node STATIC viewer_node.cpp viewer_app.cpp frame_output.cpp)
+target_link_libraries(pasillo_viewer_node PUBLIC pasillo_viewer_render opencv_imgcodecs
+  opencv_videoio opencv_highgui)
+pasillo_target_warnings(pasillo_viewer_node)
+
+add_executable(pasillo-viewer main.cpp)
+target_link_libraries(pasillo-viewer PRIVATE pasillo_viewer_node CLI11::CLI11)
+pasillo_target_warnings(pasillo-viewer)

@@ -1,0 +1,12 @@
+# The viewer: its rendering and keys without DDS, and the real pasillo-viewer
+# process over loopback DDS (headless, and its window under Xvfb).
+pasillo_add_test(test_viewer_render SOURCES test_render.cpp test_keys.cpp
+  LIBS pasillo_viewer_render opencv_imgcodecs)
+target_include_directories(test_viewer_render PRIVATE ${PROJECT_SOURCE_DIR})
+
+pasillo_add_test(test_viewer_process SOURCES test_viewer_process.cpp
+  LIBS pasillo_viewer_render pasillo_testkit_dds opencv_imgcodecs opencv_videoio)
+target_include_directories(test_viewer_process PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_viewer_process PRIVATE
+  PASILLO_VIEWER="$<TARGET_FILE:pasillo-viewer>")
+add_dependencies(test_viewer_process pasillo-viewer)
