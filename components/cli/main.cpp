@@ -159,6 +159,37 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   add_dds_options(topic_pub, &pub.dds);
 
+  SimBatchOptions sim_batch;
+  CLI::App* sim_cmd = app.add_subcommand("sim", "simulation tools");
+  sim_cmd->require_subcommand(1);
+  CLI::App* sim_batch_cmd = sim_cmd->add_subcommand(
+      "batch", "fly a scenario family's variants in closed loop, faster than real time");
+  sim_batch_cmd->add_option("--method", sim_batch.method, "navigation method (default nd)")
+      ->check(CLI::IsMember({"axis", "potential", "nd"}));
+  sim_batch_cmd->add_option("--family", sim_batch.family,
+                            "scenario family (sim/scenarios/NAME.yaml)");
+  sim_batch_cmd->add_option("--scenario", sim_batch.scenario, "a single scenario file");
+  sim_batch_cmd
+      ->add_option("--runs", sim_batch.runs, "variants (or noise seeds) to fly (default 20)")
+      ->check(CLI::Range(static_cast<std::size_t>(1), static_cast<std::size_t>(100000)));
+  sim_batch_cmd->add_option("--seed", sim_batch.seed, "first seed (default 1)");
+  sim_batch_cmd->add_option("--format", sim_batch.format, "summary (default) or json")
+      ->check(CLI::IsMember({"summary", "json"}));
+  sim_batch_cmd->add_option("--trajectory", sim_batch.trajectory, "write the first run as CSV");
+  sim_batch_cmd->add_option("--scenarios-dir", sim_batch.scenarios_dir,
+                            "folder of family files (default: $PASILLO_SIM_SCENARIOS_DIR, else "
+                            "the source tree's sim/scenarios)");
+  sim_batch_cmd->add_option("--navigator-config", sim_batch.navigator_config,
+                            "navigator YAML (default: deploy/config/navigator.yaml)");
+  sim_batch_cmd->add_option("--filter-config", sim_batch.filter_config,
+                            "filter YAML (default: deploy/config/filter.yaml)");
+  sim_batch_cmd->add_option("--speed-m-s", sim_batch.speed_m_s, "forward speed override [m/s]")
+      ->check(CLI::Range(0.0, 10.0));
+  sim_batch_cmd
+      ->add_option("--max-yaw-rate-rad-s", sim_batch.max_yaw_rate_rad_s,
+                   "yaw rate at full pulse override [rad/s]")
+      ->check(CLI::Range(0.01, 20.0));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -173,6 +204,7 @@ int main(int argc, char** argv) {
   if (*scip_decode) return run_scip_decode(decode);
   if (*nav_offline) return run_nav_offline(nav);
   if (*nav_select) return run_nav_select(select);
+  if (*sim_batch_cmd) return run_sim_batch(sim_batch);
   if (*laser_cmd) return run_laser_command(laser);
   if (*rta_cmd) return run_rta(rta);
   if (*launch_cmd) return run_launch(launch);

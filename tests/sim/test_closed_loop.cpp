@@ -1,0 +1,148 @@
+// Closed loop through the batch runner: determinism, every family with a few
+// seeds per method (ND succeeds where it is reliable, reports blocked at the
+// dead end), and the baselines behaving as baselines. The 200-run figures are
+// in docs/SIMULATION.md (pasillo sim batch), not here.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "sim/batch_runner.hpp"
+
+namespace pasillo {
+namespace sim {
+namespace {
+
+ScenarioFamily family(const std::string& name) {
+  return ScenarioFamily::load(std::string(PASILLO_SIM_SCENARIO_DIR) + "/" + name + ".yaml");
+}
+
+// The navigator defaults (== deploy/config/navigator.yaml) with method m.
+LoopConfig loop(core::Method m, float safety_radius_m = 1.0f) {
+  LoopConfig c;
+  c.navigator.method = m;
+  c.navigator.safety_radius_m = safety_radius_m;
+  return c;
+}
+
+std::string failures(const BatchSummary& s) {
+  std::string text;
+  for (size_t i = 0; i < s.failing_seeds.size(); ++i) {
+    text += " seed " + std::to_string(s.failing_seeds[i]) + ": " + s.failing_outcomes[i];
+  }
+  return text;
+}
+
+TEST(ClosedLoop, SameSeedSameRun) {
+  const ScenarioFamily f = family("two_obstacles");
+  std::vector<StepRecord> a, b;
+  const RunResult ra = run_closed_loop(f.instantiate(4), loop(core::Method::kNd), 4, &a);
+  const RunResult rb = run_closed_loop(f.instantiate(4), loop(core::Method::kNd), 4, &b);
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_GT(a.size(), 50u);
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].pose.x, b[i].pose.x);
+    EXPECT_EQ(a[i].pose.y, b[i].pose.y);
+    EXPECT_EQ(a[i].yaw_cmd_rad, b[i].yaw_cmd_rad);
+    EXPECT_EQ(a[i].situation, b[i].situation);
+  }
+  EXPECT_EQ(ra.outcome, rb.outcome);
+  EXPECT_EQ(ra.min_clearance_m, rb.min_clearance_m);
+  std::vector<StepRecord> c;
+  run_closed_loop(f.instantiate(4), loop(core::Method::kNd), 5, &c);  // other noise seed
+  EXPECT_TRUE(c.size() != a.size() || c.back().pose.x != a.back().pose.x);
+}
+
+TEST(ClosedLoop, NdSucceedsInTheCorridorFamilies) {
+  for (const char* name : {"gallery", "t_junction", "cross", "l_corner", "pipe"}) {
+    const BatchSummary s = run_batch(family(name), loop(core::Method::kNd), 1, 5);
+    EXPECT_EQ(s.successes, 5u) << name << failures(s);
+    EXPECT_EQ(s.collisions, 0u) << name;
+    EXPECT_GE(s.min_clearance_m, 0.3) << name;
+    EXPECT_GT(s.mean_time_s, 10.0) << name;
+    EXPECT_GE(s.rms_centering_m, 0.0) << name;  // every one of these declares a centre line
+    EXPECT_LT(s.rms_centering_m, 0.4) << name;
+  }
+}
+
+TEST(ClosedLoop, GalleryCentringIsTight) {
+  const BatchSummary s = run_batch(family("gallery"), loop(core::Method::kNd), 1, 5);
+  EXPECT_LT(s.rms_centering_m, 0.15);
+}
+
+// With a 2 m safety radius (measured best for these two; docs/SIMULATION.md) ND
+// finds the gap, and at the dead end stops turning and reports blocked.
+TEST(ClosedLoop, NdWithTwoMetreRadiusFindsTheGapAndReportsTheDeadEnd) {
+  const BatchSummary gap = run_batch(family("gap"), loop(core::Method::kNd, 2.0f), 1, 5);
+  EXPECT_EQ(gap.successes, 5u) << failures(gap);
+  const ScenarioFamily dead = family("dead_end");
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    std::vector<StepRecord> t;
+    const RunResult r =
+        run_closed_loop(dead.instantiate(seed), loop(core::Method::kNd, 2.0f), seed, &t);
+    EXPECT_TRUE(r.success) << "seed " << seed << ": " << r.outcome;
+    EXPECT_EQ(r.outcome, "blocked");
+    EXPECT_TRUE(r.blocked_reported);
+    EXPECT_FALSE(r.collision);
+    ASSERT_FALSE(t.empty());
+    EXPECT_EQ(t.back().situation, core::Situation::kBlocked);
+    EXPECT_EQ(t.back().yaw_cmd_rad, 0.0);
+    EXPECT_EQ(t.back().pulse_us, 1500.0);
+  }
+}
+
+// Door and two obstacles: ND is not yet reliable (core causes in
+// docs/SIMULATION.md); guard the measured level and ND's lead over the baseline.
+TEST(ClosedLoop, NdAvoidsObstaclesBetterThanTheAxisBaseline) {
+  const BatchSummary nd = run_batch(family("two_obstacles"), loop(core::Method::kNd), 1, 12);
+  const BatchSummary axis = run_batch(family("two_obstacles"), loop(core::Method::kAxis), 1, 12);
+  EXPECT_GE(nd.successes, 6u) << failures(nd);
+  EXPECT_GT(nd.successes, axis.successes);
+  EXPECT_GT(axis.collisions, 0u);  // the baseline ignores obstacles and hits some
+  const BatchSummary door = run_batch(family("door"), loop(core::Method::kNd), 1, 12);
+  EXPECT_GE(door.successes, 4u) << failures(door);
+}
+
+TEST(ClosedLoop, BaselinesFlyTheGalleryAndHitTheDeadEnd) {
+  for (core::Method m : {core::Method::kAxis, core::Method::kPotential}) {
+    const BatchSummary g = run_batch(family("gallery"), loop(m), 1, 3);
+    EXPECT_EQ(g.successes, 3u) << core::method_name(m) << failures(g);
+    const BatchSummary d = run_batch(family("dead_end"), loop(m), 1, 3);
+    EXPECT_EQ(d.successes, 0u) << core::method_name(m);
+    EXPECT_EQ(d.blocked_reported, 0u);  // only ND reports blocked
+    EXPECT_EQ(d.method, core::method_name(m));
+  }
+}
+
+TEST(ClosedLoop, SingleScenarioUsesNoiseSeeds) {
+  const Scenario s = family("gallery").instantiate(7);
+  const BatchSummary b = run_scenario(s, loop(core::Method::kNd), 100, 3);
+  EXPECT_EQ(b.runs, 3u);
+  EXPECT_EQ(b.successes, 3u) << failures(b);
+  EXPECT_GT(b.simulated_s, 3 * 20.0);
+}
+
+TEST(ClosedLoop, TrajectoryCsvHasAHeaderAndOneRowPerScan) {
+  std::vector<StepRecord> t;
+  run_closed_loop(family("gallery").instantiate(1), loop(core::Method::kNd), 1, &t);
+  const std::string path = ::testing::TempDir() + "/sim_trajectory.csv";
+  ASSERT_TRUE(write_trajectory_csv(path, t));
+  FILE* f = std::fopen(path.c_str(), "r");
+  ASSERT_NE(f, nullptr);
+  size_t lines = 0;
+  char buf[512];
+  std::string first;
+  while (std::fgets(buf, sizeof buf, f) != nullptr) {
+    if (lines == 0) first = buf;
+    ++lines;
+  }
+  std::fclose(f);
+  std::remove(path.c_str());
+  EXPECT_EQ(lines, t.size() + 1);
+  EXPECT_EQ(first.rfind("t_s,x_m,y_m,yaw_rad,", 0), 0u);
+  EXPECT_FALSE(write_trajectory_csv("/nonexistent/dir/x.csv", t));
+}
+
+}  // namespace
+}  // namespace sim
+}  // namespace pasillo

@@ -1,0 +1,189 @@
+// Scenario files: every shipped family loads and yields sane, reproducible
+// variants; expressions; bad files give one line naming file, line and key.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "sim/expression.hpp"
+#include "sim/scenario.hpp"
+
+namespace pasillo {
+namespace sim {
+namespace {
+
+const char* const kFamilies[] = {"gallery", "gap",      "two_obstacles", "door",    "t_junction",
+                                 "cross",   "l_corner", "pipe",          "dead_end"};
+
+std::string family_path(const std::string& name) {
+  return std::string(PASILLO_SIM_SCENARIO_DIR) + "/" + name + ".yaml";
+}
+
+class TempFile {
+ public:
+  explicit TempFile(const std::string& text) {
+    char name[] = "/tmp/pasillo_sim_test_XXXXXX";
+    const int fd = mkstemp(name);
+    close(fd);
+    path_ = name;
+    std::ofstream(path_) << text;
+  }
+  ~TempFile() { std::remove(path_.c_str()); }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+std::string load_error(const std::string& text, std::string* path = nullptr) {
+  TempFile f(text);
+  if (path != nullptr) *path = f.path();
+  try {
+    ScenarioFamily::load(f.path());
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kMinimal =
+    "family: t\n"
+    "parameters:\n"
+    "  w: [2, 3]\n"
+    "walls:\n"
+    "  - segment: [0, \"-w/2\", 10, \"-w/2\"]\n"
+    "start: {x_m: 1, y_m: 0}\n"
+    "goal: [[8, -1, 9, 1]]\n"
+    "success: {kind: reach_goal, time_limit_s: 30}\n";
+
+TEST(Expression, Arithmetic) {
+  const Variables v{{"w", 2.5}, {"l", 10.0}};
+  double x = 0;
+  std::string err;
+  ASSERT_TRUE(evaluate_expression("-w / 2", v, &x, &err));
+  EXPECT_DOUBLE_EQ(x, -1.25);
+  ASSERT_TRUE(evaluate_expression("(l - 1) * 2 + max(w, 3) - abs(-1) + min(1, 2)", v, &x, &err));
+  EXPECT_DOUBLE_EQ(x, 18.0 + 3.0 - 1.0 + 1.0);
+  EXPECT_FALSE(evaluate_expression("q + 1", v, &x, &err));
+  EXPECT_NE(err.find("unknown parameter 'q'"), std::string::npos);
+  EXPECT_FALSE(evaluate_expression("1 / 0", v, &x, &err));
+  EXPECT_FALSE(evaluate_expression("(1 + 2", v, &x, &err));
+  EXPECT_FALSE(evaluate_expression("sqrt(4)", v, &x, &err));
+  EXPECT_FALSE(evaluate_expression("2 3", v, &x, &err));
+}
+
+TEST(Scenario, EveryFamilyLoadsWithSaneVariants) {
+  for (const char* name : kFamilies) {
+    const ScenarioFamily family = ScenarioFamily::load(family_path(name));
+    EXPECT_EQ(family.name(), name);
+    for (uint64_t seed = 1; seed <= 30; ++seed) {
+      const Scenario s = family.instantiate(seed);
+      const Vec2 start{s.start.x, s.start.y};
+      EXPECT_GT(s.world.clearance(start), s.vehicle.radius_m + 0.2) << name << " seed " << seed;
+      EXPECT_FALSE(s.world.segments().empty());
+      if (s.success.kind == SuccessKind::kReachGoal) {
+        ASSERT_FALSE(s.success.goal.empty());
+        const Box& g = s.success.goal[0];
+        const Vec2 centre{0.5 * (g.x_min + g.x_max), 0.5 * (g.y_min + g.y_max)};
+        EXPECT_GT(s.world.clearance(centre), s.vehicle.radius_m) << name << " seed " << seed;
+      } else {
+        EXPECT_FALSE(s.success.blocked_region.empty());
+      }
+    }
+  }
+}
+
+TEST(Scenario, SameSeedSameWorldOtherSeedOtherWorld) {
+  const ScenarioFamily family = ScenarioFamily::load(family_path("gap"));
+  const Scenario a = family.instantiate(5), b = family.instantiate(5), c = family.instantiate(6);
+  EXPECT_EQ(a.parameters, b.parameters);
+  ASSERT_EQ(a.world.segments().size(), b.world.segments().size());
+  for (size_t i = 0; i < a.world.segments().size(); ++i) {
+    EXPECT_EQ(a.world.segments()[i].a.x, b.world.segments()[i].a.x);
+    EXPECT_EQ(a.world.segments()[i].b.y, b.world.segments()[i].b.y);
+  }
+  EXPECT_NE(a.parameters, c.parameters);
+}
+
+TEST(Scenario, ConcreteFileAndExpressions) {
+  TempFile f(kMinimal);
+  const Scenario s = ScenarioFamily::load(f.path()).instantiate(3);
+  ASSERT_EQ(s.world.segments().size(), 1u);
+  const double w = s.parameters.at("w");
+  EXPECT_GE(w, 2.0);
+  EXPECT_LT(w, 3.0);
+  EXPECT_DOUBLE_EQ(s.world.segments()[0].a.y, -w / 2);
+  EXPECT_EQ(s.start.yaw, 0.0);
+  EXPECT_EQ(s.success.time_limit_s, 30.0);
+  EXPECT_TRUE(s.centre_lines.empty());
+  EXPECT_TRUE(std::isnan(s.centre_offset({0, 0})));
+}
+
+TEST(Scenario, CorridorShapeBuildsMitredWallsAndTheCentreLine) {
+  TempFile f(
+      "family: c\nwalls:\n  - corridor: {centre: [[0, 0], [10, 0], [10, 10]], width_m: 2}\n"
+      "start: {x_m: 1, y_m: 0}\ngoal: [[9, 8, 11, 9]]\n"
+      "success: {kind: reach_goal, time_limit_s: 60}\n");
+  const Scenario s = ScenarioFamily::load(f.path()).instantiate(1);
+  ASSERT_EQ(s.world.segments().size(), 4u);
+  ASSERT_EQ(s.centre_lines.size(), 1u);
+  // The outer (right) wall's corner is mitred at (11, -1), the inner one at (9, 1).
+  EXPECT_NEAR(s.world.clearance({5, 0}), 1.0, 1e-9);
+  EXPECT_NEAR(s.world.cast({5, 0}, -M_PI / 2), 1.0, 1e-9);
+  EXPECT_NEAR(s.world.cast({10, 0}, 0.0), 1.0, 1e-9);
+  EXPECT_NEAR(s.centre_offset({10, 5}), 0.0, 1e-12);
+}
+
+TEST(Scenario, BadFilesNameFileLineAndKey) {
+  std::string path;
+  std::string e = load_error(std::string(kMinimal) + "colour: red\n", &path);
+  EXPECT_EQ(e, path + ":9: key 'colour': unknown key");
+
+  e = load_error(
+      "family: t\nwalls:\n  - segment: [0, 0, \"len\", 0]\nstart: {x_m: 1, y_m: 0}\n"
+      "goal: [[8, -1, 9, 1]]\nsuccess: {kind: reach_goal, time_limit_s: 30}\n",
+      &path);
+  EXPECT_EQ(e, path + ":3: key 'walls[0].segment[2]': 'len': unknown parameter 'len'");
+
+  e = load_error(
+      "family: t\nobstacles:\n  - box: [2, 1, 1, 2]\nstart: {x_m: 0, y_m: 0}\n"
+      "goal: [[8, -1, 9, 1]]\nsuccess: {kind: reach_goal, time_limit_s: 30}\n",
+      &path);
+  EXPECT_NE(e.find(path + ":3: key 'obstacles[0].box': box [x_min, y_min, x_max, y_max] is empty"),
+            std::string::npos)
+      << e;
+
+  e = load_error("family: t\nwalls:\n  - circle: [1, 1, 1]\n", &path);
+  EXPECT_EQ(e, path + ":3: key 'walls[0].circle': unknown shape here");
+
+  e = load_error("family: t\nwalls: [\n", &path);
+  EXPECT_EQ(e.rfind(path + ":", 0), 0u);
+  EXPECT_NE(e.find("not valid YAML"), std::string::npos);
+
+  e = load_error("family: t\nwalls: []\n", &path);
+  EXPECT_EQ(e, path + ":1: key 'start': expected {x_m, y_m, yaw_rad}");
+
+  e = load_error("family: t\nstart:\n  x_m: 1\n", &path);
+  EXPECT_EQ(e, path + ":3: key 'start.y_m': missing value");
+
+  e = load_error(std::string(kMinimal) + "vehicle: {speed_m_s: -1}\n", &path);
+  EXPECT_EQ(e.rfind(path + ":9: key 'vehicle.speed_m_s': expected a value in", 0), 0u) << e;
+
+  e = load_error("family: t\nparameters:\n  w: [3, 2]\nstart: {x_m: 0, y_m: 0}\n", &path);
+  EXPECT_EQ(e, path + ":3: key 'parameters.w': range [lo, hi] needs lo <= hi");
+
+  EXPECT_THROW(ScenarioFamily::load("/nonexistent/x.yaml"), ScenarioError);
+  try {
+    ScenarioFamily::load("/nonexistent/x.yaml");
+  } catch (const ScenarioError& err) {
+    EXPECT_STREQ(err.what(), "/nonexistent/x.yaml: cannot read the file");
+  }
+  for (const std::string& error : {e}) EXPECT_EQ(error.find('\n'), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sim
+}  // namespace pasillo
