@@ -1,12 +1,74 @@
 #!/usr/bin/env bash
-# The main job: builds pasillo and flies the ND navigator offline over the
-# bundled real URG-04LX log, printing a readable summary.
+# The flight demo: builds pasillo, then `pasillo launch deploy/launch/flight_demo.yaml`
+# flies a simulated F450 through a scenario in real time with the real chain
+# (laser driver, median filter, ND navigator, gateway over the firmware's UART)
+# and a headless viewer recording it; prints the outcome, the flight time, the
+# minimum clearance and where the video, snapshot and trajectory are.
+#
+#   scripts/demo.sh [--scenario gallery|gap|FILE] [--seed N] [--method nd|axis|potential]
+#                   [--out DIR]
+#   scripts/demo.sh offline [nd|axis|potential]   # the old demo: ND offline over exp1.dat
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${PASILLO_BUILD_DIR:-$root/build}
 shared=${PASILLO_SHARED_DIR:-$root/../shared}
 
-bash "$root/scripts/setup.sh" >/dev/null
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build "$build" -j "$(nproc)" --target pasillo >/dev/null
-"$build/bin/pasillo" nav offline --method "${1:-nd}" "$shared/data/real/urg04lx-breezyslam/exp1.dat"
+build_targets() {
+  bash "$root/scripts/setup.sh" >/dev/null
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+  cmake --build "$build" -j "$(nproc)" --target "$@" >/dev/null
+}
+
+if [[ "${1:-}" == "offline" ]]; then
+  build_targets pasillo
+  exec "$build/bin/pasillo" nav offline --method "${2:-nd}" \
+    "$shared/data/real/urg04lx-breezyslam/exp1.dat"
+fi
+
+scenario=gallery
+seed=3
+method=nd
+out=$root/out/flight  # /out/ is in .gitignore
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --scenario) scenario=$2; shift 2 ;;
+    --seed) seed=$2; shift 2 ;;
+    --method) method=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "demo.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
+  esac
+done
+if [[ "$scenario" != */* && "$scenario" != *.yaml ]]; then
+  scenario=$root/sim/scenarios/$scenario.yaml
+fi
+if [[ ! -f "$scenario" ]]; then
+  echo "demo.sh: --scenario $scenario: no such file" >&2
+  exit 2
+fi
+mkdir -p "$out"
+out=$(cd "$out" && pwd)
+
+build_targets pasillo pasillo-sim pasillo-laser pasillo-filter pasillo-navigator \
+  pasillo-gateway pasillo-viewer
+echo "flight demo: $(basename "$scenario" .yaml) seed $seed, navigator $method (real time)"
+status=0
+"$build/bin/pasillo" launch "$root/deploy/launch/flight_demo.yaml" \
+  --arg scenario="$scenario" --arg seed="$seed" --arg method="$method" --arg out="$out" \
+  >"$out/launch.log" 2>&1 || status=$?
+
+summary=$(grep -o 'summary outcome=.*' "$out/launch.log" | grep -v frames= | tail -n 1 || true)
+field() { sed -n "s/.* $1=\([^ ]*\).*/\1/p" <<<" $summary"; }
+if [[ -z "$summary" ]]; then
+  echo "flight demo: no flight summary (launch exit $status); see $out/launch.log" >&2
+  tail -n 20 "$out/launch.log" >&2
+  exit 1
+fi
+echo "outcome:        $(field outcome) (success $(field success), launch exit $status)"
+echo "flight time:    $(field time_s) s (real-time factor $(field realtime_factor))"
+echo "min clearance:  $(field min_clearance_m) m (centre to the nearest surface)"
+echo "video:          $out/flight.avi"
+echo "snapshot:       $out/flight.png"
+echo "trajectory:     $out/trajectory.csv"
+echo "launch log:     $out/launch.log"
+exit "$status"

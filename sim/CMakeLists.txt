@@ -7,12 +7,12 @@ add_library(pasillo_sim STATIC
   expression.cpp
   urg_sensor.cpp
   vehicle.cpp
-  pulse_mapping.cpp
   scenario.cpp
   closed_loop.cpp
   batch_runner.cpp)
 add_library(pasillo::sim ALIAS pasillo_sim)
-target_link_libraries(pasillo_sim PUBLIC pasillo::core PRIVATE yaml-cpp)
+# The yaw set-point -> pulse mapping is the firmware's (firmware/app/yaw_pwm).
+target_link_libraries(pasillo_sim PUBLIC pasillo::core pasillo_firmware_app PRIVATE yaml-cpp)
 target_compile_definitions(pasillo_sim PUBLIC
   PASILLO_SIM_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios"
   PASILLO_SIM_DEPLOY_CONFIG_DIR="${PROJECT_SOURCE_DIR}/deploy/config")

@@ -27,6 +27,9 @@ bool inside_any(const std::vector<Box>& boxes, Vec2 p) {
 
 RunResult run_closed_loop(const Scenario& scenario, const LoopConfig& config, uint64_t noise_seed,
                           std::vector<StepRecord>* trajectory) {
+  if (!config.pulse.validate().is_ok()) {
+    throw std::invalid_argument(std::string("pulse config: ") + config.pulse.validate().field);
+  }
   if (!config.navigator.validate().is_ok()) {
     throw std::invalid_argument(std::string("navigator config: ") +
                                 config.navigator.validate().field);
@@ -87,7 +90,8 @@ RunResult run_closed_loop(const Scenario& scenario, const LoopConfig& config, ui
     ++result.scans;
     ++result.situation_counts[static_cast<size_t>(nav->situation) % 6];
     const double yaw_cmd = nav->yaw_rad;
-    const double pulse = config.pulse.pulse_us(yaw_cmd);
+    const double pulse =
+        static_cast<double>(firmware::yaw_to_pulse_us(config.pulse, static_cast<float>(yaw_cmd)));
 
     double offset = std::numeric_limits<double>::quiet_NaN();
     if (!scenario.centre_lines.empty()) {

@@ -1,7 +1,7 @@
 // One closed-loop run, in process and faster than real time: every 100 ms a
 // URG-04LX scan at the vehicle pose, the median filter (as pasillo-filter),
-// the core Navigator, the yaw pulse, then the vehicle integrated in sub-steps
-// until the next scan; success, collision and timing judged per scenario.
+// the core Navigator, the firmware's yaw pulse (firmware::yaw_to_pulse_us), then the vehicle
+// integrated in sub-steps until the next scan; success, collision and timing judged per scenario.
 #ifndef PASILLO_SIM_CLOSED_LOOP_HPP
 #define PASILLO_SIM_CLOSED_LOOP_HPP
 
@@ -11,7 +11,7 @@
 
 #include "core/filter/median_filter.hpp"
 #include "core/nav/navigator.hpp"
-#include "sim/pulse_mapping.hpp"
+#include "firmware/app/yaw_pwm.hpp"
 #include "sim/scenario.hpp"
 
 namespace pasillo {
@@ -21,7 +21,7 @@ namespace sim {
 struct LoopConfig {
   core::NavigatorConfig navigator;   ///< method and parameters (deploy/config/navigator.yaml)
   core::MedianFilterConfig filter;   ///< median filter (deploy/config/filter.yaml)
-  PulseMapping pulse;                ///< yaw set-point to pulse
+  firmware::PwmConfig pulse;         ///< yaw set-point to pulse: the firmware's own mapping
   double substep_s = 0.01;           ///< [s] vehicle integration step, (0, scan period]
   double speed_m_s = -1.0;           ///< [m/s] forward speed override, < 0 keeps the scenario's
   double max_yaw_rate_rad_s = -1.0;  ///< [rad/s] full-pulse yaw rate override, < 0 keeps it

@@ -108,6 +108,7 @@ Status Navigator::step(const ScanView& scan, float dt_s, NavResult* out) {
   out->nd.chosen = -1;
   out->nd.obstacle_in_radius = false;
   out->nd.blocked = false;
+  out->nd.safety_push_rad = 0.0f;
   out->potential.valid = false;
   out->potential.path_count = 0;
   out->potential.local_minimum = false;

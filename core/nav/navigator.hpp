@@ -45,6 +45,7 @@ bool parse_method(const char* text, Method* method);
 struct NavigatorConfig {
   Method method = Method::kNd;     ///< steering method
   float safety_radius_m = 1.0f;    ///< [m] R: obstacles nearer trigger avoidance, (0, 20]
+                                   ///< (deploy/config/navigator.yaml: 2.5, docs/ALGORITHMS.md)
   PrincipalAxisConfig axis;        ///< principal axis (the goal direction of every method)
   PotentialFieldConfig potential;  ///< potential field (method kPotential)
   NdConfig nd;                     ///< simplified ND (method kNd)

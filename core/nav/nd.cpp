@@ -57,6 +57,28 @@ struct Side {
   bool fov;
 };
 
+// ND's low-safety rules (LS1/LS2): obstacle points nearer than ds [m] within
+// pi/2 of direction sol push it away, by (pi/2 - |angle off sol|) * (1 - r/ds)
+// for the strongest point on each side; a point on the right (lower angle)
+// pushes left (+), one on the left pushes right (-), both sides balance.
+float safety_push(const NdWorkspace& ws, size_t np, float ds, float sol) {
+  if (!(ds > 0.0f)) return 0.0f;
+  float push_right = 0.0f;  // from points on the right: turn left
+  float push_left = 0.0f;   // from points on the left: turn right
+  for (size_t k = 0; k < np; ++k) {
+    if (ws.range_m[k] >= ds) continue;
+    const float off = wrap_angle(ws.angle_rad[k] - sol);
+    if (abs_f(off) >= kHalfPi) continue;
+    const float closeness = 1.0f - ws.range_m[k] / ds;
+    if (off < 0.0f) {
+      push_right = max_f(push_right, (kHalfPi + off) * closeness);
+    } else {
+      push_left = max_f(push_left, (kHalfPi - off) * closeness);
+    }
+  }
+  return push_right - push_left;
+}
+
 }  // namespace
 
 ConfigCheck NdConfig::validate() const {
@@ -80,6 +102,9 @@ ConfigCheck NdConfig::validate() const {
   if (!is_finite(hysteresis_match_rad) || hysteresis_match_rad < 0.0f ||
       hysteresis_match_rad > kPi) {
     return ConfigCheck::fail("nd.hysteresis_match_rad", "must be in [0, pi] rad");
+  }
+  if (!is_finite(security_distance_m) || security_distance_m < 0.0f || security_distance_m > 5.0f) {
+    return ConfigCheck::fail("nd.security_distance_m", "must be in [0, 5] m");
   }
   return ConfigCheck::ok();
 }
@@ -131,12 +156,16 @@ Status nd_compute(const NdConfig& config, const ScanView& scan, float safety_rad
   out->obstacle_in_radius = false;
   out->blocked = false;
   out->truncated = false;
+  out->safety_push_rad = 0.0f;
   if (!config.validate().is_ok() || !is_finite(safety_radius_m) || safety_radius_m <= 0.0f ||
       safety_radius_m > 20.0f || !is_finite(goal_rad) || scan.count > kMaxScanReadings ||
       (scan.range_m == nullptr && scan.count > 0) || !(scan.angle_increment_rad > 0.0f) ||
       !is_finite(scan.angle_min_rad)) {
     return Status::kInvalidArgument;
   }
+  // An axis across the robot is ambiguous by pi: keep the heading instead.
+  if (abs_f(goal_rad) > kNdAxisGoalLimitRad) goal_rad = 0.0f;
+  out->goal_rad = goal_rad;
   NdWorkspace& ws = *workspace;
   const float radius = safety_radius_m;
   const float required = config.required_width_m();
@@ -258,15 +287,16 @@ Status nd_compute(const NdConfig& config, const ScanView& scan, float safety_rad
         g.direction_rad = mid_angle;
         g.target_m = mid;
       } else {
-        g.rule = NdRule::kBisector;
-        g.direction_rad = 0.5f * (free_lo + free_hi);
+        // Balanced: equal angular shortfall of clearance from both sides.
+        g.rule = NdRule::kBalanced;
+        g.direction_rad = 0.5f * (sector_lo + sector_hi);
         g.target_m = Point2{reach * cos_f(g.direction_rad), reach * sin_f(g.direction_rad)};
       }
     }
     g.candidate = g.width_m >= required;
     g.score = g.candidate
                   ? config.width_gain_rad_per_m * min_f(g.width_m - required, config.width_cap_m) -
-                        abs_f(wrap_angle(g.direction_rad - goal_rad))
+                        abs_f(g.direction_rad)
                   : -infinity_f();
   }
 
@@ -300,10 +330,12 @@ Status nd_compute(const NdConfig& config, const ScanView& scan, float safety_rad
     return Status::kOk;
   }
   out->direction_rad = out->gaps[best].direction_rad;
+  out->safety_push_rad = safety_push(ws, np, config.security_distance_m, out->direction_rad);
+  out->direction_rad += out->safety_push_rad;
   out->chosen_point_m = out->gaps[best].target_m;
   if (state != nullptr) {
     state->valid = true;
-    state->direction_rad = out->direction_rad;
+    state->direction_rad = out->gaps[best].direction_rad;  // the gap's, before the push
   }
   return Status::kOk;
 }

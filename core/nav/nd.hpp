@@ -3,6 +3,7 @@
 // as the minimum distance between its two sides, steering through the best gap.
 //
 // Definitions (robot frame, scan angles increasing counter-clockwise):
+// - Goal: goal_rad, or 0 (the heading) when |goal_rad| > kNdAxisGoalLimitRad.
 // - Obstacle point: a usable reading (ScanView::is_usable) with range below
 //   the safety radius R. Every other reading (+inf, NaN, far) is free.
 // - Obstacle: a maximal run of obstacle points in scan order (free readings in
@@ -27,13 +28,23 @@
 //   clamped to it (straight to the goal when it is free, else skirting the side
 //   nearest the goal, as ND's wide-valley rule). If it is empty (narrow or
 //   skewed gap) the direction goes through the midpoint of the segment that
-//   realises the minimum distance (thesis), or through the bisector of the free
-//   sector when that midpoint falls outside it.
+//   realises the minimum distance (thesis), or, when that midpoint falls
+//   outside the free sector, through the middle of the two clearance bounds,
+//   (lo + hi) / 2: equal angular shortfall from both sides (kBalanced; the
+//   bisector of the free sector it replaced passed a near box corner).
 // - Choice: score = width_gain_rad_per_m * min(width - w_req, width_cap_m)
-//   - |wrap(direction - goal)| [rad]; the highest wins. Hysteresis: the
-//   candidate whose direction is nearest the previous choice (within
+//   - |direction| [rad]: against the current heading (0), not the goal, so
+//   that an obstacle that swings the goal (the principal axis) does not swap
+//   the ranking of two gaps from scan to scan; the highest wins. Hysteresis:
+//   the candidate whose direction is nearest the previous choice (within
 //   hysteresis_match_rad) is kept unless another scores more than
 //   hysteresis_margin_rad above it.
+// - Low safety (ND's LS1/LS2): obstacle points nearer than
+//   security_distance_m Ds and within pi/2 of the chosen direction push it
+//   away: for the strongest point on each side, (pi/2 - |offset|)(1 - r/Ds);
+//   right-side points push left, left-side points push right, so both sides
+//   balance (NdResult::safety_push_rad). The hysteresis remembers the gap's
+//   direction before the push.
 // - Blocked: some obstacle point inside R and no candidate gap.
 #ifndef PASILLO_CORE_NAV_ND_HPP
 #define PASILLO_CORE_NAV_ND_HPP
@@ -47,6 +58,13 @@
 namespace pasillo {
 namespace core {
 
+/// ND's goal is goal_rad (the principal axis) while |goal_rad| <= this, else
+/// the heading (0) [rad]: an axis across the robot (a wall or an obstacle row
+/// ahead) is ambiguous by pi and flips sign between scans, so it tells no way
+/// to go. Inside nd_compute so that every ND host (Navigator, the firmware's
+/// pipeline) applies it.
+constexpr float kNdAxisGoalLimitRad = 1.0f;
+
 /// Largest number of gaps one scan reports.
 constexpr size_t kNdMaxGaps = 64;
 /// Largest number of obstacles; points past the last one merge into it.
@@ -58,11 +76,13 @@ constexpr size_t kNdBlock = 16;
 struct NdConfig {
   float vehicle_diameter_m = 0.7f;      ///< [m] overall diameter with propellers, (0, 5]
   float margin_m = 0.1f;                ///< [m] extra width a gap must have, [0, 2]
-  float width_gain_rad_per_m = 0.5f;    ///< [rad/m] score per metre of spare width, [0, 10]
-  float width_cap_m = 1.0f;             ///< [m] spare width beyond this earns nothing, (0, 10]
+  float width_gain_rad_per_m = 3.0f;    ///< [rad/m] score per metre of spare width, [0, 10]
+  float width_cap_m = 0.5f;             ///< [m] spare width beyond this earns nothing, (0, 10]
   float hysteresis_margin_rad = 0.15f;  ///< [rad] score a new gap needs over the kept one, [0, pi]
   float hysteresis_match_rad =
       0.3f;  ///< [rad] max direction change to count as the same gap, [0, pi]
+  float security_distance_m = 1.0f;  ///< [m] Ds: nearer points push the direction away, 0 = off,
+                                     ///< [0, 5]
 
   /// Width a gap needs: vehicle_diameter_m + margin_m [m].
   float required_width_m() const { return vehicle_diameter_m + margin_m; }
@@ -74,7 +94,7 @@ struct NdConfig {
 enum class NdRule : uint8_t {
   kSector = 0,    ///< goal clamped to the non-empty safe sector
   kMidpoint = 1,  ///< through the midpoint of the minimum-distance segment
-  kBisector = 2,  ///< through the bisector of the free sector (degenerate midpoint)
+  kBalanced = 2,  ///< empty sector, midpoint outside the free sector: (lo + hi) / 2
 };
 
 /// One gap, with what a viewer draws.
@@ -99,12 +119,14 @@ struct NdGap {
 
 /// Result of one ND step.
 struct NdResult {
-  NdGap gaps[kNdMaxGaps];  ///< gaps in scan order
-  size_t gap_count;        ///< valid entries of gaps
-  int32_t chosen;          ///< index into gaps, -1 when none
-  float direction_rad;    ///< chosen direction; goal when nothing is inside R; 0 when blocked [rad]
-  Point2 chosen_point_m;  ///< chosen gap's target point [m]
-  float goal_rad;         ///< goal direction used [rad]
+  NdGap gaps[kNdMaxGaps];   ///< gaps in scan order
+  size_t gap_count;         ///< valid entries of gaps
+  int32_t chosen;           ///< index into gaps, -1 when none
+  float direction_rad;      ///< chosen direction (gap's + push); goal when nothing is inside R; 0
+                            ///< when blocked [rad]
+  float safety_push_rad;    ///< low-safety push added to the gap's direction [rad]
+  Point2 chosen_point_m;    ///< chosen gap's target point [m]
+  float goal_rad;           ///< goal direction used (0 when |goal| > kNdAxisGoalLimitRad) [rad]
   float required_width_m;   ///< vehicle_diameter_m + margin_m [m]
   float nearest_m;          ///< nearest obstacle point (+inf when none) [m]
   size_t obstacle_points;   ///< obstacle points inside R

@@ -1,7 +1,8 @@
 # pasillo navigator settings (core::NavigatorConfig); every key is optional and
-# unknown keys are rejected. Values here are the core defaults.
+# unknown keys are rejected. Values here are the core defaults, except
+# safety_radius_m (core 1.0 m; 2.5 m measured in closed loop, docs/SIMULATION.md).
 method: nd              # axis | potential | nd
-safety_radius_m: 1.0    # [m] R, (0, 20]
+safety_radius_m: 2.5    # [m] R, (0, 20]
 axis:
   min_range_m: 0.02     # [m]
   max_range_m: 10.0     # [m]
@@ -25,10 +26,11 @@ potential:
 nd:
   vehicle_diameter_m: 0.7      # [m] (0, 5]
   margin_m: 0.1                # [m] [0, 2]
-  width_gain_rad_per_m: 0.5    # [rad/m]
-  width_cap_m: 1.0             # [m]
+  width_gain_rad_per_m: 3.0    # [rad/m]
+  width_cap_m: 0.5             # [m]
   hysteresis_margin_rad: 0.15  # [rad]
   hysteresis_match_rad: 0.3    # [rad]
+  security_distance_m: 1.0     # [m] Ds: nearer points push the direction away (0 = off)
 yaw:
   max_yaw_rad: 1.0      # [rad] (0, pi]
   max_rate_rad_s: 3.0   # [rad/s] 0 = unlimited

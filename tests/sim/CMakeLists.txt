@@ -7,7 +7,8 @@ pasillo_add_test(test_sim SOURCES
   test_vehicle.cpp
   test_scenario.cpp
   LIBS pasillo_sim)
-pasillo_add_test(test_sim_closed_loop SOURCES test_closed_loop.cpp LIBS pasillo_sim)
+# Closed loop with deploy/config/*.yaml, read by the components' loader.
+pasillo_add_test(test_sim_closed_loop SOURCES test_closed_loop.cpp LIBS pasillo_sim pasillo_dds)
 
 # `pasillo sim batch` as a process (once the subcommand is part of the CLI).
 if(TARGET pasillo AND EXISTS ${PROJECT_SOURCE_DIR}/components/cli/sim_batch.cpp)

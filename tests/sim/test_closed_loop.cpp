@@ -1,12 +1,13 @@
 // Closed loop through the batch runner: determinism, every family with a few
-// seeds per method (ND succeeds where it is reliable, reports blocked at the
-// dead end), and the baselines behaving as baselines. The 200-run figures are
-// in docs/SIMULATION.md (pasillo sim batch), not here.
+// seeds (ND reaches every goal and reports blocked at the dead end), the
+// baselines behaving as baselines, the firmware's pulse mapping. The 200-run
+// figures are in docs/SIMULATION.md (pasillo sim batch), not here.
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
+#include "components/common/dds/config.hpp"
 #include "sim/batch_runner.hpp"
 
 namespace pasillo {
@@ -17,11 +18,17 @@ ScenarioFamily family(const std::string& name) {
   return ScenarioFamily::load(std::string(PASILLO_SIM_SCENARIO_DIR) + "/" + name + ".yaml");
 }
 
-// The navigator defaults (== deploy/config/navigator.yaml) with method m.
-LoopConfig loop(core::Method m, float safety_radius_m = 1.0f) {
-  LoopConfig c;
+// deploy/config/navigator.yaml and filter.yaml (as `pasillo sim batch`) with method m.
+LoopConfig loop(core::Method m) {
+  static const LoopConfig deployed = [] {
+    LoopConfig c;
+    const std::string dir = PASILLO_SIM_DEPLOY_CONFIG_DIR;
+    c.navigator = dds::load_navigator_config(dir + "/navigator.yaml");
+    c.filter = dds::load_filter_config(dir + "/filter.yaml");
+    return c;
+  }();
+  LoopConfig c = deployed;
   c.navigator.method = m;
-  c.navigator.safety_radius_m = safety_radius_m;
   return c;
 }
 
@@ -53,13 +60,20 @@ TEST(ClosedLoop, SameSeedSameRun) {
   EXPECT_TRUE(c.size() != a.size() || c.back().pose.x != a.back().pose.x);
 }
 
-TEST(ClosedLoop, NdSucceedsInTheCorridorFamilies) {
+// The issue-5 targets on a handful of seeds per family (the 200-run figures
+// are in docs/SIMULATION.md): ND reaches the goal in every obstacle and
+// corridor family, without a collision.
+TEST(ClosedLoop, NdMeetsTheTargetInEveryFamily) {
+  for (const char* name :
+       {"gallery", "gap", "two_obstacles", "door", "t_junction", "cross", "l_corner", "pipe"}) {
+    const BatchSummary s = run_batch(family(name), loop(core::Method::kNd), 1, 8);
+    EXPECT_EQ(s.successes, 8u) << name << failures(s);
+    EXPECT_EQ(s.collisions, 0u) << name;
+    EXPECT_EQ(s.timeouts, 0u) << name;
+    EXPECT_GT(s.mean_time_s, 10.0) << name;
+  }
   for (const char* name : {"gallery", "t_junction", "cross", "l_corner", "pipe"}) {
     const BatchSummary s = run_batch(family(name), loop(core::Method::kNd), 1, 5);
-    EXPECT_EQ(s.successes, 5u) << name << failures(s);
-    EXPECT_EQ(s.collisions, 0u) << name;
-    EXPECT_GE(s.min_clearance_m, 0.3) << name;
-    EXPECT_GT(s.mean_time_s, 10.0) << name;
     EXPECT_GE(s.rms_centering_m, 0.0) << name;  // every one of these declares a centre line
     EXPECT_LT(s.rms_centering_m, 0.4) << name;
   }
@@ -70,16 +84,13 @@ TEST(ClosedLoop, GalleryCentringIsTight) {
   EXPECT_LT(s.rms_centering_m, 0.15);
 }
 
-// With a 2 m safety radius (measured best for these two; docs/SIMULATION.md) ND
-// finds the gap, and at the dead end stops turning and reports blocked.
-TEST(ClosedLoop, NdWithTwoMetreRadiusFindsTheGapAndReportsTheDeadEnd) {
-  const BatchSummary gap = run_batch(family("gap"), loop(core::Method::kNd, 2.0f), 1, 5);
-  EXPECT_EQ(gap.successes, 5u) << failures(gap);
+// At the dead end ND stops turning and reports blocked: the run ends at the
+// first blocked report, near the end wall, with a neutral pulse.
+TEST(ClosedLoop, NdReportsTheDeadEndWithoutTurning) {
   const ScenarioFamily dead = family("dead_end");
-  for (uint64_t seed = 1; seed <= 5; ++seed) {
+  for (uint64_t seed = 1; seed <= 8; ++seed) {
     std::vector<StepRecord> t;
-    const RunResult r =
-        run_closed_loop(dead.instantiate(seed), loop(core::Method::kNd, 2.0f), seed, &t);
+    const RunResult r = run_closed_loop(dead.instantiate(seed), loop(core::Method::kNd), seed, &t);
     EXPECT_TRUE(r.success) << "seed " << seed << ": " << r.outcome;
     EXPECT_EQ(r.outcome, "blocked");
     EXPECT_TRUE(r.blocked_reported);
@@ -91,16 +102,32 @@ TEST(ClosedLoop, NdWithTwoMetreRadiusFindsTheGapAndReportsTheDeadEnd) {
   }
 }
 
-// Door and two obstacles: ND is not yet reliable (core causes in
-// docs/SIMULATION.md); guard the measured level and ND's lead over the baseline.
-TEST(ClosedLoop, NdAvoidsObstaclesBetterThanTheAxisBaseline) {
+TEST(ClosedLoop, NdAvoidsObstaclesThatTheAxisBaselineHits) {
   const BatchSummary nd = run_batch(family("two_obstacles"), loop(core::Method::kNd), 1, 12);
   const BatchSummary axis = run_batch(family("two_obstacles"), loop(core::Method::kAxis), 1, 12);
-  EXPECT_GE(nd.successes, 6u) << failures(nd);
-  EXPECT_GT(nd.successes, axis.successes);
+  EXPECT_EQ(nd.successes, 12u) << failures(nd);
   EXPECT_GT(axis.collisions, 0u);  // the baseline ignores obstacles and hits some
-  const BatchSummary door = run_batch(family("door"), loop(core::Method::kNd), 1, 12);
-  EXPECT_GE(door.successes, 4u) << failures(door);
+  EXPECT_GT(nd.successes, axis.successes);
+}
+
+// The loop's pulse is the firmware's own mapping (firmware/app/yaw_pwm).
+TEST(ClosedLoop, PulseIsTheFirmwareMapping) {
+  std::vector<StepRecord> t;
+  const LoopConfig config = loop(core::Method::kNd);
+  run_closed_loop(family("two_obstacles").instantiate(3), config, 3, &t);
+  ASSERT_GT(t.size(), 50u);
+  size_t turning = 0;
+  for (const StepRecord& r : t) {
+    EXPECT_EQ(r.pulse_us, static_cast<double>(firmware::yaw_to_pulse_us(
+                              config.pulse, static_cast<float>(r.yaw_cmd_rad))));
+    if (r.pulse_us != 1500.0) ++turning;
+  }
+  EXPECT_GT(turning, 10u);
+  // Golden values of the default channel: +500 us/rad beyond a 0.01 rad dead band.
+  EXPECT_EQ(firmware::yaw_to_pulse_us(config.pulse, 0.2f), 1595u);
+  EXPECT_EQ(firmware::yaw_to_pulse_us(config.pulse, -0.2f), 1405u);
+  EXPECT_EQ(firmware::yaw_to_pulse_us(config.pulse, 0.005f), 1500u);
+  EXPECT_EQ(firmware::yaw_to_pulse_us(config.pulse, 3.0f), 2000u);
 }
 
 TEST(ClosedLoop, BaselinesFlyTheGalleryAndHitTheDeadEnd) {

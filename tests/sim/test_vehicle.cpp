@@ -1,10 +1,8 @@
-// Vehicle kinematics (straight flight, yaw-rate lag, clamp, drift seeding) and
-// the set-point to pulse mapping.
+// Vehicle kinematics (straight flight, yaw-rate lag, clamp, drift seeding).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "sim/pulse_mapping.hpp"
 #include "sim/vehicle.hpp"
 
 namespace pasillo {
@@ -75,18 +73,6 @@ TEST(Vehicle, RejectsBadConfig) {
   VehicleConfig c;
   c.radius_m = 0.0;
   EXPECT_THROW(Vehicle(c, Pose{}, 1), std::invalid_argument);
-}
-
-TEST(PulseMapping, GainDeadBandClamp) {
-  const PulseMapping m;
-  EXPECT_EQ(m.pulse_us(0.0), 1500.0);
-  EXPECT_EQ(m.pulse_us(1.0), 2000.0);  // max_yaw_rad -> full pulse
-  EXPECT_EQ(m.pulse_us(-1.0), 1000.0);
-  EXPECT_EQ(m.pulse_us(0.2), 1600.0);
-  EXPECT_EQ(m.pulse_us(3.0), 2000.0);
-  EXPECT_EQ(m.pulse_us(0.009), 1500.0);  // 4.5 us: inside the 5 us dead band
-  EXPECT_EQ(m.pulse_us(0.0101), 1505.0);
-  EXPECT_EQ(m.pulse_us(std::nan("")), 1500.0);
 }
 
 }  // namespace

@@ -269,6 +269,7 @@ core::NavigatorConfig load_navigator_config(const std::string& path) {
   nd.read("width_cap_m", &c.nd.width_cap_m, -kMax, kMax);
   nd.read("hysteresis_margin_rad", &c.nd.hysteresis_margin_rad, -kMax, kMax);
   nd.read("hysteresis_match_rad", &c.nd.hysteresis_match_rad, -kMax, kMax);
+  nd.read("security_distance_m", &c.nd.security_distance_m, -kMax, kMax);
   nd.finish();
 
   Section yaw = top.child("yaw");

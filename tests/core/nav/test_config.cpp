@@ -58,6 +58,9 @@ TEST(Config, BadValuesNameTheirField) {
   EXPECT_EQ(field_of<N>([](auto& c) { c.nd.vehicle_diameter_m = 0.0f; }), "nd.vehicle_diameter_m");
   EXPECT_EQ(field_of<N>([](auto& c) { c.nd.margin_m = -0.1f; }), "nd.margin_m");
   EXPECT_EQ(field_of<N>([](auto& c) { c.nd.width_cap_m = 0.0f; }), "nd.width_cap_m");
+  EXPECT_EQ(field_of<N>([](auto& c) { c.nd.security_distance_m = -0.1f; }),
+            "nd.security_distance_m");
+  EXPECT_EQ(field_of<N>([](auto& c) { c.nd.security_distance_m = NAN; }), "nd.security_distance_m");
   EXPECT_EQ(field_of<N>([](auto& c) { c.nd.hysteresis_margin_rad = NAN; }),
             "nd.hysteresis_margin_rad");
   EXPECT_EQ(field_of<N>([](auto& c) { c.yaw.max_yaw_rad = 0.0f; }), "yaw.max_yaw_rad");

@@ -36,10 +36,13 @@ struct Nav {
 
 const Method kAll[] = {Method::kAxis, Method::kPotential, Method::kNd};
 
+// With R = 1 m the walls of a 2.4 m corridor are outside R: free flight on the axis.
 TEST(Navigator, StraightCorridorAtSeveralAnglesFollowsTheAxis) {
+  NavigatorConfig c;
+  c.safety_radius_m = 1.0f;
   for (Method m : kAll) {
     for (double yaw : {-0.3, -0.1, 0.0, 0.15, 0.3}) {
-      Nav nav(m);
+      Nav nav(m, c);
       const NavResult& out = nav.step(test::corridor(2.4).scan(0.0, 0.0, yaw));
       EXPECT_EQ(out.situation, Situation::kFree) << core::method_name(m) << " " << yaw;
       EXPECT_FALSE(out.obstacle_in_safety_radius);
@@ -47,6 +50,27 @@ TEST(Navigator, StraightCorridorAtSeveralAnglesFollowsTheAxis) {
       EXPECT_TRUE(out.axis.valid);
     }
   }
+}
+
+// A wall across the way: the axis lies across the robot (|axis| > 1 rad,
+// ambiguous by pi), so ND's goal is the heading; along a corridor it is the axis.
+TEST(Navigator, NdGoalIsTheHeadingWhenTheAxisLiesAcross) {
+  test::Scene across;
+  across.wall(1.2, -4.0, 1.2, 4.0);
+  NavigatorConfig c;
+  c.safety_radius_m = 2.5f;  // deploy/config/navigator.yaml
+  Nav nav(Method::kNd, c);
+  const NavResult& a = nav.step(across.scan());
+  ASSERT_TRUE(a.axis.valid);
+  EXPECT_GT(std::fabs(a.axis.angle_rad), core::kNdAxisGoalLimitRad);
+  EXPECT_TRUE(a.obstacle_in_safety_radius);
+  EXPECT_EQ(a.nd.goal_rad, 0.0f);
+  Nav along(Method::kNd, c);
+  const NavResult& b = along.step(test::corridor(2.0).scan(0.0, 0.0, 0.3));
+  ASSERT_TRUE(b.axis.valid);
+  EXPECT_LT(std::fabs(b.axis.angle_rad), core::kNdAxisGoalLimitRad);
+  EXPECT_EQ(b.nd.goal_rad, b.axis.angle_rad);
+  EXPECT_NEAR(b.nd.goal_rad, -0.3, 0.05);
 }
 
 TEST(Navigator, NarrowCorridorWithWallsInsideTheRadiusStillGoesStraight) {
@@ -64,7 +88,9 @@ TEST(Navigator, ObstacleAheadIsAvoidedByNdAndPotential) {
   test::Scene scene;
   scene.wall(-5, -1.1, 5, -1.1).wall(-5, 1.5, 5, 1.5).circle(0.9, 0.0, 0.15);
   const std::vector<float> r = scene.scan();
-  Nav nd(Method::kNd);
+  NavigatorConfig deployed;
+  deployed.safety_radius_m = 2.5f;  // deploy/config/navigator.yaml: both walls inside R
+  Nav nd(Method::kNd, deployed);
   const NavResult& a = nd.step(r);
   EXPECT_EQ(a.situation, Situation::kGap);
   EXPECT_GT(a.yaw_rad, 0.1f);  // wider side: left

@@ -3,6 +3,7 @@
 // field-of-view edges, hysteresis, T-junction).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -141,6 +142,13 @@ TEST(Nd, NothingInsideTheRadiusFollowsTheGoal) {
   EXPECT_EQ(out.gap_count, 0u);
   EXPECT_EQ(out.chosen, -1);
   EXPECT_FLOAT_EQ(out.direction_rad, 0.2f);
+  // A goal across the robot (an axis near +/-pi/2) is replaced by the heading.
+  for (float goal : {1.2f, -1.4f}) {
+    const NdResult& across = nd.run(test::corridor(3.0).scan(), 1.0f, goal);
+    EXPECT_EQ(across.goal_rad, 0.0f) << goal;
+    EXPECT_EQ(across.direction_rad, 0.0f) << goal;
+  }
+  EXPECT_FLOAT_EQ(nd.run(test::corridor(3.0).scan(), 1.0f, -0.95f).goal_rad, -0.95f);
 }
 
 TEST(Nd, ObstacleOnTheAxisIsPassedOnTheWiderSide) {
@@ -323,6 +331,134 @@ TEST(Nd, TJunctionGivesAValidDirection) {
       }
     }
   }
+}
+
+// Reference low-safety push (nd.hpp): the strongest obstacle point on each
+// side of the gap's direction sol, within pi/2 of it and nearer than ds.
+double reference_push(const std::vector<float>& r, float radius, double ds, double sol) {
+  const double half_pi = 0.5 * M_PI;
+  double right = 0.0, left = 0.0;
+  for (int i = 0; i < test::kUrgCount; ++i) {
+    const float v = r[static_cast<size_t>(i)];
+    if (!(v >= test::kUrgRangeMin && v <= test::kUrgRangeMax && v < radius) || v >= ds) continue;
+    const double off = std::remainder(test::kUrgAngleMin + i * test::kUrgIncrement - sol, 2 * M_PI);
+    if (std::fabs(off) >= half_pi) continue;
+    const double closeness = 1.0 - v / ds;
+    if (off < 0.0) {
+      right = std::max(right, (half_pi + off) * closeness);
+    } else {
+      left = std::max(left, (half_pi - off) * closeness);
+    }
+  }
+  return right - left;
+}
+
+TEST(Nd, LowSafetyPushesAwayFromTheNearSide) {
+  // 2.4 m corridor, the vehicle 0.45 m from the right wall: only that wall is inside Ds = 1 m.
+  for (double side : {1.0, -1.0}) {
+    test::Scene scene;
+    scene.wall(-5, -0.45 * side, 5, -0.45 * side).wall(-5, 1.95 * side, 5, 1.95 * side);
+    const std::vector<float> r = scene.scan();
+    Nd nd;
+    const NdResult& out = nd.run(r, 2.5f, 0.0f);
+    ASSERT_GE(out.chosen, 0);
+    const double sol = out.gaps[out.chosen].direction_rad;
+    EXPECT_GT(out.safety_push_rad * side, 0.1) << side;  // away from the near wall
+    EXPECT_NEAR(out.safety_push_rad, reference_push(r, 2.5f, 1.0, sol), 1e-3) << side;
+    EXPECT_NEAR(out.direction_rad, sol + out.safety_push_rad, 1e-6);
+    nd.config.security_distance_m = 0.0f;  // off: the gap's own direction
+    const NdResult& off = nd.run(r, 2.5f, 0.0f);
+    EXPECT_EQ(off.safety_push_rad, 0.0f);
+    EXPECT_NEAR(off.direction_rad, sol, 1e-6);
+  }
+}
+
+TEST(Nd, LowSafetyBalancesTwoNearSides) {
+  // Centred in a 1.2 m pipe both walls are inside Ds: the pushes cancel;
+  // off centre the nearer wall wins and the push points to the centre.
+  for (double y : {0.0, 0.1, -0.1, 0.2, -0.2}) {
+    const std::vector<float> r = test::corridor(1.2).scan(0.0, y, 0.0);
+    Nd nd;
+    const NdResult& out = nd.run(r, 2.5f, 0.0f);
+    ASSERT_GE(out.chosen, 0) << y;
+    const double sol = out.gaps[out.chosen].direction_rad;
+    EXPECT_NEAR(out.safety_push_rad, reference_push(r, 2.5f, 1.0, sol), 1e-3) << y;
+    if (y == 0.0) {
+      EXPECT_NEAR(out.safety_push_rad, 0.0, 0.03);
+    } else {
+      EXPECT_LT(out.safety_push_rad * y, -0.001) << y;  // y > 0: nearer the left wall, push right
+    }
+  }
+}
+
+TEST(Nd, GapsAreScoredAgainstTheHeadingNotTheGoal) {
+  // The post scene with goals on either side: every candidate's score is the
+  // width term minus |direction| (the heading is 0), whatever the goal.
+  test::Scene scene;
+  scene.wall(-5, -1.1, 5, -1.1).wall(-5, 1.5, 5, 1.5).circle(1.0, 0.0, 0.15);
+  const std::vector<float> r = scene.scan();
+  Nd nd;
+  const double req = nd.config.required_width_m();
+  for (float goal : {-0.9f, -0.3f, 0.0f, 0.4f, 0.9f}) {
+    const NdResult& out = nd.run(r, 1.6f, goal);
+    ASSERT_GE(out.chosen, 0) << goal;
+    int candidates = 0;
+    for (size_t k = 0; k < out.gap_count; ++k) {
+      const core::NdGap& g = out.gaps[k];
+      if (!g.candidate) continue;
+      ++candidates;
+      const double expected = nd.config.width_gain_rad_per_m *
+                                  std::min(g.width_m - req, double{nd.config.width_cap_m}) -
+                              std::fabs(g.direction_rad);
+      EXPECT_NEAR(g.score, expected, 1e-5) << goal << " gap " << k;
+      EXPECT_LE(g.score, out.gaps[out.chosen].score) << goal;
+    }
+    EXPECT_GE(candidates, 2) << goal;
+  }
+}
+
+TEST(Nd, EmptySectorRulesFollowTheirDefinition) {
+  // Random posts and boxes: every gap with an empty safe sector goes through
+  // the minimum-distance midpoint when it lies in the free sector, else
+  // through the middle of the two clearance bounds.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Nd nd;
+  int midpoint = 0, balanced = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    test::Scene scene = test::corridor(1.6 + 0.8 * std::fabs(u(rng)));
+    for (int k = 0; k < 3; ++k) {
+      const double x = 0.6 + 0.8 * std::fabs(u(rng)), y = 0.8 * u(rng);
+      if (k % 2 == 0) {
+        scene.circle(x, y, 0.05 + 0.1 * std::fabs(u(rng)));
+      } else {
+        scene.box(x, y, x + 0.3, y + 0.3);
+      }
+    }
+    const NdResult& out = nd.run(scene.scan(0.0, 0.2 * u(rng), 0.3 * u(rng)), 2.0f, 0.0f);
+    for (size_t k = 0; k < out.gap_count; ++k) {
+      const core::NdGap& g = out.gaps[k];
+      if (g.rule == core::NdRule::kSector) {
+        EXPECT_LE(g.sector_lo_rad, g.sector_hi_rad);
+        EXPECT_GE(g.direction_rad, g.sector_lo_rad - 1e-6);
+        EXPECT_LE(g.direction_rad, g.sector_hi_rad + 1e-6);
+        continue;
+      }
+      EXPECT_GT(g.sector_lo_rad, g.sector_hi_rad);
+      if (g.rule == core::NdRule::kMidpoint) {
+        ++midpoint;
+        const double mx = 0.5 * (g.closest_lo_m.x + g.closest_hi_m.x);
+        const double my = 0.5 * (g.closest_lo_m.y + g.closest_hi_m.y);
+        EXPECT_NEAR(g.direction_rad, std::atan2(my, mx), 1e-3);
+      } else {
+        ASSERT_EQ(g.rule, core::NdRule::kBalanced);
+        ++balanced;
+        EXPECT_NEAR(g.direction_rad, 0.5 * (g.sector_lo_rad + g.sector_hi_rad), 1e-6);
+      }
+    }
+  }
+  EXPECT_GT(midpoint, 0);
+  EXPECT_GT(balanced, 0);
 }
 
 TEST(Nd, RejectsBadArguments) {

@@ -1,0 +1,19 @@
+# pasillo-sim: the simulated quadcopter in real time, flown by the real DDS
+# chain through a virtual URG-04LX and the firmware app (companion mode) on ptys.
+find_package(CLI11 CONFIG REQUIRED)
+
+# Scan source, ePWM-to-pulse coupling and the judge: no DDS, unit tested.
+add_library(pasillo_sim_coupling STATIC sim_scan_source.cpp pulse_epwm.cpp flight_judge.cpp)
+target_include_directories(pasillo_sim_coupling PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pasillo_sim_coupling PUBLIC pasillo_sim pasillo_urg_emulator
+  pasillo_firmware_app)
+pasillo_target_warnings(pasillo_sim_coupling)
+
+add_library(pasillo_sim_flight STATIC sim_messages.cpp sim_flight.cpp)
+target_link_libraries(pasillo_sim_flight PUBLIC pasillo_sim_coupling pasillo::dds
+  pasillo_firmware_host_port pasillo_serial)
+pasillo_target_warnings(pasillo_sim_flight)
+
+add_executable(pasillo-sim main.cpp)
+target_link_libraries(pasillo-sim PRIVATE pasillo_sim_flight CLI11::CLI11)
+pasillo_target_warnings(pasillo-sim)

@@ -1,0 +1,143 @@
+// pasillo-sim: flies a simulated quadcopter through a scenario in real time,
+// serving a virtual URG-04LX and the firmware's link on ptys so that the real
+// laser, filter, navigator and gateway processes fly it. Ends by itself when
+// the run is judged: exit 0 on success, 1 on failure; 0 after SIGINT/SIGTERM;
+// 2 with one line for a bad option, scenario or configuration.
+#include <signal.h>
+#include <sys/signalfd.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "components/common/dds/component_main.hpp"
+#include "components/common/dds/logging.hpp"
+#include "components/sim/sim_flight.hpp"
+#include "firmware/port/host/firmware_config_loader.hpp"
+#include "sim/scenario.hpp"
+
+namespace {
+
+constexpr const char* kName = "pasillo-sim";
+
+int usage_error(const std::string& message, bool hint) {
+  return pasillo::dds::usage_error(kName, message, hint);
+}
+
+// The file name without folder and extension, for a scenario without a family name.
+std::string label_of(const pasillo::sim::Scenario& scenario, const std::string& path) {
+  if (!scenario.family.empty()) return scenario.family;
+  std::string name = path.substr(path.find_last_of('/') + 1);
+  return name.substr(0, name.find_last_of('.'));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  namespace dds = pasillo::dds;
+  namespace sim = pasillo::sim;
+  namespace simproc = pasillo::simproc;
+  namespace firmware = pasillo::firmware;
+  namespace core = pasillo::core;
+  CLI::App app{
+      "Flies a simulated quadcopter in real time: a virtual URG-04LX and the firmware's link "
+      "on ptys, rt/sim_state and rt/sim_world, a trajectory CSV.",
+      kName};
+  std::string scenario_path;
+  std::string config_path;
+  uint64_t seed = 1;
+  simproc::SimFlightOptions options;
+  dds::NodeOptions node_options;
+  node_options.name = kName;
+  app.add_option("--scenario", scenario_path, "scenario file (sim/scenarios/*.yaml)")->required();
+  app.add_option("--seed", seed, "variant seed (world) and noise seed (default 1)");
+  app.add_option("--laser-link", options.laser_link, "symlink made to the URG-04LX pty");
+  app.add_option("--link", options.link, "symlink made to the firmware's link UART pty");
+  app.add_option("--trajectory", options.trajectory_path, "CSV of the flight (20 rows/s)");
+  app.add_option("--config", config_path, "firmware YAML (deploy/config/firmware.yaml)");
+  app.add_option("--time-limit-s", options.time_limit_s,
+                 "time limit of the flight [s] (0 or none: the scenario's)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--speed-m-s", options.speed_m_s,
+                 "forward speed the pilot holds [m/s] (< 0 or none: the scenario's)")
+      ->check(CLI::Range(-1.0, 5.0));
+  app.add_option("--wait-for-link-s", options.wait_for_link_s,
+                 "hold still until the firmware's first valid set-point, at most this [s] "
+                 "(0: fly at once)")
+      ->check(CLI::Range(0.0, 3600.0));
+  dds::add_dds_options(app, node_options);
+  if (auto status = dds::parse_options(app, argc, argv, kName)) return *status;
+  options.seed = seed;
+  if (!(options.time_limit_s > 0.0)) options.time_limit_s = -1.0;
+
+  sim::Scenario scenario;
+  try {
+    scenario = sim::ScenarioFamily::load(scenario_path).instantiate(seed);
+  } catch (const std::exception& e) {  // ScenarioError, or a file yaml-cpp cannot read
+    return usage_error(std::string("--scenario: ") + e.what(), false);
+  }
+  options.label = label_of(scenario, scenario_path);
+  firmware::FirmwareConfig firmware_config;
+  if (!config_path.empty()) {
+    try {
+      firmware_config = firmware::host::load_firmware_config(config_path);
+    } catch (const firmware::host::FirmwareConfigError& e) {
+      return usage_error(std::string("--config: ") + e.what(), false);
+    }
+  }
+  firmware_config.mode = core::link::FirmwareMode::kCompanion;
+  const core::ConfigCheck check = firmware_config.validate();
+  if (!check.is_ok()) {
+    return usage_error(std::string("--config: ") + check.field + ": " + check.reason, false);
+  }
+
+  // Signals are taken from a signalfd: block them before any thread (DDS, emulator) starts.
+  sigset_t mask;
+  sigemptyset(&mask);
+  sigaddset(&mask, SIGINT);
+  sigaddset(&mask, SIGTERM);
+  if (sigprocmask(SIG_BLOCK, &mask, nullptr) != 0) {
+    std::fprintf(stderr, "%s: cannot block signals\n", kName);
+    return 1;
+  }
+  signal(SIGPIPE, SIG_IGN);
+  const int stop_fd = signalfd(-1, &mask, SFD_CLOEXEC | SFD_NONBLOCK);
+  if (stop_fd < 0) {
+    std::fprintf(stderr, "%s: cannot create a signalfd\n", kName);
+    return 1;
+  }
+
+  auto log = dds::make_logger("sim");
+  int code = 1;
+  try {
+    simproc::SimFlight flight(scenario, firmware_config, options, node_options, log);
+    flight.open();
+    const simproc::FlightReport r = flight.run(stop_fd);
+    if (r.interrupted) {
+      log->info("stopping on a signal at t_s={:.2f}", r.status.time_s);
+      code = 0;
+    } else {
+      log->info(
+          "summary outcome={} success={} time_s={:.2f} min_clearance_m={:.3f} progress={:.2f} "
+          "realtime_factor={:.3f} wait_s={:.2f} scans={} setpoints={} pwm_writes={} "
+          "watchdog_trips={} late_skips={} trajectory={}",
+          r.status.outcome, r.status.success, r.status.time_s, r.status.min_clearance_m,
+          r.status.progress, r.realtime_factor, r.wait_s, r.scans, r.setpoints, r.pwm_writes,
+          r.watchdog_trips, r.late_skips,
+          options.trajectory_path.empty() ? "-" : options.trajectory_path);
+      code = r.status.success ? 0 : 1;
+    }
+  } catch (const simproc::SetupError& e) {
+    code = usage_error(e.what(), false);
+  } catch (const dds::DdsError& e) {
+    code = usage_error(e.what(), false);
+  } catch (const std::invalid_argument& e) {
+    code = usage_error(std::string("--scenario: ") + e.what(), false);
+  } catch (const std::exception& e) {
+    log->error("failed error=\"{}\"", e.what());
+    code = 1;
+  }
+  ::close(stop_fd);
+  return code;
+}

@@ -1,0 +1,251 @@
+// SimFlight: sets up the ptys, the firmware app and DDS, then runs the real-time
+// loop (poll <= 2 ms, firmware step, vehicle steps due, judge, publish).
+#include "components/sim/sim_flight.hpp"
+
+#include <poll.h>
+#include <sys/eventfd.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <utility>
+
+#include "components/sim/sim_messages.hpp"
+#include "components/sim/sim_scan_source.hpp"
+#include "core/link/messages.hpp"
+
+namespace pasillo {
+namespace simproc {
+
+namespace {
+
+using SteadyClock = std::chrono::steady_clock;
+
+double seconds(SteadyClock::duration d) {
+  return std::chrono::duration<double>(d).count();
+}
+
+sim::VehicleConfig vehicle_config(const sim::Scenario& scenario, double speed_m_s) {
+  sim::VehicleConfig c = scenario.vehicle;
+  if (speed_m_s >= 0.0) c.speed_m_s = speed_m_s;
+  return c;
+}
+
+}  // namespace
+
+SimFlight::SimFlight(sim::Scenario scenario, const firmware::FirmwareConfig& firmware,
+                     SimFlightOptions options, dds::NodeOptions node_options,
+                     std::shared_ptr<spdlog::logger> log)
+    : scenario_(std::move(scenario)),
+      firmware_config_(firmware),
+      options_(std::move(options)),
+      node_options_(std::move(node_options)),
+      log_(std::move(log)),
+      vehicle_config_(vehicle_config(scenario_, options_.speed_m_s)),
+      vehicle_(vehicle_config_, scenario_.start, options_.seed),
+      judge_(scenario_, options_.time_limit_s),
+      pose_(std::make_shared<SharedPose>(scenario_.start)) {
+  firmware_config_.mode = core::link::FirmwareMode::kCompanion;
+  judge_.observe(sim::Vec2{scenario_.start.x, scenario_.start.y}, 0.0);
+}
+
+SimFlight::~SimFlight() {
+  if (emulator_thread_.joinable()) {
+    const uint64_t one = 1;
+    (void)!::write(emulator_stop_fd_, &one, sizeof one);
+    emulator_thread_.join();
+  }
+  if (emulator_stop_fd_ >= 0) ::close(emulator_stop_fd_);
+  if (trajectory_ != nullptr) std::fclose(trajectory_);
+}
+
+void SimFlight::open() {
+  std::string error;
+  if (!options_.trajectory_path.empty()) {
+    trajectory_ = std::fopen(options_.trajectory_path.c_str(), "w");
+    if (trajectory_ == nullptr) {
+      throw SetupError("--trajectory " + options_.trajectory_path + ": cannot be written");
+    }
+    std::fprintf(trajectory_,
+                 "t_s,x_m,y_m,yaw_rad,yaw_rate_rad_s,pulse_us,setpoint_yaw_rad,clearance_m,"
+                 "min_clearance_m,progress,failsafe\n");
+  }
+  if (!link_pty_.open(options_.link_baud, options_.link, &error)) {
+    throw SetupError("--link " + options_.link + ": " + error);
+  }
+
+  node_ = std::make_unique<dds::Node>(node_options_);
+  state_writer_ = node_->make_writer<pasillo::msg::SimStatePubSubType>("rt/sim_state", "telemetry");
+  world_writer_ = node_->make_writer<pasillo::msg::SimWorldPubSubType>("rt/sim_world", "state");
+  world_writer_->write(make_world_message(scenario_, options_.label));
+  node_->make_reader<pasillo::msg::NavTelemetryPubSubType>(
+      "rt/nav_telemetry", "telemetry",
+      [this](const pasillo::msg::NavTelemetry& m, const eprosima::fastdds::dds::SampleInfo&) {
+        navigator_seen_.store(true);
+        if (m.situation() != static_cast<uint8_t>(core::Situation::kBlocked)) return;
+        std::lock_guard<std::mutex> lock(nav_mutex_);
+        if (!blocked_pending_) {
+          blocked_pending_ = true;
+          blocked_yaw_rad_ = m.yaw_rad();
+        }
+      });
+
+  link_sci_ = std::make_unique<firmware::host::FdSciPort>(link_pty_.master_fd());
+  firmware::PwmTiming timing{};
+  if (firmware::compute_pwm_timing(firmware_config_.pwm.sysclkout_hz,
+                                   firmware_config_.pwm.frequency_hz,
+                                   &timing) != core::Status::kOk) {
+    throw SetupError("--config: pwm: no ePWM time base fits");
+  }
+  pwm_ = std::make_unique<PulseEpwm>(timing, firmware_config_.pwm.neutral_us);
+  firmware::hal::Hal hal{&clock_, link_sci_.get(), nullptr, pwm_.get(), &gate_, nullptr, nullptr};
+  app_ = std::make_unique<firmware::App>(firmware_config_, hal);
+  const core::ConfigCheck started = app_->start();
+  if (!started.is_ok()) {
+    throw SetupError(std::string("--config: ") + started.field + ": " + started.reason);
+  }
+
+  auto source = std::make_unique<SimScanSource>(std::make_shared<const sim::World>(scenario_.world),
+                                                scenario_.sensor, options_.seed, pose_);
+  scan_source_ = source.get();
+  urg::UrgEmulatorOptions emulator_options;
+  emulator_options.pty_link = options_.laser_link;
+  const long period_ms = std::lround(scenario_.sensor.scan_period_s * 1000.0);
+  emulator_options.scan_period_ms =
+      static_cast<int>(std::clamp(period_ms, 1L, static_cast<long>(urg::kMaxScanPeriodMs)));
+  emulator_ = std::make_unique<urg::UrgEmulator>(emulator_options, std::move(source));
+  if (!emulator_->open(&error))
+    throw SetupError("--laser-link " + options_.laser_link + ": " + error);
+  emulator_stop_fd_ = ::eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
+  if (emulator_stop_fd_ < 0) throw SetupError("cannot create an eventfd");
+  emulator_thread_ = std::thread([this] {
+    emulator_code_.store(emulator_->run(emulator_stop_fd_));
+    emulator_done_.store(true);
+  });
+  log_->info("ready scenario={} seed={} laser={} link={} speed_m_s={} time_limit_s={}",
+             options_.label, options_.seed, emulator_->client_path(), link_pty_.client_path(),
+             vehicle_config_.speed_m_s, judge_.time_limit_s());
+}
+
+void SimFlight::publish_state(bool flying) {
+  fill_state_message(options_.label, options_.seed, vehicle_.state(),
+                     flying ? vehicle_config_.speed_m_s : 0.0, pwm_->pulse_us(), judge_.status(),
+                     &state_msg_);
+  state_writer_->write(state_msg_);
+}
+
+void SimFlight::write_row() {
+  if (trajectory_ == nullptr) return;
+  const sim::VehicleState& v = vehicle_.state();
+  const FlightStatus& s = judge_.status();
+  const firmware::AppStatus a = app_->status();
+  std::fprintf(trajectory_, "%.3f,%.4f,%.4f,%.4f,%.4f,%.1f,%.4f,%.4f,%.4f,%.4f,%d\n", s.time_s,
+               v.pose.x, v.pose.y, v.pose.yaw, v.yaw_rate_rad_s, pwm_->pulse_us(),
+               static_cast<double>(a.yaw_rad), s.clearance_m, s.min_clearance_m, s.progress,
+               (a.flags & core::link::kTelemetryFailsafe) != 0 ? 1 : 0);
+}
+
+void SimFlight::take_navigation() {
+  bool blocked = false;
+  double yaw = 0.0;
+  {
+    std::lock_guard<std::mutex> lock(nav_mutex_);
+    blocked = blocked_pending_;
+    yaw = blocked_yaw_rad_;
+    blocked_pending_ = false;
+  }
+  if (!blocked) return;
+  const sim::Pose p = vehicle_.state().pose;
+  judge_.on_navigation(static_cast<uint8_t>(core::Situation::kBlocked), yaw, sim::Vec2{p.x, p.y});
+}
+
+FlightReport SimFlight::run(int stop_fd) {
+  FlightReport report;
+  const auto step = std::chrono::duration_cast<SteadyClock::duration>(
+      std::chrono::duration<double>(options_.step_s));
+  const auto publish_period = std::chrono::duration_cast<SteadyClock::duration>(
+      std::chrono::duration<double>(options_.publish_period_s));
+  const auto wall_start = SteadyClock::now();
+  bool flying = !(options_.wait_for_link_s > 0.0);
+  SteadyClock::time_point run_start = wall_start;
+  SteadyClock::time_point next_step = wall_start + step;
+  SteadyClock::time_point next_publish = wall_start;
+  PwmDrivenVehicle driven(*pwm_, vehicle_);
+  if (!flying) {
+    log_->info("holding still until the first set-point (at most {} s)", options_.wait_for_link_s);
+  }
+
+  while (!judge_.status().finished) {
+    pollfd fds[2] = {pollfd{link_pty_.master_fd(), POLLIN, 0}, pollfd{stop_fd, POLLIN, 0}};
+    ::poll(fds, 2, 2);
+    if ((fds[1].revents & POLLIN) != 0) {
+      report.interrupted = true;
+      break;
+    }
+    app_->step();
+    const auto now = SteadyClock::now();
+    if (!flying) {
+      // The gateway sends neutral set-points before any rt/yaw_cmd: the flight starts once the
+      // firmware drives its output and a navigator is steering.
+      if ((app_->status().flags & core::link::kTelemetryFailsafe) == 0 && navigator_seen_.load()) {
+        flying = true;
+        run_start = now;
+        next_step = now + step;
+        report.wait_s = seconds(now - wall_start);
+        log_->info("first set-point after {:.2f} s: the flight starts", report.wait_s);
+      } else if (seconds(now - wall_start) > options_.wait_for_link_s) {
+        judge_.fail("no_setpoint");
+        log_->error("no valid set-point within --wait-for-link-s {}", options_.wait_for_link_s);
+      }
+    } else {
+      int caught_up = 0;
+      while (next_step <= now && !judge_.status().finished) {
+        driven.step(options_.step_s);
+        ++report.steps;
+        const sim::Pose p = vehicle_.state().pose;
+        pose_->set(p);
+        judge_.observe(sim::Vec2{p.x, p.y}, static_cast<double>(report.steps) * options_.step_s);
+        next_step += step;
+        if (++caught_up > 50) {  // more than 0.5 s behind: do not race to catch up
+          ++report.late_skips;
+          next_step = now + step;
+          break;
+        }
+      }
+      take_navigation();
+    }
+    if (emulator_done_.load() && !judge_.status().finished) {
+      judge_.fail("laser_emulator_failed");
+      log_->error("the emulated URG-04LX stopped with status {}", emulator_code_.load());
+    }
+    if (now >= next_publish || judge_.status().finished) {
+      publish_state(flying);
+      if (flying) write_row();
+      next_publish += publish_period;
+      if (next_publish < now) next_publish = now + publish_period;
+    }
+  }
+  const auto end = SteadyClock::now();
+  if (judge_.status().finished) {
+    // The last state is best effort: repeat it so that a reader does not miss "finished".
+    for (int i = 0; i < 5; ++i) {
+      publish_state(flying);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+  report.status = judge_.status();
+  report.wall_s = flying ? seconds(end - run_start) : 0.0;
+  report.realtime_factor = report.wall_s > 0.0
+                               ? static_cast<double>(report.steps) * options_.step_s / report.wall_s
+                               : 0.0;
+  report.scans = scan_source_ != nullptr ? scan_source_->scans() : 0;
+  report.pwm_writes = pwm_->writes();
+  report.setpoints = app_->link_stats().messages_good;
+  report.watchdog_trips = app_->status().watchdog_trips;
+  if (trajectory_ != nullptr) std::fflush(trajectory_);
+  return report;
+}
+
+}  // namespace simproc
+}  // namespace pasillo
