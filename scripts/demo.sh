@@ -25,8 +25,8 @@ if [[ "${1:-}" == "offline" ]]; then
     "$shared/data/real/urg04lx-breezyslam/exp1.dat"
 fi
 
-scenario=gallery
-seed=3
+scenario=two_obstacles
+seed=1
 method=nd
 out=$root/out/flight  # /out/ is in .gitignore
 while [[ $# -gt 0 ]]; do
@@ -65,8 +65,10 @@ if [[ -z "$summary" ]]; then
   exit 1
 fi
 echo "outcome:        $(field outcome) (success $(field success), launch exit $status)"
+echo "distance flown: $(field distance_m) m"
 echo "flight time:    $(field time_s) s (real-time factor $(field realtime_factor))"
 echo "min clearance:  $(field min_clearance_m) m (centre to the nearest surface)"
+echo "collisions:     $(field collisions)"
 echo "video:          $out/flight.avi"
 echo "snapshot:       $out/flight.png"
 echo "trajectory:     $out/trajectory.csv"

@@ -61,6 +61,9 @@ double FlightJudge::progress_at(sim::Vec2 p) const {
 
 const FlightStatus& FlightJudge::observe(sim::Vec2 p, double t_s) {
   if (status_.finished) return status_;
+  if (has_last_) status_.distance_m += std::hypot(p.x - last_.x, p.y - last_.y);
+  last_ = p;
+  has_last_ = true;
   status_.time_s = t_s;
   status_.clearance_m = scenario_.world.clearance(p);
   status_.min_clearance_m = std::min(status_.min_clearance_m, status_.clearance_m);

@@ -28,6 +28,7 @@ struct FlightStatus {
   double clearance_m = 0.0;       ///< [m] centre to the nearest surface, last observation
   double min_clearance_m = 0.0;   ///< [m] smallest clearance so far (+inf before any)
   double progress = 0.0;          ///< [-] 0 at the start .. 1 at the goal
+  double distance_m = 0.0;        ///< [m] path length flown so far
 };
 
 /// Judges one flight; observe() after every vehicle step.
@@ -56,6 +57,8 @@ class FlightJudge {
   sim::Vec2 target_;
   double start_distance_;
   FlightStatus status_;
+  bool has_last_ = false;
+  sim::Vec2 last_;
 };
 
 }  // namespace simproc

@@ -119,13 +119,14 @@ int main(int argc, char** argv) {
       code = 0;
     } else {
       log->info(
-          "summary outcome={} success={} time_s={:.2f} min_clearance_m={:.3f} progress={:.2f} "
+          "summary outcome={} success={} time_s={:.2f} distance_m={:.2f} min_clearance_m={:.3f} "
+          "collisions={} progress={:.2f} "
           "realtime_factor={:.3f} wait_s={:.2f} scans={} setpoints={} pwm_writes={} "
           "watchdog_trips={} late_skips={} trajectory={}",
-          r.status.outcome, r.status.success, r.status.time_s, r.status.min_clearance_m,
-          r.status.progress, r.realtime_factor, r.wait_s, r.scans, r.setpoints, r.pwm_writes,
-          r.watchdog_trips, r.late_skips,
-          options.trajectory_path.empty() ? "-" : options.trajectory_path);
+          r.status.outcome, r.status.success, r.status.time_s, r.status.distance_m,
+          r.status.min_clearance_m, r.status.collision ? 1 : 0, r.status.progress,
+          r.realtime_factor, r.wait_s, r.scans, r.setpoints, r.pwm_writes, r.watchdog_trips,
+          r.late_skips, options.trajectory_path.empty() ? "-" : options.trajectory_path);
       code = r.status.success ? 0 : 1;
     }
   } catch (const simproc::SetupError& e) {

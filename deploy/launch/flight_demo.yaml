@@ -6,8 +6,8 @@
 # success, 1 on failure).
 #   pasillo launch deploy/launch/flight_demo.yaml --arg scenario=.../gap.yaml --arg seed=2
 args:
-  scenario: ${launch_dir}/../../sim/scenarios/gallery.yaml
-  seed: "3"
+  scenario: ${launch_dir}/../../sim/scenarios/two_obstacles.yaml
+  seed: "1"
   method: nd
   out: ${launch_dir}/../../out/flight   # /out/ is in .gitignore
   time_limit_s: "0"                     # 0: the scenario's

@@ -4,6 +4,8 @@
 // figures are in docs/SIMULATION.md (pasillo sim batch), not here.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <string>
 #include <vector>
 
@@ -76,6 +78,26 @@ TEST(ClosedLoop, NdMeetsTheTargetInEveryFamily) {
     const BatchSummary s = run_batch(family(name), loop(core::Method::kNd), 1, 5);
     EXPECT_GE(s.rms_centering_m, 0.0) << name;  // every one of these declares a centre line
     EXPECT_LT(s.rms_centering_m, 0.4) << name;
+  }
+}
+
+// Every family with every method on a few seeds: the baselines are flown and
+// summarised like ND (their rates are in docs/SIMULATION.md, not asserted),
+// and in every batch ND does at least as well as each baseline.
+TEST(ClosedLoop, EveryFamilyWithEveryMethodIsFlownAndSummarised) {
+  for (const char* name : {"gallery", "gap", "two_obstacles", "door", "t_junction", "cross",
+                           "l_corner", "pipe", "dead_end"}) {
+    const BatchSummary nd = run_batch(family(name), loop(core::Method::kNd), 1, 3);
+    for (core::Method m : {core::Method::kAxis, core::Method::kPotential}) {
+      const BatchSummary s = run_batch(family(name), loop(m), 1, 3);
+      EXPECT_EQ(s.runs, 3u) << name << " " << core::method_name(m);
+      EXPECT_EQ(s.method, core::method_name(m));
+      EXPECT_EQ(s.successes + s.failing_seeds.size(), 3u) << name;
+      EXPECT_TRUE(std::isfinite(s.min_clearance_m)) << name << " " << core::method_name(m);
+      EXPECT_GT(s.simulated_s, 0.0) << name;
+      EXPECT_GE(nd.successes, s.successes) << name << " " << core::method_name(m);
+    }
+    EXPECT_EQ(nd.successes, 3u) << name << failures(nd);
   }
 }
 

@@ -52,8 +52,9 @@ TEST(FlightDemoLaunch, EndsWithTheFlightAndLeavesVideoSnapshotAndNoProcess) {
   std::smatch m;
   ASSERT_TRUE(std::regex_search(
       log, m,
-      std::regex("summary outcome=goal success=true time_s=([0-9.]+) "
-                 "min_clearance_m=([0-9.]+) progress=[0-9.]+ realtime_factor=([0-9.]+)")))
+      std::regex("summary outcome=goal success=true time_s=([0-9.]+) distance_m=[0-9.]+ "
+                 "min_clearance_m=([0-9.]+) collisions=0 progress=[0-9.]+ "
+                 "realtime_factor=([0-9.]+)")))
       << log;
   std::printf(
       "flight_demo.yaml on short_gallery: time %s s, min clearance %s m, real-time "

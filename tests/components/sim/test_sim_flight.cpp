@@ -62,14 +62,24 @@ int exit_code(const std::optional<int>& status) {
   return status && WIFEXITED(*status) ? WEXITSTATUS(*status) : -1;
 }
 
-TEST(SimFlight, GalleryFlownByTheRealChainReachesTheGoalWithoutCollision) {
+// The thesis's three field tests: a gallery with no obstacles, the way blocked
+// with one passable gap, a gallery with two obstacles.
+struct Flight {
+  const char* family;
+  const char* seed;
+};
+class ThesisFlight : public ::testing::TestWithParam<Flight> {};
+
+TEST_P(ThesisFlight, FlownByTheRealChainReachesTheGoalWithoutCollision) {
+  const Flight flight = GetParam();
+  const std::string scenario = std::string("sim/scenarios/") + flight.family + ".yaml";
   kit::ShmGuard shm;
   kit::LoopbackDomain domain("sim_flight");
   auto states = domain.sample<pasillo::msg::SimStatePubSubType>("rt/sim_state", "telemetry");
   simtest::TempDir dir;
   ASSERT_FALSE(dir.path().empty());
-  ChildProcess sim({PASILLO_SIM, "--scenario", source_path("sim/scenarios/gallery.yaml"), "--seed",
-                    "3", "--laser-link", dir.path() + "/urg", "--link", dir.path() + "/link",
+  ChildProcess sim({PASILLO_SIM, "--scenario", source_path(scenario), "--seed", flight.seed,
+                    "--laser-link", dir.path() + "/urg", "--link", dir.path() + "/link",
                     "--trajectory", dir.path() + "/flight.csv", "--config",
                     source_path("deploy/config/firmware.yaml"), "--wait-for-link-s", "30"},
                    domain.env());
@@ -81,7 +91,7 @@ TEST(SimFlight, GalleryFlownByTheRealChainReachesTheGoalWithoutCollision) {
   auto world = domain.sample<pasillo::msg::SimWorldPubSubType>("rt/sim_world", "state");
   EXPECT_TRUE(world->wait_for(1, 20.0));
   if (world->count() > 0) {
-    EXPECT_EQ(world->last()->scenario(), "gallery");
+    EXPECT_EQ(world->last()->scenario(), flight.family);
     EXPECT_GE(world->last()->walls().size(), 3u);
     EXPECT_EQ(world->last()->goal().size(), 4u);
   }
@@ -109,16 +119,18 @@ TEST(SimFlight, GalleryFlownByTheRealChainReachesTheGoalWithoutCollision) {
   // One summary line with the figures; the trajectory has a row per 50 ms.
   std::smatch m;
   const std::regex summary(
-      "summary outcome=goal success=true time_s=([0-9.]+) min_clearance_m=([0-9.]+) "
-      "progress=[0-9.]+ realtime_factor=([0-9.]+)");
+      "summary outcome=goal success=true time_s=([0-9.]+) distance_m=([0-9.]+) "
+      "min_clearance_m=([0-9.]+) collisions=0 progress=[0-9.]+ realtime_factor=([0-9.]+)");
   ASSERT_TRUE(std::regex_search(log, m, summary)) << log;
   std::printf(
-      "gallery (seed 3) flown by the chain: time %s s, min clearance %s m, real-time "
-      "factor %s, %zu rt/sim_state samples\n",
-      m[1].str().c_str(), m[2].str().c_str(), m[3].str().c_str(), states->count());
+      "%s (seed %s) flown by the chain: time %s s, distance %s m, min clearance %s m, "
+      "real-time factor %s, %zu rt/sim_state samples\n",
+      flight.family, flight.seed, m[1].str().c_str(), m[2].str().c_str(), m[3].str().c_str(),
+      m[4].str().c_str(), states->count());
   // Real time by construction: steps are integrated when due, never ahead (a busy machine
   // only makes it skip behind, so the lower bound is loose).
-  const double rtf = std::stod(m[3].str());
+  const double rtf = std::stod(m[4].str());
+  EXPECT_GT(std::stod(m[2].str()), 5.0);  // it flew the scenario, not a hop
   EXPECT_GT(rtf, 0.5);
   EXPECT_LT(rtf, 1.01);
   std::ifstream csv(dir.path() + "/flight.csv");
@@ -132,6 +144,13 @@ TEST(SimFlight, GalleryFlownByTheRealChainReachesTheGoalWithoutCollision) {
   for (auto& p : chain) EXPECT_EQ(p->terminate(10.0), std::optional<int>(0));
   EXPECT_TRUE(shm.new_files().empty());
 }
+
+INSTANTIATE_TEST_SUITE_P(Thesis, ThesisFlight,
+                         ::testing::Values(Flight{"gallery", "3"}, Flight{"gap", "3"},
+                                           Flight{"two_obstacles", "1"}),
+                         [](const ::testing::TestParamInfo<Flight>& param_info) {
+                           return std::string(param_info.param.family);
+                         });
 
 TEST(SimFlight, BadInputExitsTwoWithOneLine) {
   const std::vector<std::vector<std::string>> cases = {
