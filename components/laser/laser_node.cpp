@@ -90,6 +90,7 @@ bool LaserNode::wait_or_stop(double seconds) {
 }
 
 void LaserNode::publish_state(const std::string& error) {
+  last_state_ = std::chrono::steady_clock::now();
   pasillo::msg::LaserState msg;
   msg.stamp(dds::now_time());
   msg.state(static_cast<uint8_t>(state_.load()));
@@ -106,6 +107,7 @@ void LaserNode::enter(LaserStateKind state, const std::string& error) {
                error.empty() ? "" : " error=", error);
   }
   state_ = state;
+  last_error_ = error;
   publish_state(error);
 }
 
@@ -137,10 +139,15 @@ void LaserNode::publish_scan(const ScanSample& sample) {
   if (scan_writer_->write(scan_msg_)) ++published_;
 }
 
+// Period of the rt/laser_state samples between state changes.
+constexpr std::chrono::seconds kStatePeriod{1};
+
 void LaserNode::run() {
   double backoff = options_.backoff_min_s;
   bool want_sending = false;
   while (!stop_.load()) {
+    // rt/laser_state on every change (enter) and once per second, with the counters.
+    if (std::chrono::steady_clock::now() - last_state_ >= kStatePeriod) publish_state(last_error_);
     uint8_t command = 0;
     {
       std::lock_guard<std::mutex> lock(mutex_);

@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -86,6 +87,8 @@ class LaserNode {
   std::atomic<uint64_t> published_{0};
   std::atomic<uint64_t> rejected_{0};
   std::atomic<uint64_t> reconnects_{0};
+  std::string last_error_;                              // error of the current state
+  std::chrono::steady_clock::time_point last_state_{};  // last rt/laser_state sample
   std::unique_ptr<dds::Node> node_;
   dds::Writer<sensor_msgs::msg::LaserScanPubSubType>* scan_writer_ = nullptr;
   dds::Writer<pasillo::msg::LaserStatePubSubType>* state_writer_ = nullptr;

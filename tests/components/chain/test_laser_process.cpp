@@ -79,6 +79,10 @@ class LaserProcess : public ::testing::Test {
         [this](const pasillo::msg::LaserState& m, const eprosima::fastdds::dds::SampleInfo&) {
           state_ = m.state();
           if (m.state() == 0 && !m.error().empty()) ++errors_seen_;
+          if (m.state() == 2) {
+            ++sending_samples_;
+            sending_frames_good_ = m.frames_good();
+          }
         });
   }
   void TearDown() override {
@@ -106,6 +110,8 @@ class LaserProcess : public ::testing::Test {
   std::vector<std::vector<float>> scans_;
   std::atomic<int> state_{-1};
   std::atomic<int> errors_seen_{0};
+  std::atomic<int> sending_samples_{0};           // rt/laser_state samples in SENDING
+  std::atomic<uint32_t> sending_frames_good_{0};  // frames_good of the last of them
 };
 
 TEST_F(LaserProcess, ScansOnDdsEqualTheLog) {
@@ -123,6 +129,19 @@ TEST_F(LaserProcess, ScansOnDdsEqualTheLog) {
   for (std::size_t k = 0; k < scans_.size() && base + k < want.size(); ++k) {
     EXPECT_TRUE(same(scans_[k], want[base + k])) << "sample " << k << " vs log scan " << base + k;
   }
+  EXPECT_EQ(laser.terminate(), 0) << laser.stderr_text();
+  EXPECT_EQ(emu->terminate(), 0);
+}
+
+TEST_F(LaserProcess, StatePublishedEverySecondWithTheCounters) {
+  auto emu = emulator();
+  kit::ChildProcess laser({PASILLO_LASER, "--port", link_}, env_);
+  ASSERT_TRUE(kit::wait_until([&] { return state_.load() == 2; }, 20.0)) << laser.stderr_text();
+  const int first = sending_samples_.load();
+  // While streaming, no state change: still a sample per second, counting frames.
+  ASSERT_TRUE(kit::wait_until([&] { return sending_samples_.load() >= first + 2; }, 10.0))
+      << laser.stderr_text();
+  EXPECT_GT(sending_frames_good_.load(), 0u);
   EXPECT_EQ(laser.terminate(), 0) << laser.stderr_text();
   EXPECT_EQ(emu->terminate(), 0);
 }
