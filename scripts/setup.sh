@@ -17,6 +17,8 @@ packages=(
   libopencv-dev xvfb x11-apps xdotool
   # portable-core cross check (Cortex-M4 as a stand-in for a non-x86 target)
   gcc-arm-none-eabi binutils-arm-none-eabi libnewlib-arm-none-eabi
+  # deployment: two-host test (network namespaces, veth, loss), unit checks, DDS Security material
+  iproute2 nftables systemd openssl libssl-dev
 )
 
 missing=()

@@ -30,9 +30,10 @@ struct NavOfflineOptions {
 
 /// Where a live command joins DDS (shared by every live subcommand).
 struct DdsOptions {
-  int domain_id = -1;                ///< DDS domain 0..232; < 0: $ROS_DOMAIN_ID, else 0
-  std::string profile = "loopback";  ///< participant profile in <profiles_dir>/<profile>.xml
-  std::string profiles_dir;          ///< empty: $PASILLO_PROFILES_DIR, else the source tree's
+  int domain_id = -1;        ///< DDS domain 0..232; < 0: $ROS_DOMAIN_ID, else 0
+  std::string profile;       ///< participant profile; empty: $PASILLO_DDS_PROFILE or loopback
+  std::string identity;      ///< secure profile identity; empty: $PASILLO_IDENTITY or "operator"
+  std::string profiles_dir;  ///< empty: $PASILLO_PROFILES_DIR, else the source tree's
 };
 
 /// Options of `pasillo topic list`.

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <memory>
 
@@ -19,6 +20,9 @@ dds::NodeOptions node_options(const DdsOptions& options, const std::string& name
   dds::NodeOptions node;
   node.name = name;
   node.profile = options.profile;
+  node.identity = options.identity.empty() && std::getenv("PASILLO_IDENTITY") == nullptr
+                      ? std::string("operator")
+                      : options.identity;
   node.profiles_dir = options.profiles_dir;
   node.domain_id = options.domain_id;
   return node;

@@ -14,7 +14,10 @@ namespace {
 void add_dds_options(CLI::App* cmd, pasillo::cli::DdsOptions* dds) {
   cmd->add_option("--domain", dds->domain_id, "DDS domain id (default: $ROS_DOMAIN_ID, else 0)")
       ->check(CLI::Range(0, 232));
-  cmd->add_option("--profile", dds->profile, "participant profile (default loopback)");
+  cmd->add_option("--profile", dds->profile,
+                  "participant profile (default $PASILLO_DDS_PROFILE or loopback)");
+  cmd->add_option("--identity", dds->identity,
+                  "secure profile identity (default $PASILLO_IDENTITY or operator)");
   cmd->add_option("--profiles-dir", dds->profiles_dir,
                   "folder of qos.xml and <profile>.xml (default: $PASILLO_PROFILES_DIR, else the "
                   "source tree's deploy/profiles)");

@@ -35,10 +35,16 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 1000000));
   app.add_option("--grid-every", identity.grid_every,
                  "attach the potential grid to rt/nav_telemetry every N scans (0: never)");
+  double hold_ms = 0.0;
+  app.add_option("--hold-ms", hold_ms,
+                 "while scans are missing, re-send the last command every 100 ms, fading it to "
+                 "neutral over this time (0: off; for a navigator across a lossy link)")
+      ->check(CLI::Range(0.0, 2000.0));
   app.add_option("--config", config_path, "YAML file with the navigator parameters");
   pasillo::dds::add_dds_options(app, options);
   if (auto status = pasillo::dds::parse_options(app, argc, argv, kName)) return *status;
   if (identity.id.empty()) return usage_error("--id: must not be empty", true);
+  identity.hold.hold_s = hold_ms / 1e3;
   if (identity.active_strength <= identity.standby_strength) {
     return usage_error("--active-strength must be greater than --strength", true);
   }

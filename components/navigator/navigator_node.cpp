@@ -12,6 +12,12 @@ namespace {
 constexpr double kDefaultPeriodS = 0.1;  // URG-04LX scan period, for the first scan [s]
 constexpr double kMaxPeriodS = 1.0;      // a longer gap restarts the rate limit's clock [s]
 
+constexpr auto kHoldTick = std::chrono::milliseconds(10);  // hold re-send resolution
+
+double monotonic_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 double stamp_seconds(const builtin_interfaces::msg::Time& t) {
   return static_cast<double>(t.sec()) + 1e-9 * static_cast<double>(t.nanosec());
 }
@@ -27,7 +33,8 @@ NavigatorNode::NavigatorNode(const core::NavigatorConfig& config, const Navigato
       policy_(identity.id, config.method, identity.standby_strength, identity.active_strength),
       workspace_(std::make_unique<core::NavigatorWorkspace>()),
       navigator_(std::make_unique<core::Navigator>(config, *workspace_)),
-      result_(std::make_unique<core::NavResult>()) {
+      result_(std::make_unique<core::NavResult>()),
+      hold_(identity.hold) {
   if (identity_.grid_every > 0) {
     grid_.resize(core::PotentialGridSpec{}.cells());
     telemetry_msg_.grid().values().reserve(grid_.size());
@@ -51,18 +58,43 @@ NavigatorNode::NavigatorNode(const core::NavigatorConfig& config, const Navigato
       [this](const sensor_msgs::msg::LaserScan& msg, const eprosima::fastdds::dds::SampleInfo&) {
         on_scan(msg);
       });
-  log_->info("started id={} method={} strength={} domain={}", identity_.id,
-             core::method_name(policy_.role().method), policy_.role().strength, node_->domain_id());
+  if (identity_.hold.hold_s > 0.0) hold_thread_ = std::thread([this] { hold_loop(); });
+  log_->info("started id={} method={} strength={} hold_ms={:.0f} domain={}", identity_.id,
+             core::method_name(policy_.role().method), policy_.role().strength,
+             identity_.hold.hold_s * 1e3, node_->domain_id());
 }
 
 NavigatorNode::~NavigatorNode() {
+  {
+    std::lock_guard<std::mutex> lock(stop_mutex_);
+    stopping_ = true;
+  }
+  stop_cv_.notify_all();
+  if (hold_thread_.joinable()) hold_thread_.join();
   node_.reset();
-  log_->info("stopped id={} scans={} commands={} invalid={} selections={}", identity_.id,
-             scans_.load(), commands_.load(), invalid_.load(), selections_.load());
+  log_->info("stopped id={} scans={} commands={} held={} invalid={} selections={}", identity_.id,
+             scans_.load(), commands_.load(), held_.load(), invalid_.load(), selections_.load());
 }
 
 NavigatorCounters NavigatorNode::counters() const {
-  return NavigatorCounters{scans_.load(), commands_.load(), invalid_.load(), selections_.load()};
+  return NavigatorCounters{scans_.load(), commands_.load(), invalid_.load(), selections_.load(),
+                           held_.load()};
+}
+
+void NavigatorNode::hold_loop() {
+  std::unique_lock<std::mutex> stop_lock(stop_mutex_);
+  while (!stop_cv_.wait_for(stop_lock, kHoldTick, [this] { return stopping_; })) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!policy_.role().writes_yaw) {
+      hold_.clear();
+      continue;
+    }
+    const std::optional<float> yaw = hold_.due(monotonic_s());
+    if (!yaw) continue;
+    // The same command (stamp, sequence) with the faded yaw: its age stays visible.
+    yaw_msg_.yaw_rad(*yaw);
+    if (yaw_writer_->write(yaw_msg_)) ++held_;
+  }
 }
 
 Role NavigatorNode::role() const {
@@ -118,6 +150,7 @@ void NavigatorNode::on_scan(const sensor_msgs::msg::LaserScan& msg) {
   if (policy_.role().writes_yaw) {
     dds::to_yaw_command(*result_, config_, msg.header().stamp(), identity_.id, sequence, &yaw_msg_);
     if (yaw_writer_->write(yaw_msg_)) ++commands_;
+    hold_.on_fresh(monotonic_s(), yaw_msg_.yaw_rad());
   }
   const auto stop = std::chrono::steady_clock::now();
   const auto compute_us = static_cast<uint32_t>(

@@ -7,13 +7,16 @@
 #include <spdlog/spdlog.h>
 
 #include <atomic>
+#include <condition_variable>
 #include <cstdint>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "components/common/dds/node.hpp"
+#include "components/navigator/command_hold.hpp"
 #include "components/navigator/selection.hpp"
 #include "core/nav/navigator.hpp"
 #include "pasillo/msg/NavTelemetryPubSubTypes.h"
@@ -35,6 +38,7 @@ struct NavigatorIdentity {
   int32_t standby_strength = 10;   ///< ownership strength while not selected [-]
   int32_t active_strength = 1000;  ///< ownership strength once selected [-]
   uint32_t grid_every = 0;         ///< attach a potential grid every N scans, 0 = never [scans]
+  HoldConfig hold;                 ///< re-send of the last command while scans are missing
 };
 
 /// Counters since start [samples].
@@ -43,6 +47,7 @@ struct NavigatorCounters {
   uint64_t commands;    ///< yaw commands written
   uint64_t invalid;     ///< scans rejected (bad shape or a core error)
   uint64_t selections;  ///< selections that changed the role
+  uint64_t held;        ///< faded re-sends of the last command while scans were missing
 };
 
 /// The navigator process' node.
@@ -64,6 +69,7 @@ class NavigatorNode {
   void on_scan(const sensor_msgs::msg::LaserScan& msg);
   void on_select(const pasillo::msg::NavigatorSelect& msg);
   void apply_strength(int32_t strength);
+  void hold_loop();
 
   core::NavigatorConfig config_;
   NavigatorIdentity identity_;
@@ -83,6 +89,12 @@ class NavigatorNode {
   std::atomic<uint64_t> commands_{0};
   std::atomic<uint64_t> invalid_{0};
   std::atomic<uint64_t> selections_{0};
+  std::atomic<uint64_t> held_{0};
+  CommandHold hold_;
+  std::mutex stop_mutex_;
+  std::condition_variable stop_cv_;
+  bool stopping_ = false;
+  std::thread hold_thread_;
   std::unique_ptr<dds::Node> node_;
   dds::Writer<pasillo::msg::YawCommandPubSubType>* yaw_writer_ = nullptr;
   dds::Writer<pasillo::msg::NavTelemetryPubSubType>* telemetry_writer_ = nullptr;

@@ -53,8 +53,9 @@ void reject_unknown_keys(const std::string& file, const YAML::Node& map,
   }
 }
 
-RestartPolicy restart_policy(const std::string& file, const YAML::Node& node) {
-  const std::string text = scalar(file, node, "restart");
+RestartPolicy restart_policy(const std::string& file, const YAML::Node& node,
+                             const std::map<std::string, std::string>& vars) {
+  const std::string text = expand(scalar(file, node, "restart"), vars, where(file, node));
   if (text == "never") return RestartPolicy::kNever;
   if (text == "on-failure") return RestartPolicy::kOnFailure;
   if (text == "always") return RestartPolicy::kAlways;
@@ -88,7 +89,7 @@ ProcessSpec load_process(const std::string& file, const YAML::Node& node,
           expand(scalar(file, entry.second, "env"), vars, where(file, entry.second));
     }
   }
-  if (node["restart"]) spec.restart = restart_policy(file, node["restart"]);
+  if (node["restart"]) spec.restart = restart_policy(file, node["restart"], vars);
   if (node["required"]) spec.required = boolean(file, node["required"], "required");
   if (const YAML::Node ready = node["ready"]) {
     if (!ready.IsMap()) fail(file, ready, "'ready' must be a map {path, timeout_s}");

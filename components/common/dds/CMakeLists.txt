@@ -6,6 +6,7 @@ find_package(spdlog REQUIRED)
 
 add_library(pasillo_dds STATIC
   node.cpp
+  participant_environment.cpp
   conversions.cpp
   link_conversions.cpp
   config.cpp

@@ -26,10 +26,14 @@ inline int usage_error(const char* name, const std::string& message, bool hint) 
   return 2;
 }
 
-/// Adds --profile, --profiles-dir and --domain, filling `options`.
+/// Adds --profile, --identity, --profiles-dir and --domain, filling `options`.
 inline void add_dds_options(CLI::App& app, NodeOptions& options) {
   app.add_option("--profile", options.profile,
-                 "participant profile in <profiles-dir>/<profile>.xml (default loopback)");
+                 "participant profile in <profiles-dir>/<profile>.xml (default "
+                 "$PASILLO_DDS_PROFILE or loopback)");
+  app.add_option("--identity", options.identity,
+                 "security identity for the secure profile (default $PASILLO_IDENTITY or the "
+                 "component's name)");
   app.add_option(
       "--profiles-dir", options.profiles_dir,
       "folder of the Fast DDS XML profiles (default $PASILLO_PROFILES_DIR or deploy/profiles)");

@@ -1,6 +1,8 @@
 // Node: participant creation from the XML profiles and entity bookkeeping.
 #include "components/common/dds/node.hpp"
 
+#include "components/common/dds/participant_environment.hpp"
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
@@ -79,15 +81,17 @@ void ReaderBase::on_subscription_matched(fdds::DataReader* /*reader*/,
 Node::Node(const NodeOptions& options) {
   domain_id_ = resolve_domain_id(options.domain_id);
   const std::string dir = resolve_profiles_dir(options.profiles_dir);
+  const EnvLookup env = process_environment();
+  const std::string profile = resolve_profile(options.profile, env);
   load_profiles_file(dir + "/qos.xml");
-  load_profiles_file(dir + "/" + options.profile + ".xml");
+  load_profiles_file(dir + "/" + profile + ".xml");
 
   fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos qos;
-  if (factory->get_participant_qos_from_profile(options.profile, qos) != ReturnCode_t::RETCODE_OK) {
-    throw DdsError("no participant profile '" + options.profile + "' in " + dir + "/" +
-                   options.profile + ".xml");
+  if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("no participant profile '" + profile + "' in " + dir + "/" + profile + ".xml");
   }
+  apply_environment(qos, profile, resolve_identity(options.identity, options.name, env), env);
   if (!options.name.empty()) qos.name(options.name);
   // The participant listener gets discovery and the other statuses, but never the
   // data statuses: a participant listener that takes DATA_ON_READERS or
@@ -100,7 +104,7 @@ Node::Node(const NodeOptions& options) {
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), qos,
                                              options.listener, mask);
   if (participant_ == nullptr) {
-    throw DdsError("cannot create a participant with profile '" + options.profile + "' on domain " +
+    throw DdsError("cannot create a participant with profile '" + profile + "' on domain " +
                    std::to_string(domain_id_));
   }
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);

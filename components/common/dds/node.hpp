@@ -38,8 +38,11 @@ constexpr const char* kDefaultProfile = "loopback";
 
 /// How a Node creates its participant.
 struct NodeOptions {
-  std::string name;                       ///< participant name, usually the component name
-  std::string profile = kDefaultProfile;  ///< participant profile in <profiles_dir>/<profile>.xml
+  std::string name;          ///< participant name, usually the component name
+  std::string profile;       ///< participant profile in <profiles_dir>/<profile>.xml; empty:
+                             ///< $PASILLO_DDS_PROFILE, else kDefaultProfile
+  std::string identity;      ///< security identity (secure profile); empty: $PASILLO_IDENTITY,
+                             ///< else `name` without its "pasillo-" prefix
   std::string profiles_dir;  ///< empty: $PASILLO_PROFILES_DIR, else the source deploy/profiles
   int domain_id = -1;        ///< DDS domain, 0..232; < 0: $ROS_DOMAIN_ID, else 0
   /// Attached at creation (so no discovery event is missed); not owned, must outlive the Node.

@@ -1,0 +1,26 @@
+# The ground PC: a standby ND navigator (strength 50: it owns rt/yaw_cmd only
+# while the companion's navigator, strength 100, is gone) and the viewer. The
+# ground navigator's scans cross Wi-Fi: when some are lost it re-sends its last
+# command, fading to neutral over hold_ms (docs/DEPLOYMENT.md).
+#   set -a; . /etc/pasillo/pasillo.env; set +a
+#   pasillo launch /etc/pasillo/launch/ground.yaml
+# The viewer opens a window when $DISPLAY is set, else it runs headless and
+# writes its snapshot at the end.
+# With the discovery profile, start deploy/ground/launch/discovery_server.yaml
+# first (or the pasillo-discovery unit).
+args:
+  navigator_id: nav_ground
+  navigator_strength: "50"
+  hold_ms: "400"
+  snapshot: ${run_dir}/ground.png
+  shared_config_dir: ${launch_dir}/../../config
+processes:
+  - name: navigator
+    cmd: [pasillo-navigator, --method, nd, --id, "${navigator_id}",
+          --strength, "${navigator_strength}", --hold-ms, "${hold_ms}",
+          --config, "${shared_config_dir}/navigator.yaml"]
+    restart: on-failure
+  - name: viewer
+    cmd: [pasillo-viewer, --snapshot, "${snapshot}",
+          --navigator-config, "${shared_config_dir}/navigator.yaml"]
+    restart: on-failure
