@@ -22,3 +22,7 @@ foreach(profile lan discovery)
     FIXTURES_REQUIRED two_host_net RESOURCE_LOCK two_host_net TIMEOUT 300
     ENVIRONMENT "PASILLO_SHARED_DIR=${PASILLO_SHARED_DIR}")
 endforeach()
+
+add_test(NAME deploy_install
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(deploy_install PROPERTIES TIMEOUT 300)

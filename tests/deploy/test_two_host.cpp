@@ -14,6 +14,7 @@
 //      deadline alarms measured);
 //   4. the flight reaches its goal.
 // The profile (lan or discovery) is the test's argument --profile.
+#include <dirent.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -24,6 +25,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <regex>
@@ -69,6 +71,7 @@ std::map<std::string, std::string> host_env(const std::string& host, int domain)
   vars["PASILLO_DDS_PROFILE"] = g_profile;
   vars["ROS_DOMAIN_ID"] = std::to_string(domain);
   vars["PASILLO_PROFILES_DIR"] = source_path("deploy/profiles");
+  vars["PASILLO_CONFIG_DIR"] = source_path("deploy/config");
   vars.erase("PASILLO_SECURITY_DIR");
   vars.erase("DISPLAY");
   return vars;
@@ -114,6 +117,23 @@ struct YawArrival {
   Clock::time_point at;
   double age_ms;  // arrival wall time - the command's stamp (the scan's time) [ms]
 };
+
+// Live processes whose command line holds both `program` and `argument`.
+int processes_matching(const std::string& program, const std::string& argument) {
+  int n = 0;
+  DIR* proc = ::opendir("/proc");
+  if (proc == nullptr) return -1;
+  while (dirent* entry = ::readdir(proc)) {
+    if (entry->d_name[0] < '0' || entry->d_name[0] > '9') continue;
+    std::ifstream in(std::string("/proc/") + entry->d_name + "/cmdline");
+    std::string cmdline((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (cmdline.find(program) != std::string::npos && cmdline.find(argument) != std::string::npos) {
+      ++n;
+    }
+  }
+  ::closedir(proc);
+  return n;
+}
 
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
@@ -278,6 +298,8 @@ TEST(TwoHost, FlightFailoverToTheGroundAndLossyLink) {
     const auto code = p->terminate(10.0);
     EXPECT_TRUE(code.has_value() && *code == 0) << logs();
   }
+  // The Discovery Server's child (fast-discovery-server) ended with its launch.
+  EXPECT_EQ(processes_matching("fast-discovery-server", "10.77.0.2"), 0);
   EXPECT_TRUE(shm.new_files().empty());
 }
 

@@ -12,7 +12,7 @@ args:
   navigator_id: nav_main
   navigator_strength: "100"
   navigator_restart: on-failure
-  shared_config_dir: ${launch_dir}/../../config
+  shared_config_dir: ${PASILLO_CONFIG_DIR:-${launch_dir}/../../config}
 processes:
   - name: laser
     cmd: [pasillo-laser, --port, "${laser_port}", --config, "${shared_config_dir}/laser.yaml"]

@@ -14,7 +14,7 @@ args:
   navigator_id: nav_main
   navigator_strength: "100"
   navigator_restart: on-failure
-  shared_config_dir: ${launch_dir}/../../config
+  shared_config_dir: ${PASILLO_CONFIG_DIR:-${launch_dir}/../../config}
 processes:
   - name: sim
     cmd: [pasillo-sim, --scenario, "${scenario}", --seed, "${seed}",

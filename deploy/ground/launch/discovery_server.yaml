@@ -9,6 +9,6 @@ args:
   port: "11811"
 processes:
   - name: discovery
-    cmd: ["${launch_dir}/../../systemd/pasillo-discovery-server", --id, "${server_id}",
+    cmd: [pasillo-discovery-server, --id, "${server_id}",
           --port, "${port}", --runtime-dir, "${run_dir}"]
     restart: on-failure

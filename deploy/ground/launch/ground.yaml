@@ -13,7 +13,7 @@ args:
   navigator_strength: "50"
   hold_ms: "400"
   snapshot: ${run_dir}/ground.png
-  shared_config_dir: ${launch_dir}/../../config
+  shared_config_dir: ${PASILLO_CONFIG_DIR:-${launch_dir}/../../config}
 processes:
   - name: navigator
     cmd: [pasillo-navigator, --method, nd, --id, "${navigator_id}",
