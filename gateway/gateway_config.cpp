@@ -8,6 +8,7 @@
 #include <set>
 
 #include "components/common/dds/config.hpp"
+#include "components/common/link_key_file.hpp"
 #include "components/common/serial/serial_port.hpp"
 
 namespace pasillo {
@@ -60,7 +61,7 @@ core::ConfigCheck GatewayConfig::validate() const {
   if (backoff_max_ms < backoff_min_ms || backoff_max_ms > 60000) {
     return ConfigCheck::fail("backoff_max_ms", "must be in backoff_min_ms..60000");
   }
-  return ConfigCheck::ok();
+  return signing.validate();
 }
 
 namespace {
@@ -168,6 +169,36 @@ void load_gateway_config(const std::string& path, GatewayConfig* config) {
   timing.number("status_period_ms", &c.status_period_ms, 0, UINT32_MAX);
   timing.number("frame_timeout_ms", &c.frame_timeout_ms, 0, UINT32_MAX);
   timing.finish();
+  Keys signing = top.child("signing");
+  if (signing.text("enabled", &s, &where)) {
+    if (s == "true") {
+      c.signing.enabled = true;
+    } else if (s == "false") {
+      c.signing.enabled = false;
+    } else {
+      fail(path, where, "signing.enabled", "expected true or false, got '" + s + "'");
+    }
+  }
+  YAML::Node enabled_at = where;
+  signing.number("link_id", &c.signing.link_id, 0, 255);
+  signing.number("peer_link_id", &c.signing.peer_link_id, 0, 255);
+  const std::string dir =
+      path.find('/') == std::string::npos ? std::string() : path.substr(0, path.rfind('/') + 1);
+  if (signing.text("state_file", &s, &where)) {
+    c.signing_state_file = (s.empty() || s[0] == '/') ? s : dir + s;
+  }
+  if (signing.text("key_file", &s, &where)) {
+    const std::string key_path = (s.empty() || s[0] == '/') ? s : dir + s;
+    std::string error;
+    if (!pasillo::load_link_key(key_path, c.signing.key, &error)) {
+      fail(path, where, "signing.key_file", error);
+    }
+    c.signing_key_file = key_path;
+  } else if (c.signing.enabled) {
+    fail(path, enabled_at, "signing.key_file",
+         "required when signing.enabled is true (or give --link-key FILE)");
+  }
+  signing.finish();
   Keys reconnect = top.child("reconnect");
   reconnect.number("backoff_min_ms", &c.backoff_min_ms, 0, UINT32_MAX);
   reconnect.number("backoff_max_ms", &c.backoff_max_ms, 0, UINT32_MAX);
@@ -182,7 +213,9 @@ void load_gateway_config(const std::string& path, GatewayConfig* config) {
                  {"max_retries", "xbee.max_retries"},
                  {"status_timeout_ms", "xbee.status_timeout_ms"},
                  {"backoff_min_ms", "reconnect.backoff_min_ms"},
-                 {"backoff_max_ms", "reconnect.backoff_max_ms"}};
+                 {"backoff_max_ms", "reconnect.backoff_max_ms"},
+                 {"signing.key", "signing.key_file"},
+                 {"signing.peer_link_id", "signing.peer_link_id"}};
     std::string key = std::string("timing.") + check.field;
     for (const auto& k : kKeys) {
       if (std::string(k.field) == check.field) key = k.key;

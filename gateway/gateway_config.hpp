@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/common/status.hpp"
+#include "core/link/message_signing.hpp"
 #include "core/link/xbee_frame.hpp"
 
 namespace pasillo {
@@ -38,13 +39,18 @@ struct GatewayConfig {
   uint32_t frame_timeout_ms = 100;     ///< inter-byte timeout of a partial frame [ms], 5..10000
   uint32_t backoff_min_ms = 200;       ///< first reconnect delay [ms], 10..60000
   uint32_t backoff_max_ms = 5000;      ///< longest reconnect delay [ms], backoff_min_ms..60000
+  /// Link signing: off by default; link_id 0 (the gateway), peer_link_id 1 (the firmware).
+  core::link::SigningConfig signing;
+  std::string signing_key_file;    ///< where signing.key came from (signing.key_file / --link-key)
+  std::string signing_state_file;  ///< optional: timestamps reserved ahead, kept across restarts
 
   /// ok, or the first field out of its range.
   core::ConfigCheck validate() const;
 };
 
 /// Reads a gateway settings file (deploy/config/gateway.yaml) over `config` (keys absent keep
-/// their values); throws dds::ConfigError "<file>[:<line>]: key '<key>': <reason>".
+/// their values; signing.key_file is read, relative to the file's directory); throws
+/// dds::ConfigError "<file>[:<line>]: key '<key>': <reason>".
 void load_gateway_config(const std::string& path, GatewayConfig* config);
 
 }  // namespace gateway

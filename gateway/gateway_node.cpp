@@ -10,6 +10,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "components/common/dds/config.hpp"
 #include "components/common/dds/conversions.hpp"
 #include "components/common/dds/link_conversions.hpp"
 
@@ -81,6 +82,16 @@ GatewayNode::GatewayNode(const GatewayConfig& config, const dds::NodeOptions& op
   session_ = std::make_unique<LinkSession>(
       config_, now, [this](const uint8_t* data, size_t n) { return write_line(data, n); },
       std::move(handlers));
+  if (config_.signing.enabled && !config_.signing_state_file.empty()) {
+    signing_state_ = std::make_unique<SigningStateFile>(config_.signing_state_file);
+    uint64_t resume_after = 0;
+    std::string error;
+    if (!signing_state_->open(session_->signing_time(), &resume_after, &error)) {
+      ::close(wake_fd_);
+      throw dds::ConfigError(error);
+    }
+    session_->resume_signing_after(resume_after);
+  }
 
   dds::NodeOptions node_options = options;
   node_options.listener = &strengths_;
@@ -104,6 +115,13 @@ GatewayNode::GatewayNode(const GatewayConfig& config, const dds::NodeOptions& op
       transport_name(config_.transport), config_.device, config_.baud,
       static_cast<int>(config_.api_mode), config_.destination64, config_.deadline_ms,
       config_.setpoint_period_ms, node_->domain_id());
+  if (config_.signing.enabled) {
+    log_->info("signing on link_id={} peer_link_id={} key_file={} state_file={}",
+               config_.signing.link_id, config_.signing.peer_link_id, config_.signing_key_file,
+               config_.signing_state_file.empty() ? "(none)" : config_.signing_state_file);
+  } else {
+    log_->info("signing off");
+  }
   thread_ = std::thread([this] { run(); });
 }
 
@@ -283,6 +301,14 @@ void GatewayNode::log_rejections() {
   }
 }
 
+void GatewayNode::keep_signing_state() {
+  if (signing_state_ == nullptr) return;
+  std::string error;
+  const bool ok = signing_state_->keep(session_->signer().last_sent(), &error);
+  if (!ok && !signing_state_failed_) log_->warn("signing_state_write_failed error=\"{}\"", error);
+  signing_state_failed_ = !ok;
+}
+
 void GatewayNode::publish_status(uint32_t now_ms) {
   const LinkCounters& c = session_->counters();
   const link::FrameStats& f = session_->frame_stats();
@@ -317,6 +343,10 @@ void GatewayNode::publish_status(uint32_t now_ms) {
   m.messages_rejected_type(mr(MR::kUnknownType));
   m.messages_rejected_length(mr(MR::kLength));
   m.messages_rejected_value(mr(MR::kValue));
+  m.messages_rejected_unsigned(mr(MR::kUnsigned));
+  m.messages_rejected_unknown_link(mr(MR::kUnknownLink));
+  m.messages_rejected_bad_tag(mr(MR::kBadTag));
+  m.messages_rejected_replay(mr(MR::kReplay));
   m.setpoints_sent(c.setpoints_sent);
   m.neutral_sent(c.neutral_sent);
   m.heartbeats_sent(c.heartbeats_sent);
@@ -366,7 +396,10 @@ void GatewayNode::run() {
       }
       publish = true;
     }
-    if (publish) publish_status(now);
+    if (publish) {
+      publish_status(now);
+      keep_signing_state();
+    }
 
     now = now_ms();
     uint32_t wait = std::min(session_->wait_ms(now), status_timer.wait_ms(now));
@@ -398,6 +431,7 @@ void GatewayNode::run() {
     port_.close();
   }
   publish_status(now_ms());
+  keep_signing_state();
 }
 
 }  // namespace gateway

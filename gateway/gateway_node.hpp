@@ -24,6 +24,7 @@
 #include "components/common/serial/serial_port.hpp"
 #include "gateway/gateway_config.hpp"
 #include "gateway/link_session.hpp"
+#include "gateway/signing_state_file.hpp"
 #include "pasillo/msg/FirmwareTelemetryPubSubTypes.h"
 #include "pasillo/msg/LaserCommandPubSubTypes.h"
 #include "pasillo/msg/LinkStatusPubSubTypes.h"
@@ -86,6 +87,7 @@ class GatewayNode {
   void lose_line(const std::string& error, uint32_t now_ms);
   void log_rejections();
   void publish_status(uint32_t now_ms);
+  void keep_signing_state();
   uint32_t now_ms() const;
 
   GatewayConfig config_;
@@ -114,6 +116,8 @@ class GatewayNode {
   uint32_t open_failures_ = 0;
   uint32_t logged_frame_rejects_ = 0;
   uint32_t logged_message_rejects_ = 0;
+  std::unique_ptr<SigningStateFile> signing_state_;
+  bool signing_state_failed_ = false;
   std::string owner_source_;
   int32_t owner_strength_ = -1;
   uint32_t nav_sequence_ = 0;

@@ -2,6 +2,7 @@
 #include "gateway/link_session.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <utility>
 
 #include "components/common/dds/link_conversions.hpp"
@@ -24,6 +25,12 @@ LinkSession::LinkSession(const GatewayConfig& config, uint32_t now_ms, Sink sink
       sink_(std::move(sink)),
       handlers_(std::move(handlers)),
       parser_(config.api_mode, config.frame_timeout_ms),
+      signer_(config.signing),
+      signing_clock_([] {
+        const auto since_epoch = std::chrono::system_clock::now().time_since_epoch();
+        const auto us = std::chrono::duration_cast<std::chrono::microseconds>(since_epoch).count();
+        return link::signing_timestamp_from_unix_us(us < 0 ? 0u : static_cast<uint64_t>(us));
+      }),
       scheduler_(config.setpoint_period_ms, config.deadline_ms, now_ms),
       heartbeat_(config.heartbeat_period_ms, now_ms, true),
       tracker_(config.max_retries, config.status_timeout_ms) {}
@@ -53,14 +60,27 @@ void LinkSession::set_connected(bool connected) {
 bool LinkSession::send_bytes(link::MessageType type, const uint8_t* message, size_t length,
                              uint8_t attempts, uint32_t now_ms) {
   const bool xbee = config_.transport == Transport::kXbee;
+  // Signed at each transmission (a retry gets a fresh timestamp); the tracker keeps the
+  // unsigned bytes.
+  uint8_t signed_message[link::kMaxRfPayload];
+  const uint8_t* rf = message;
+  size_t rf_n = length;
+  if (signer_.enabled()) {
+    if (signer_.sign(message, length, signing_clock_(), signed_message, sizeof(signed_message),
+                     &rf_n) != core::Status::kOk) {
+      ++counters_.write_errors;
+      return false;
+    }
+    rf = signed_message;
+  }
   link::TransmitRequest req{};
   req.frame_id = xbee ? tracker_.next_frame_id() : 0;
   req.destination64 = config_.destination64;
   req.destination16 = link::kUnknown16;
   req.broadcast_radius = 0;
   req.options = 0;
-  req.rf_data = message;
-  req.rf_length = length;
+  req.rf_data = rf;
+  req.rf_length = rf_n;
   uint8_t frame_data[link::kMaxFrameData];
   size_t frame_n = 0;
   uint8_t encoded[link::kMaxEncodedFrame];
@@ -172,7 +192,8 @@ void LinkSession::on_frame(const uint8_t* frame, size_t n, uint32_t now_ms) {
   }
   link::Message msg{};
   link::MessageReject why = link::MessageReject::kTooShort;
-  if (link::decode_message(rf, rf_n, &msg, &why) != core::Status::kOk) {
+  if (link::decode_message(rf, rf_n, &msg, &why) != core::Status::kOk ||
+      !signer_.accept(rf, rf_n, &why)) {
     const size_t index = static_cast<size_t>(why);
     if (index < link::kMessageRejectCount) ++counters_.messages_rejected[index];
     last_message_reject_ = why;

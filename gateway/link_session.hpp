@@ -4,6 +4,9 @@
 // transport, frame id 0 on uart); frames in through core::link::FrameParser
 // (Receive Packet 0x90 and Transmit Request 0x10 both carry messages,
 // Transmit Status 0x8B reports delivery); counters for rt/link_status.
+// With signing enabled every message (and every retry, with a fresh
+// timestamp) is signed, and only authentic, fresh messages from the
+// firmware's link id are used; the others are counted by MessageReject.
 // Driven by the caller's millisecond clock, so it is tested with a fake one.
 #ifndef PASILLO_GATEWAY_LINK_SESSION_HPP
 #define PASILLO_GATEWAY_LINK_SESSION_HPP
@@ -11,7 +14,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <utility>
 
+#include "core/link/message_signing.hpp"
 #include "core/link/messages.hpp"
 #include "core/link/xbee_frame.hpp"
 #include "gateway/delivery_tracker.hpp"
@@ -27,7 +32,8 @@ struct LinkCounters {
   uint32_t frames_sent = 0;     ///< API frames handed to the line
   uint32_t frames_ignored = 0;  ///< good frames of other API ids (AT responses, ...)
   uint32_t messages_good = 0;   ///< application messages decoded
-  uint32_t messages_rejected[core::link::kMessageRejectCount] = {};  ///< by MessageReject
+  uint32_t messages_rejected[core::link::kMessageRejectCount] =
+      {};                               ///< by MessageReject, signing too
   uint32_t messages_unexpected = 0;     ///< good messages of a ground -> firmware type
   uint32_t setpoints_sent = 0;          ///< YawSetpoint messages (first transmissions)
   uint32_t neutral_sent = 0;            ///< of which neutral
@@ -52,6 +58,8 @@ class LinkSession {
  public:
   /// Writes encoded frame bytes to the line; false when the line did not take them.
   using Sink = std::function<bool(const uint8_t* data, size_t n)>;
+  /// Signing time: [10 us since 2015-01-01] (the default reads the system clock).
+  using SigningClock = std::function<uint64_t()>;
 
   /// A session with `config` (valid), starting at `now_ms` in alarm (neutral set-points).
   LinkSession(const GatewayConfig& config, uint32_t now_ms, Sink sink, LinkHandlers handlers);
@@ -73,6 +81,14 @@ class LinkSession {
   /// the set-point is sent at once. While closed nothing is sent, the deadline still runs.
   void set_connected(bool connected);
   bool connected() const { return connected_; }
+
+  /// The signing clock now [10 us since 2015-01-01].
+  uint64_t signing_time() const { return signing_clock_(); }
+  /// Replaces the signing clock (tests).
+  void set_signing_clock(SigningClock clock) { signing_clock_ = std::move(clock); }
+  /// Signing continues after `timestamp` (restored from the state file) [10 us].
+  void resume_signing_after(uint64_t timestamp) { signer_.resume_after(timestamp); }
+  const core::link::LinkSigner& signer() const { return signer_; }
 
   const LinkCounters& counters() const { return counters_; }
   const core::link::FrameStats& frame_stats() const { return parser_.stats(); }
@@ -101,6 +117,8 @@ class LinkSession {
   uint16_t telemetry_sequence_ = 0;
   core::link::MessageReject last_message_reject_ = core::link::MessageReject::kTooShort;
   core::link::FrameParser parser_;
+  core::link::LinkSigner signer_;
+  SigningClock signing_clock_;
   SetpointScheduler scheduler_;
   PeriodicTimer heartbeat_;
   DeliveryTracker tracker_;

@@ -8,6 +8,7 @@
 
 #include "components/common/dds/component_main.hpp"
 #include "components/common/dds/logging.hpp"
+#include "components/common/link_key_file.hpp"
 #include "gateway/gateway_config.hpp"
 #include "gateway/gateway_node.hpp"
 
@@ -30,6 +31,8 @@ int main(int argc, char** argv) {
   std::string transport;
   std::string destination;
   uint32_t baud = 0;
+  std::string link_key;
+  std::string signing_state;
   app.add_option("--port", config.device, "serial device of the radio or of the UART")->required();
   app.add_option("--transport", transport, "xbee (default) or uart")
       ->check(CLI::IsMember({"xbee", "uart"}));
@@ -38,6 +41,11 @@ int main(int argc, char** argv) {
                  "XBee: 64-bit address of the firmware's radio, hex (default 0013A20040000002)");
   app.add_option("--config", config_path,
                  "YAML file (deploy/config/gateway.yaml); options on the command line win");
+  app.add_option("--link-key", link_key,
+                 "sign the link with the per-vehicle key in FILE (64 hex digits, chmod 600); "
+                 "overrides signing.key_file");
+  app.add_option("--signing-state", signing_state,
+                 "keep signing timestamps reserved ahead in FILE across restarts");
   pasillo::dds::add_dds_options(app, node);
   if (auto status = pasillo::dds::parse_options(app, argc, argv, kName)) return *status;
   if (!config_path.empty()) {
@@ -48,6 +56,15 @@ int main(int argc, char** argv) {
     }
   }
   if (!transport.empty()) pasillo::gateway::parse_transport(transport, &config.transport);
+  if (!link_key.empty()) {
+    std::string error;
+    if (!pasillo::load_link_key(link_key, config.signing.key, &error)) {
+      return usage_error("--link-key " + error, false);
+    }
+    config.signing.enabled = true;
+    config.signing_key_file = link_key;
+  }
+  if (!signing_state.empty()) config.signing_state_file = signing_state;
   if (app.count("--baud") > 0) config.baud = baud;
   if (!destination.empty()) {
     char* end = nullptr;

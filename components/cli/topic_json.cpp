@@ -209,6 +209,10 @@ struct Fields<pasillo::msg::LinkStatus> {
     v("messages_rejected_type", m.messages_rejected_type());
     v("messages_rejected_length", m.messages_rejected_length());
     v("messages_rejected_value", m.messages_rejected_value());
+    v("messages_rejected_unsigned", m.messages_rejected_unsigned());
+    v("messages_rejected_unknown_link", m.messages_rejected_unknown_link());
+    v("messages_rejected_bad_tag", m.messages_rejected_bad_tag());
+    v("messages_rejected_replay", m.messages_rejected_replay());
     v("setpoints_sent", m.setpoints_sent());
     v("neutral_sent", m.neutral_sent());
     v("heartbeats_sent", m.heartbeats_sent());

@@ -45,11 +45,19 @@ int main(int argc, char** argv) {
   options.b.address16 = 0x0002u;
   std::string a_addr;
   std::string b_addr;
+  std::string r_addr;
+  options.r.address64 = 0x0013A200400000EEull;
+  options.r.address16 = 0x00EEu;
   int api_mode = 2;
   app.add_option("--a-link", options.a_link, "make this path a symlink to radio A's pty");
   app.add_option("--b-link", options.b_link, "make this path a symlink to radio B's pty");
   app.add_option("--a-addr", a_addr, "radio A's 64-bit address, hex (default 0013A20040000001)");
   app.add_option("--b-addr", b_addr, "radio B's 64-bit address, hex (default 0013A20040000002)");
+  app.add_option("--rogue-link", options.rogue_link,
+                 "add a third radio R, a promiscuous sniffer and injector on the same channel, "
+                 "and make this path a symlink to its pty (tests of link signing)");
+  app.add_option("--rogue-addr", r_addr,
+                 "radio R's 64-bit address, hex (default 0013A200400000EE)");
   app.add_option("--api-mode", api_mode, "AP of both radios at power-on: 1 or 2 (default 2)")
       ->check(CLI::Range(1, 2));
   app.add_option("--baud", options.baud, "pty rate [bit/s] (default 115200)");
@@ -70,6 +78,14 @@ int main(int argc, char** argv) {
   if (!b_addr.empty() && !parse_address(b_addr, &options.b.address64)) {
     return bad_input("--b-addr " + b_addr + ": not a 64-bit hex address");
   }
+  if (!r_addr.empty() && !parse_address(r_addr, &options.r.address64)) {
+    return bad_input("--rogue-addr " + r_addr + ": not a 64-bit hex address");
+  }
+  options.rogue = !options.rogue_link.empty();
+  if (options.rogue &&
+      (options.r.address64 == options.a.address64 || options.r.address64 == options.b.address64)) {
+    return bad_input("--rogue-addr must differ from --a-addr and --b-addr");
+  }
   if (options.a.address64 == options.b.address64) {
     return bad_input("--a-addr and --b-addr must differ");
   }
@@ -79,6 +95,7 @@ int main(int argc, char** argv) {
   const auto mode = static_cast<pasillo::core::link::ApiMode>(api_mode);
   options.a.api_mode = mode;
   options.b.api_mode = mode;
+  options.r.api_mode = mode;
 
   sigset_t mask;
   sigemptyset(&mask);
@@ -109,6 +126,11 @@ int main(int argc, char** argv) {
                 emulator.client_path(0).c_str(),
                 static_cast<unsigned long long>(options.b.address64),
                 emulator.client_path(1).c_str(), api_mode, options.loss);
+    if (options.rogue) {
+      std::printf("%s: rogue radio R %016llX (promiscuous) on %s\n", kName,
+                  static_cast<unsigned long long>(options.r.address64),
+                  emulator.client_path(2).c_str());
+    }
     std::fflush(stdout);
     code = emulator.run(stop_fd);
     std::fprintf(stderr, "%s: stopped %s\n", kName, emulator.stats_line().c_str());

@@ -19,17 +19,22 @@ constexpr size_t kMaxQueued = 64u * 1024u;  // bytes kept for a host that does n
 
 XbeeEmulator::XbeeEmulator(XbeeEmulatorOptions options)
     : options_(std::move(options)), rng_(options_.seed), start_(std::chrono::steady_clock::now()) {
-  radios_[0] =
-      std::make_unique<XbeeRadio>(options_.a, [this](const RfPacket& p) { return transmit(0, p); });
-  radios_[1] =
-      std::make_unique<XbeeRadio>(options_.b, [this](const RfPacket& p) { return transmit(1, p); });
+  options_.r.promiscuous = true;
+  count_ = options_.rogue ? 3 : 2;
+  const RadioConfig* configs[kMaxRadios] = {&options_.a, &options_.b, &options_.r};
+  for (int i = 0; i < count_; ++i) {
+    radios_[i] = std::make_unique<XbeeRadio>(
+        *configs[i], [this, i](const RfPacket& p) { return transmit(i, p); });
+  }
 }
 
 bool XbeeEmulator::open(std::string* error) {
-  if (!ptys_[0].open(options_.baud, options_.a_link, error)) return false;
-  if (!ptys_[1].open(options_.baud, options_.b_link, error)) {
-    ptys_[0].close();
-    return false;
+  const std::string* links[kMaxRadios] = {&options_.a_link, &options_.b_link, &options_.rogue_link};
+  for (int i = 0; i < count_; ++i) {
+    if (!ptys_[i].open(options_.baud, *links[i], error)) {
+      for (int k = 0; k < i; ++k) ptys_[k].close();
+      return false;
+    }
   }
   start_ = std::chrono::steady_clock::now();
   return true;
@@ -43,11 +48,25 @@ uint32_t XbeeEmulator::now_ms() const {
 
 uint8_t XbeeEmulator::transmit(int from, const RfPacket& packet) {
   ++air_.packets;
-  XbeeRadio& other = *radios_[1 - from];
   const bool broadcast = packet.destination64 == core::link::kBroadcast64;
-  const bool addressed = broadcast || packet.destination64 == other.config().address64;
+  // The addressee: the other radio with that address (a sniffer never acknowledges).
+  bool addressed = broadcast;
+  for (int i = 0; i < count_; ++i) {
+    if (i != from && !radios_[i]->config().promiscuous &&
+        packet.destination64 == radios_[i]->config().address64) {
+      addressed = true;
+    }
+  }
   const bool lost =
       options_.loss > 0.0 && std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < options_.loss;
+  bool heard = false;  // by a radio that is not a sniffer
+  if (!lost) {
+    for (int i = 0; i < count_; ++i) {
+      if (i != from && radios_[i]->on_air(packet) && !radios_[i]->config().promiscuous) {
+        heard = true;
+      }
+    }
+  }
   uint8_t status = kDeliverySuccess;
   if (!addressed) {
     ++air_.unheard;
@@ -55,7 +74,7 @@ uint8_t XbeeEmulator::transmit(int from, const RfPacket& packet) {
   } else if (lost) {
     ++air_.lost;
     status = broadcast ? kDeliverySuccess : kDeliveryNetworkAck;
-  } else if (other.on_air(packet)) {
+  } else if (heard) {
     ++air_.delivered;
   } else {
     ++air_.unheard;  // PAN or channel differ: no ACK
@@ -63,7 +82,7 @@ uint8_t XbeeEmulator::transmit(int from, const RfPacket& packet) {
   }
   if (options_.verbose) {
     std::fprintf(stderr, "pasillo-xbee-emulator: rf %c->%016llX bytes=%zu status=0x%02X\n",
-                 from == 0 ? 'A' : 'B', static_cast<unsigned long long>(packet.destination64),
+                 "ABR"[from], static_cast<unsigned long long>(packet.destination64),
                  packet.data.size(), status);
   }
   return status;
@@ -90,21 +109,21 @@ int XbeeEmulator::run(int stop_fd) {
   uint8_t buf[512];
   std::string error;
   for (;;) {
-    for (int i = 0; i < 2; ++i) radios_[i]->take_host_output(&out_[i]);
-    for (int i = 0; i < 2; ++i) {
+    for (int i = 0; i < count_; ++i) radios_[i]->take_host_output(&out_[i]);
+    for (int i = 0; i < count_; ++i) {
       if (!flush(i, &error)) {
         std::fprintf(stderr, "pasillo-xbee-emulator: error: %s\n", error.c_str());
         return 1;
       }
     }
-    pollfd fds[3];
+    pollfd fds[kMaxRadios + 1];
     fds[0] = pollfd{stop_fd, POLLIN, 0};
-    for (int i = 0; i < 2; ++i) {
+    for (int i = 0; i < count_; ++i) {
       short events = POLLIN;
       if (!out_[i].empty()) events = static_cast<short>(events | POLLOUT);
       fds[i + 1] = pollfd{ptys_[i].master_fd(), events, 0};
     }
-    const int r = ::poll(fds, 3, 50);
+    const int r = ::poll(fds, static_cast<nfds_t>(count_ + 1), 50);
     if (r < 0) {
       if (errno == EINTR) continue;
       std::fprintf(stderr, "pasillo-xbee-emulator: error: poll failed: %s\n", std::strerror(errno));
@@ -112,7 +131,7 @@ int XbeeEmulator::run(int stop_fd) {
     }
     if ((fds[0].revents & (POLLIN | POLLHUP)) != 0) return 0;
     const uint32_t now = now_ms();
-    for (int i = 0; i < 2; ++i) {
+    for (int i = 0; i < count_; ++i) {
       if ((fds[i + 1].revents & POLLIN) == 0) {
         radios_[i]->on_host_bytes(nullptr, 0, now);  // partial-frame timeout
         continue;
@@ -125,13 +144,13 @@ int XbeeEmulator::run(int stop_fd) {
 
 std::string XbeeEmulator::stats_line() const {
   std::string s;
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < count_; ++i) {
     const RadioStats& r = radios_[i]->stats();
     char line[320];
     std::snprintf(line, sizeof(line),
                   "%s=%c frames_good=%u frames_bad=%u unsupported=%u malformed=%u tx=%u "
                   "delivered=%u failed=%u rx=%u at=%u overflowed=%u",
-                  i == 0 ? "radio" : " radio", i == 0 ? 'A' : 'B', r.frames_good, r.frames_bad,
+                  i == 0 ? "radio" : " radio", "ABR"[i], r.frames_good, r.frames_bad,
                   r.frames_unsupported, r.frames_malformed, r.tx_requests, r.tx_delivered,
                   r.tx_failed, r.rx_delivered, r.at_commands, overflowed_[i]);
     s += line;

@@ -2,7 +2,10 @@
 // its own pseudo-terminal, joined by a virtual RF channel that can drop packets
 // (--loss, seeded): a lost unicast is reported to the sender with Transmit
 // Status 0x21 (no network ACK), a lost broadcast vanishes silently (status
-// 0x00, as a real radio cannot tell).
+// 0x00, as a real radio cannot tell). With a rogue link, a third radio R on its
+// own pty shares the channel: a promiscuous sniffer that hears every packet of
+// A and B, and whose transmissions reach them as any radio's would (the
+// injection attack of docs/LINK.md "Signing").
 #ifndef PASILLO_COMPONENTS_XBEE_EMULATOR_XBEE_EMULATOR_HPP
 #define PASILLO_COMPONENTS_XBEE_EMULATOR_XBEE_EMULATOR_HPP
 
@@ -22,8 +25,11 @@ namespace xbee {
 struct XbeeEmulatorOptions {
   std::string a_link;      ///< symlink made to radio A's pty; empty: none
   std::string b_link;      ///< symlink made to radio B's pty; empty: none
+  bool rogue = false;      ///< a third radio R on the channel
+  std::string rogue_link;  ///< symlink made to radio R's pty; empty: none
   RadioConfig a;           ///< radio A's settings
   RadioConfig b;           ///< radio B's settings
+  RadioConfig r;           ///< radio R's settings (promiscuous)
   uint32_t baud = 115200;  ///< pty rate as the clients see it [bit/s]
   double loss = 0.0;       ///< probability that an RF packet is lost [0..1]
   uint64_t seed = 1;       ///< seed of the loss draws
@@ -45,7 +51,9 @@ class XbeeEmulator {
   bool open(std::string* error);
   /// Serves until `stop_fd` becomes readable (0) or an I/O error (1, one line on stderr).
   int run(int stop_fd);
-  /// The path clients open for radio 0 (A) or 1 (B).
+  /// Radios on the channel: 2, or 3 with the rogue.
+  int radio_count() const { return count_; }
+  /// The path clients open for radio 0 (A), 1 (B) or 2 (R).
   const std::string& client_path(int radio) const { return ptys_[radio].client_path(); }
   const XbeeRadio& radio(int index) const { return *radios_[index]; }
   const AirStats& air() const { return air_; }
@@ -60,10 +68,12 @@ class XbeeEmulator {
   XbeeEmulatorOptions options_;
   std::mt19937_64 rng_;
   std::chrono::steady_clock::time_point start_;
-  serial::PseudoTerminal ptys_[2];
-  std::unique_ptr<XbeeRadio> radios_[2];
-  std::vector<uint8_t> out_[2];
-  uint32_t overflowed_[2] = {0, 0};
+  static constexpr int kMaxRadios = 3;
+  int count_ = 2;
+  serial::PseudoTerminal ptys_[kMaxRadios];
+  std::unique_ptr<XbeeRadio> radios_[kMaxRadios];
+  std::vector<uint8_t> out_[kMaxRadios];
+  uint32_t overflowed_[kMaxRadios] = {0, 0, 0};
   AirStats air_;
 };
 

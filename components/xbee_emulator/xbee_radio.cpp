@@ -177,7 +177,9 @@ void XbeeRadio::on_at_command(const uint8_t* frame, size_t n) {
 bool XbeeRadio::on_air(const RfPacket& packet) {
   const bool broadcast = packet.destination64 == link::kBroadcast64;
   if (packet.source64 == config_.address64) return false;
-  if (!broadcast && packet.destination64 != config_.address64) return false;
+  if (!broadcast && !config_.promiscuous && packet.destination64 != config_.address64) {
+    return false;
+  }
   if (packet.pan_id != config_.pan_id || packet.channel != config_.channel) return false;
   link::ReceivePacket rx{};
   rx.source64 = packet.source64;

@@ -32,6 +32,7 @@ struct RadioConfig {
   uint16_t pan_id = 0x3332u;                                     ///< ID
   uint8_t channel = 0x0Cu;                                       ///< CH, 0x0B..0x1A
   core::link::ApiMode api_mode = core::link::ApiMode::kEscaped;  ///< AP
+  bool promiscuous = false;  ///< hears every packet on its PAN and channel (a sniffer, the rogue)
 };
 
 /// An RF packet handed to the air.
@@ -68,7 +69,8 @@ class XbeeRadio {
   /// Bytes from the host at `now_ms` [ms].
   void on_host_bytes(const uint8_t* data, size_t n, uint32_t now_ms);
   /// An RF packet heard on the air: given to the host as a Receive Packet when it is for
-  /// this radio (its address or broadcast, same PAN and channel); true if it was.
+  /// this radio (its address or broadcast, or any address when promiscuous; same PAN and
+  /// channel); true if it was.
   bool on_air(const RfPacket& packet);
   /// Moves the bytes waiting for the host into *out (appended).
   void take_host_output(std::vector<uint8_t>* out);

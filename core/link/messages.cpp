@@ -22,6 +22,11 @@ static_assert(kOverhead + kHeartbeatPayload <= kMaxRfPayload, "Heartbeat too lar
 static_assert(kOverhead + kLaserCommandPayload <= kMaxRfPayload, "LaserCommand too large");
 static_assert(kOverhead + kFirmwareTelemetryPayload <= kMaxRfPayload, "Telemetry too large");
 static_assert(kOverhead + kNavSummaryPayload <= kMaxRfPayload, "NavSummary too large");
+// Every type still fits once signed (the largest, telemetry, is 44 bytes).
+static_assert(kOverhead + kSignatureSize + kFirmwareTelemetryPayload <= kMaxRfPayload,
+              "signed Telemetry too large");
+static_assert(kOverhead + kSignatureSize + kNavSummaryPayload <= kMaxRfPayload,
+              "signed NavSummary too large");
 
 // Largest valid codes of the enumerations carried as bytes.
 constexpr uint8_t kMaxSituation = 5u;  // core::nav::Situation::kNoValidData
@@ -219,6 +224,10 @@ const char* message_reject_name(MessageReject reason) {
     case MessageReject::kUnknownType: return "unknown_type";
     case MessageReject::kLength: return "length";
     case MessageReject::kValue: return "value";
+    case MessageReject::kUnsigned: return "unsigned";
+    case MessageReject::kUnknownLink: return "unknown_link";
+    case MessageReject::kBadTag: return "bad_tag";
+    case MessageReject::kReplay: return "replay";
   }
   return "unknown";
 }
@@ -227,7 +236,9 @@ Status encode_message(const Message& msg, uint8_t* out, size_t capacity, size_t*
   if (written != nullptr) *written = 0;
   if (out == nullptr || written == nullptr) return Status::kInvalidArgument;
   const size_t payload = payload_size(static_cast<uint8_t>(msg.type));
-  if (payload == 0u || !values_valid(msg)) return Status::kInvalidArgument;
+  if (payload == 0u || !values_valid(msg) || (msg.flags & kMessageFlagSigned) != 0u) {
+    return Status::kInvalidArgument;  // the signed layout is sign_message's
+  }
   const size_t total = kOverhead + payload;
   if (capacity < total) return Status::kBufferTooSmall;
   out[0] = kProtocolVersion;
@@ -247,8 +258,11 @@ Status decode_message(const uint8_t* data, size_t n, Message* out, MessageReject
     return fail(MessageReject::kTooShort, why, Status::kMalformed);
   if (data[0] != kProtocolVersion) return fail(MessageReject::kVersion, why, Status::kMalformed);
   const size_t length = data[5];
-  if (kOverhead + length != n) return fail(MessageReject::kLength, why, Status::kMalformed);
-  const size_t body = kMessageHeaderSize + length;
+  const size_t signature = (data[1] & kMessageFlagSigned) != 0u ? kSignatureSize : 0u;
+  if (kOverhead + length + signature != n) {
+    return fail(MessageReject::kLength, why, Status::kMalformed);
+  }
+  const size_t body = kMessageHeaderSize + length + signature;
   if (crc16(data, body) != get_u16(data + body)) {
     return fail(MessageReject::kCrc, why, Status::kChecksum);
   }

@@ -2,7 +2,9 @@
 // UART inside the same frames). Layout (little-endian, see docs/LINK.md):
 //   version u8 | flags u8 | type u8 | sequence u16 | length u8 | payload | crc16 u16
 // The CRC-16 (core/link/crc16.hpp) covers every byte before it. A message is
-// at most kMaxRfPayload bytes. flags bit 0 is reserved for signed messages.
+// at most kMaxRfPayload bytes. flags bit 0 set: a signed message, whose
+// signature block (link id u8 | timestamp u48 | tag 8 bytes) sits between the
+// payload and the CRC (core/link/message_signing.hpp).
 #ifndef PASILLO_CORE_LINK_MESSAGES_HPP
 #define PASILLO_CORE_LINK_MESSAGES_HPP
 
@@ -22,6 +24,10 @@ constexpr size_t kMaxRfPayload = 84u;
 /// Header bytes before the payload, and CRC bytes after it [bytes].
 constexpr size_t kMessageHeaderSize = 6u;
 constexpr size_t kMessageCrcSize = 2u;
+/// flags bit 0: the message carries a signature block.
+constexpr uint8_t kMessageFlagSigned = 0x01u;
+/// Signature block of a signed message: link id 1 + timestamp 6 + tag 8 [bytes].
+constexpr size_t kSignatureSize = 15u;
 
 enum class MessageType : uint8_t {
   kYawSetpoint = 1u,        ///< ground -> firmware: the yaw to hold
@@ -103,13 +109,20 @@ enum class MessageReject : uint8_t {
   kUnknownType,   ///< type byte not in MessageType
   kLength,        ///< length byte disagrees with the bytes or the type's payload
   kValue,         ///< a field is out of range (NaN yaw, unknown enum)
+  // Signing (core/link/message_signing.hpp); decode_message never returns these.
+  kUnsigned,     ///< signing required and the message is not signed
+  kUnknownLink,  ///< signed with a link id that is not the peer's
+  kBadTag,       ///< the tag is not the HMAC of the message under our key
+  kReplay,       ///< authentic but its timestamp is not newer than the last accepted
 };
-constexpr size_t kMessageRejectCount = 6;
+constexpr size_t kMessageRejectCount = 10;
 const char* message_reject_name(MessageReject reason);
 
-/// Encodes `msg` into `out`; sets *written (<= kMaxRfPayload).
+/// Encodes `msg` (unsigned: flags bit 0 clear, else kInvalidArgument) into `out`;
+/// sets *written (<= kMaxRfPayload).
 Status encode_message(const Message& msg, uint8_t* out, size_t capacity, size_t* written);
-/// Decodes `n` bytes; on failure returns kMalformed/kChecksum and sets *why.
+/// Decodes `n` bytes (unsigned, or signed: the signature block is skipped, not checked);
+/// on failure returns kMalformed/kChecksum and sets *why.
 Status decode_message(const uint8_t* data, size_t n, Message* out, MessageReject* why);
 
 }  // namespace link

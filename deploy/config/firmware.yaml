@@ -16,6 +16,11 @@ link:
   ground_address64: 0x000000000000FFFF  # destination of every frame sent (broadcast)
   frame_timeout_ms: 100         # [ms] inter-byte timeout of a partial frame
   telemetry_period_ms: 200      # [ms] FirmwareTelemetry period (5 Hz)
+signing:                        # link signing (docs/LINK.md "Signing"); off: the demo and tests run unsigned
+  enabled: false                # true: act only on authentic, fresh messages; sign what is sent
+  # key_file: link.key          # 64 hex digits (head -c 32 /dev/urandom | xxd -p -c 64), chmod 600; relative to this file
+  link_id: 1                    # link id the firmware signs with
+  peer_link_id: 0               # the only link id accepted (the gateway's)
 laser:                          # standalone mode only
   start_step: 44                # [step] MS first step (AMIN)
   end_step: 725                 # [step] MS last step (AMAX)

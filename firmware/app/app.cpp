@@ -37,7 +37,7 @@ App::App(const FirmwareConfig& config, const hal::Hal& hal)
       pipeline_(config.nav, nd_workspace_),
       nav_result_(),
       navigated_seq_(0u),
-      link_(config.link),
+      link_(config.link, config.signing),
       last_telemetry_ms_(0u),
       sent_summary_seq_(0u) {}
 

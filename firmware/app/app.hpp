@@ -74,6 +74,8 @@ class App : private ScanSink {
   AppStatus status();
   /// Link counters (XBee task's).
   const LinkStats& link_stats() const { return link_.stats(); }
+  /// Why the last link message was rejected (valid once link_stats() counts one).
+  core::link::MessageReject last_message_reject() const { return link_.last_message_reject(); }
   /// Laser counters (laser task's).
   const LaserStats& laser_stats() const { return laser_.stats(); }
   /// The ePWM time base in use.

@@ -15,6 +15,8 @@ core::ConfigCheck FirmwareConfig::validate() const {
   if (!check.is_ok()) return check;
   check = link.validate();
   if (!check.is_ok()) return check;
+  check = signing.validate();
+  if (!check.is_ok()) return check;
   check = laser.validate();
   if (!check.is_ok()) return check;
   check = median.validate();

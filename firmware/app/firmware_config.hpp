@@ -5,6 +5,7 @@
 
 #include "core/common/status.hpp"
 #include "core/filter/median_filter.hpp"
+#include "core/link/message_signing.hpp"
 #include "core/link/messages.hpp"
 #include "core/nav/navigator.hpp"
 #include "firmware/app/failsafe.hpp"
@@ -15,6 +16,15 @@
 namespace pasillo {
 namespace firmware {
 
+/// Signing defaults of the firmware's end: it signs as link id 1 and accepts only the
+/// gateway's link id 0 (core::link::SigningConfig's own defaults are the gateway's).
+inline core::link::SigningConfig firmware_signing_defaults() {
+  core::link::SigningConfig c;
+  c.link_id = 1u;
+  c.peer_link_id = 0u;
+  return c;
+}
+
 /// Everything the app needs; defaults are the thesis's set-up.
 struct FirmwareConfig {
   /// companion: yaw set-points from the link; standalone: laser + ND on-chip.
@@ -22,9 +32,11 @@ struct FirmwareConfig {
   /// Companion mode boots in state sending (the laser is not ours); false: stopped until a
   /// LaserCommand start.
   bool companion_start_sending = true;
-  PwmConfig pwm;                    ///< yaw channel
-  FailsafeConfig failsafe;          ///< set-point timeout
-  LinkConfig link;                  ///< XBee link
+  PwmConfig pwm;            ///< yaw channel
+  FailsafeConfig failsafe;  ///< set-point timeout
+  LinkConfig link;          ///< XBee link
+  /// Link signing: off by default; the key comes from the port (host: a key file).
+  core::link::SigningConfig signing = firmware_signing_defaults();
   LaserConfig laser;                ///< standalone: URG-04LX session
   core::MedianFilterConfig median;  ///< standalone: filter (thesis K = 2)
   core::NavigatorConfig nav;        ///< standalone: navigator; method must be nd

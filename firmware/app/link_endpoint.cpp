@@ -25,9 +25,10 @@ uint32_t LinkStats::bad() const {
   return total;
 }
 
-LinkEndpoint::LinkEndpoint(const LinkConfig& config)
+LinkEndpoint::LinkEndpoint(const LinkConfig& config, const link::SigningConfig& signing)
     : config_(config),
       parser_(config.api_mode, config.frame_timeout_ms),
+      signer_(signing),
       parser_rejects_seen_(0u),
       sequence_(0u),
       stats_(),
@@ -56,10 +57,10 @@ bool LinkEndpoint::feed(uint8_t byte, uint32_t now_ms, link::Message* out) {
   }
   link::Message msg;
   link::MessageReject why = link::MessageReject::kTooShort;
-  if (link::decode_message(rf, rf_length, &msg, &why) != core::Status::kOk) {
-    const size_t index = static_cast<size_t>(why);
-    if (index < link::kMessageRejectCount) ++stats_.message_rejects[index];
-    last_reject_ = why;
+  // Structure and CRC first (cheap), then the tag and the timestamp.
+  if (link::decode_message(rf, rf_length, &msg, &why) != core::Status::kOk ||
+      !signer_.accept(rf, rf_length, &why)) {
+    count_reject(why);
     return false;
   }
   if (msg.type != link::MessageType::kYawSetpoint && msg.type != link::MessageType::kHeartbeat &&
@@ -70,6 +71,12 @@ bool LinkEndpoint::feed(uint8_t byte, uint32_t now_ms, link::Message* out) {
   ++stats_.messages_good;
   if (out != nullptr) *out = msg;
   return true;
+}
+
+void LinkEndpoint::count_reject(link::MessageReject why) {
+  const size_t index = static_cast<size_t>(why);
+  if (index < link::kMessageRejectCount) ++stats_.message_rejects[index];
+  last_reject_ = why;
 }
 
 void LinkEndpoint::poll(uint32_t now_ms) {
@@ -94,13 +101,24 @@ bool LinkEndpoint::send(link::Message msg) {
     ++stats_.tx_dropped;
     return false;
   }
+  uint8_t signed_payload[link::kMaxRfPayload];
+  const uint8_t* rf = payload;
+  if (signer_.enabled()) {
+    // No clock of its own: timestamps continue from the last one accepted from the ground.
+    if (signer_.sign(payload, payload_length, 0u, signed_payload, sizeof(signed_payload),
+                     &payload_length) != core::Status::kOk) {
+      ++stats_.tx_dropped;
+      return false;
+    }
+    rf = signed_payload;
+  }
   link::TransmitRequest request;
   request.frame_id = 0u;
   request.destination64 = config_.ground_address64;
   request.destination16 = link::kUnknown16;
   request.broadcast_radius = 0u;
   request.options = 0u;
-  request.rf_data = payload;
+  request.rf_data = rf;
   request.rf_length = payload_length;
   uint8_t frame_data[link::kMaxFrameData];
   size_t frame_length = 0u;

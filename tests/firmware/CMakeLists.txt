@@ -4,6 +4,7 @@ pasillo_add_test(test_firmware_pwm SOURCES test_yaw_pwm.cpp LIBS pasillo_firmwar
 pasillo_add_test(test_firmware_failsafe SOURCES test_failsafe.cpp LIBS pasillo_firmware_app)
 pasillo_add_test(test_firmware_link SOURCES test_link_endpoint.cpp LIBS pasillo_firmware_app)
 pasillo_add_test(test_firmware_app_companion SOURCES test_app_companion.cpp LIBS pasillo_firmware_app)
+pasillo_add_test(test_firmware_app_signing SOURCES test_app_signing.cpp LIBS pasillo_firmware_app)
 pasillo_add_test(test_firmware_app_standalone SOURCES test_app_standalone.cpp
   LIBS pasillo_firmware_app pasillo_urg_emulator)
 
@@ -15,6 +16,25 @@ target_compile_definitions(test_firmware_host PRIVATE
   PASILLO_URG_EMULATOR="$<TARGET_FILE:pasillo-urg-emulator>"
   PASILLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_firmware_host pasillo-firmware-host pasillo-urg-emulator)
+
+# Link signing against a rogue radio on the same channel (a third emulated XBee).
+# Its flood loads both cores for a second and a half: RUN_SERIAL, so that it does not
+# starve the timing figures of other process tests (as pasillo_add_test, plus that property).
+if(TARGET pasillo-xbee-emulator)
+  add_executable(test_firmware_rogue_injection test_rogue_injection.cpp)
+  target_link_libraries(test_firmware_rogue_injection PRIVATE pasillo::core GTest::gtest
+    GTest::gtest_main pasillo_firmware_app pasillo_serial pasillo_testkit)
+  target_compile_definitions(test_firmware_rogue_injection PRIVATE
+    PASILLO_SHARED_DIR="${PASILLO_SHARED_DIR}")
+  pasillo_target_warnings(test_firmware_rogue_injection)
+  gtest_discover_tests(test_firmware_rogue_injection DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "PASILLO_SHARED_DIR=${PASILLO_SHARED_DIR}" RUN_SERIAL TRUE)
+  target_compile_definitions(test_firmware_rogue_injection PRIVATE
+    PASILLO_FIRMWARE_HOST="$<TARGET_FILE:pasillo-firmware-host>"
+    PASILLO_XBEE_EMULATOR="$<TARGET_FILE:pasillo-xbee-emulator>"
+    PASILLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(test_firmware_rogue_injection pasillo-firmware-host pasillo-xbee-emulator)
+endif()
 
 # Static RAM of app + core for a Cortex-M4 (< 32 KiB) and no heap/exceptions/stdio.
 find_program(PASILLO_ARM_GXX arm-none-eabi-g++)
@@ -36,6 +56,10 @@ add_test(NAME firmware_f28335_compile
 pasillo_add_test(test_firmware_config SOURCES test_firmware_config.cpp
   LIBS pasillo_firmware_host_port)
 target_compile_definitions(test_firmware_config PRIVATE PASILLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+pasillo_add_test(test_firmware_signing_config SOURCES test_firmware_signing_config.cpp
+  LIBS pasillo_firmware_host_port)
+target_compile_definitions(test_firmware_signing_config PRIVATE
+  PASILLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME firmware_task_costs
   COMMAND pasillo-firmware-task-costs --log ${PASILLO_SHARED_DIR}/data/real/urg04lx-breezyslam/exp1.dat --scans 50)
 set_tests_properties(firmware_task_costs PROPERTIES

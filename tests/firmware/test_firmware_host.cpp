@@ -198,6 +198,8 @@ TEST(FirmwareHostOptions, BadOptionsAndDevicesExit2WithOneLine) {
       {{"--link", "/dev/null", "--pwm-log", log, "--config", bad_yaml}, "failsafe.timeuot_ms"},
       {{"--link", "/dev/null", "--pwm-log", log, "--config", "/nonexistent.yaml"},
        "/nonexistent.yaml"},
+      {{"--link", "/dev/null", "--pwm-log", log, "--link-key", "/nonexistent/link.key"},
+       "option --link-key: /nonexistent/link.key: cannot read the link key"},
   };
   for (const auto& c : cases) {
     const auto r = run_host(c.first);

@@ -2,6 +2,7 @@
 # settings, one virtual radio in process; then the real processes on ptys.
 pasillo_add_test(test_gateway_link
   SOURCES test_setpoint_scheduler.cpp test_link_session.cpp test_link_conversions.cpp
+          test_link_session_signing.cpp
   LIBS pasillo_gateway_link)
 target_compile_definitions(test_gateway_link PRIVATE PASILLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -5,9 +5,12 @@
 // stopped: the firmware goes neutral (measured), restarted: control resumes;
 // (3) corrupted bytes: counted by the firmware, the next good frame accepted,
 // never a wrong pulse; (4) standalone: the firmware navigates the URG
-// emulator's scans (ND), and its NavSummary reaches rt/nav_telemetry.
+// emulator's scans (ND), and its NavSummary reaches rt/nav_telemetry;
+// (5) issue 7: the link signed at both ends, over lossy radios with a rogue
+// third radio injecting, and a gateway restart that keeps control.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -16,6 +19,7 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <random>
 #include <set>
 #include <sstream>
 #include <string>
@@ -23,6 +27,7 @@
 #include <vector>
 
 #include "components/common/dds/conversions.hpp"
+#include "components/common/serial/serial_port.hpp"
 #include "core/link/messages.hpp"
 #include "core/link/xbee_api.hpp"
 #include "core/link/xbee_frame.hpp"
@@ -387,6 +392,187 @@ TEST_F(EndToEnd, StandaloneNavigatesTheLaserAndPublishesNavSummaries) {
   ASSERT_TRUE(telemetry_->wait_for(1, 10.0));
   EXPECT_EQ(telemetry_->last()->mode(), 1u);
   EXPECT_EQ(telemetry_->last()->laser_state(), 2u);
+}
+
+}  // namespace
+}  // namespace pasillo
+
+namespace pasillo {
+namespace {
+
+// Issue 7: the genuine gateway signs, the firmware verifies (and the other way round),
+// over the pair of radios with loss (XBee retries are re-signed) and with a rogue third
+// radio injecting; then the gateway restarts with its signing state file and keeps control.
+std::string write_key_file(const std::string& path) {
+  std::random_device entropy;
+  std::ofstream out(path);
+  char hex[3];
+  for (int i = 0; i < 32; ++i) {
+    std::snprintf(hex, sizeof(hex), "%02x", static_cast<unsigned>(entropy() & 0xFFu));
+    out << hex;
+  }
+  out << "\n";
+  out.close();
+  ::chmod(path.c_str(), 0600);
+  return path;
+}
+
+// The rogue radio's host: whole API frames out; sniffed RF payloads in.
+class Rogue {
+ public:
+  explicit Rogue(const std::string& path) { ok_ = port_.open(path, 115200, &error_); }
+  bool ok() const { return ok_; }
+  const std::string& error() const { return error_; }
+  void send(const std::vector<uint8_t>& rf, uint64_t destination) {
+    link::TransmitRequest r{0, destination, link::kUnknown16, 0, 0, rf.data(), rf.size()};
+    uint8_t data[link::kMaxFrameData];
+    size_t n = 0;
+    uint8_t out[link::kMaxEncodedFrame];
+    size_t out_n = 0;
+    if (link::encode_transmit_request(r, data, sizeof(data), &n) != core::Status::kOk ||
+        link::encode_frame(data, n, link::ApiMode::kEscaped, out, sizeof(out), &out_n) !=
+            core::Status::kOk ||
+        !port_.write(out, out_n, 2000, &error_)) {
+      ADD_FAILURE() << "rogue send: " << error_;
+    }
+  }
+  std::vector<std::vector<uint8_t>> sniff() {
+    std::vector<std::vector<uint8_t>> out;
+    uint8_t buf[1024];
+    for (;;) {
+      const long n = port_.read(buf, sizeof(buf), 0, &error_);
+      if (n <= 0) break;
+      for (long i = 0; i < n; ++i) {
+        const uint8_t* rf = nullptr;
+        size_t rf_n = 0;
+        if (parser_.feed(buf[i], 0) &&
+            link::rf_payload(parser_.data(), parser_.size(), &rf, &rf_n) == core::Status::kOk) {
+          out.emplace_back(rf, rf + rf_n);
+        }
+      }
+    }
+    return out;
+  }
+
+ private:
+  serial::SerialPort port_;
+  link::FrameParser parser_{link::ApiMode::kEscaped};
+  bool ok_ = false;
+  std::string error_;
+};
+
+TEST_F(EndToEnd, SignedLinkWithARogueRadioAndAGatewayRestart) {
+  tap_.reset();
+  const std::string key = write_key_file(a_link_ + "-link.key");
+  const std::string state = a_link_ + "-signing.state";
+  const std::string rogue_link = a_link_ + "-rogue";
+  kit::ChildProcess radios({PASILLO_XBEE_EMULATOR, "--a-link", a_link_, "--b-link", b_link_,
+                            "--rogue-link", rogue_link, "--loss", "0.1", "--seed", "7"});
+  ASSERT_TRUE(kit::wait_until([&] { return ::access(rogue_link.c_str(), F_OK) == 0; }, 10.0));
+  firmware_ = std::make_unique<kit::ChildProcess>(std::vector<std::string>{
+      PASILLO_FIRMWARE_HOST, "--link", b_link_, "--pwm-log", pwm_log_, "--link-key", key});
+  ASSERT_TRUE(kit::wait_until([&] { return ::access(pwm_log_.c_str(), F_OK) == 0; }, 10.0))
+      << firmware_->stderr_text();
+  const std::vector<std::string> gateway_argv = {
+      PASILLO_GATEWAY, "--port", a_link_,           "--transport", "xbee",
+      "--link-key",    key,      "--signing-state", state};
+  gateway_ = std::make_unique<kit::ChildProcess>(gateway_argv, domain_->env());
+  ASSERT_TRUE(kit::LoopbackDomain::wait_matched(yaw_writer_, 1, 20.0)) << gateway_->stderr_text();
+  const float yaw = -0.35f;
+  double t0 = now_s();
+  publish_every(yaw, 50);
+  const double at = wait_pulse(expected_pulse(yaw), t0, 15.0);
+  ASSERT_GT(at, 0.0) << logs();
+  // The firmware's signed telemetry and heartbeat echoes get through the gateway's checks.
+  ASSERT_TRUE(telemetry_->wait_for(3, 10.0)) << logs();
+  ASSERT_TRUE(kit::wait_until(
+      [&] {
+        auto s = status_->last();
+        return s && s->retries() >= 1 && s->rtt_samples() >= 2;
+      },
+      15.0))
+      << logs();
+
+  // The rogue: sniffs, then injects forged set-points to the firmware and forged or
+  // replayed frames to both ends.
+  Rogue rogue(rogue_link);
+  ASSERT_TRUE(rogue.ok()) << rogue.error();
+  std::vector<std::vector<uint8_t>> sniffed;
+  kit::wait_until(
+      [&] {
+        for (auto& rf : rogue.sniff()) sniffed.push_back(rf);
+        return sniffed.size() >= 10;
+      },
+      10.0);
+  ASSERT_GE(sniffed.size(), 10u);
+  constexpr uint64_t kGatewayRadio = 0x0013A20040000001ull;
+  constexpr uint64_t kFirmwareRadio = 0x0013A20040000002ull;
+  link::Message forged{};
+  forged.type = link::MessageType::kYawSetpoint;
+  forged.yaw_setpoint.yaw_rad = 0.9f;
+  forged.yaw_setpoint.yaw_rate_limit_rad_s = 3.0f;
+  forged.yaw_setpoint.method = 2;
+  uint8_t forged_rf[link::kMaxRfPayload];
+  size_t forged_n = 0;
+  ASSERT_EQ(link::encode_message(forged, forged_rf, sizeof(forged_rf), &forged_n),
+            core::Status::kOk);
+  const std::vector<uint8_t> unsigned_setpoint(forged_rf, forged_rf + forged_n);
+  int to_gateway = 0;
+  for (int k = 0; k < 300; ++k) {
+    rogue.send(unsigned_setpoint, kFirmwareRadio);
+    rogue.send(sniffed[static_cast<size_t>(k) % sniffed.size()], kFirmwareRadio);
+    rogue.send(sniffed[static_cast<size_t>(k) % sniffed.size()], kGatewayRadio);
+    ++to_gateway;
+    if (k % 20 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_TRUE(kit::wait_until(
+      [&] {
+        auto s = status_->last();
+        auto t = telemetry_->last();
+        return s && t && s->messages_bad() >= static_cast<uint32_t>(to_gateway) / 2 &&
+               t->frames_bad() >= 300u;
+      },
+      15.0))
+      << logs();
+  const auto s = *status_->last();
+  const uint32_t decode_rejects = s.messages_rejected_too_short() + s.messages_rejected_version() +
+                                  s.messages_rejected_crc() + s.messages_rejected_type() +
+                                  s.messages_rejected_length() + s.messages_rejected_value();
+  const uint32_t signing_rejects = s.messages_rejected_unsigned() +
+                                   s.messages_rejected_unknown_link() +
+                                   s.messages_rejected_bad_tag() + s.messages_rejected_replay();
+  std::printf(
+      "[ figures  ] signed link, 10 %% loss, rogue: gateway messages_bad %u (signing rejections "
+      "%u: replay %u, bad tag %u, unknown link %u, unsigned %u), firmware frames_bad %u, "
+      "retries %u, rtt mean %.1f ms\n",
+      s.messages_bad(), signing_rejects, s.messages_rejected_replay(),
+      s.messages_rejected_bad_tag(), s.messages_rejected_unknown_link(),
+      s.messages_rejected_unsigned(), telemetry_->last()->frames_bad(), s.retries(),
+      s.rtt_mean_ms());
+  EXPECT_EQ(s.messages_bad(), decode_rejects + signing_rejects) << "every rejection by reason";
+  EXPECT_GT(s.messages_rejected_replay(), 0u) << "the replayed telemetry is counted as replay";
+
+  // Gateway restart (graceful): it resumes after its reserved timestamp; control resumes.
+  EXPECT_EQ(gateway_->terminate(), 0) << gateway_->stderr_text();
+  EXPECT_NE(gateway_->stderr_text().find("signing on link_id=0 peer_link_id=1"), std::string::npos)
+      << gateway_->stderr_text();
+  gateway_ = std::make_unique<kit::ChildProcess>(gateway_argv, domain_->env());
+  ASSERT_TRUE(kit::LoopbackDomain::wait_matched(yaw_writer_, 1, 20.0)) << gateway_->stderr_text();
+  const float yaw2 = 0.25f;
+  t0 = now_s();
+  publish_every(yaw2, 50);
+  ASSERT_GT(wait_pulse(expected_pulse(yaw2), t0, 15.0), 0.0) << logs();
+  stop_publishing();
+
+  for (const PwmRow& r : read_pwm_log(pwm_log_)) {
+    EXPECT_NE(r.pulse_us, expected_pulse(0.9f)) << "a forged set-point moved the pulse";
+  }
+  EXPECT_EQ(gateway_->terminate(), 0);
+  EXPECT_EQ(firmware_->terminate(), 0) << firmware_->stderr_text();
+  EXPECT_NE(firmware_->stderr_text().find("unsigned="), std::string::npos);
+  EXPECT_EQ(radios.terminate(), 0);
+  std::remove(key.c_str());
+  std::remove(state.c_str());
 }
 
 }  // namespace

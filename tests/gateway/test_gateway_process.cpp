@@ -7,6 +7,7 @@
 // and rt/link_status, retries under loss, a lost device is re-opened. Figures
 // are printed; assertions keep generous slack (a busy 2-core machine).
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <limits>
 #include <memory>
 #include <string>
@@ -478,6 +480,20 @@ TEST_F(GatewayProcess, XbeeThroughTheEmulatorRetriesUnderLoss) {
 }
 
 TEST(GatewayOptions, BadInputExitsTwoWithOneLine) {
+  // Link signing (issue 7): a key file others can read, a key that is not 64 hex digits,
+  // a corrupt signing state file.
+  const std::string tmp = ::testing::TempDir() + "gwopt-" + std::to_string(getpid());
+  const std::string open_key = tmp + "-open.key";
+  const std::string short_key = tmp + "-short.key";
+  const std::string good_key = tmp + "-good.key";
+  const std::string bad_state = tmp + "-bad.state";
+  { std::ofstream(open_key) << std::string(64, 'a') << "\n"; }
+  { std::ofstream(short_key) << "abcd\n"; }
+  { std::ofstream(good_key) << std::string(64, 'b') << "\n"; }
+  { std::ofstream(bad_state) << "soon\n"; }
+  ::chmod(open_key.c_str(), 0644);
+  ::chmod(short_key.c_str(), 0600);
+  ::chmod(good_key.c_str(), 0600);
   const struct {
     std::vector<std::string> argv;
     std::string expect;
@@ -491,6 +507,15 @@ TEST(GatewayOptions, BadInputExitsTwoWithOneLine) {
       {{PASILLO_GATEWAY, "--port", "/dev/null", "--profile", "nosuchprofile"}, "nosuchprofile"},
       {{PASILLO_XBEE_EMULATOR, "--loss", "2"}, "--loss"},
       {{PASILLO_XBEE_EMULATOR, "--a-addr", "zz"}, "--a-addr"},
+      {{PASILLO_GATEWAY, "--port", "/dev/null", "--link-key", open_key},
+       open_key + ": the link key is accessible by others (mode 0644)"},
+      {{PASILLO_GATEWAY, "--port", "/dev/null", "--link-key", short_key},
+       short_key + ": expected the link key as 64 hex digits"},
+      {{PASILLO_GATEWAY, "--port", "/dev/null", "--link-key", good_key, "--signing-state",
+        bad_state},
+       bad_state + ": not a signing state file"},
+      {{PASILLO_XBEE_EMULATOR, "--rogue-link", tmp + "-r", "--rogue-addr", "0013A20040000001"},
+       "--rogue-addr"},
   };
   for (const auto& c : cases) {
     kit::ChildProcess p(c.argv);
@@ -502,6 +527,7 @@ TEST(GatewayOptions, BadInputExitsTwoWithOneLine) {
     EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
     EXPECT_NE(err.find(c.expect), std::string::npos) << err;
   }
+  for (const std::string& f : {open_key, short_key, good_key, bad_state}) std::remove(f.c_str());
 }
 
 }  // namespace

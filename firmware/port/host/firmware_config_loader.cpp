@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <set>
 
+#include "components/common/link_key_file.hpp"
+
 namespace pasillo {
 namespace firmware {
 namespace host {
@@ -181,6 +183,27 @@ FirmwareConfig load_firmware_config(const std::string& path) {
   link.read_int("frame_timeout_ms", &c.link.frame_timeout_ms, 0, 4000000000LL);
   link.read_int("telemetry_period_ms", &c.link.telemetry_period_ms, 0, 4000000000LL);
   link.finish();
+
+  Section signing = top.child("signing");
+  signing.read("enabled", &c.signing.enabled);
+  std::string key_file = signing.read_text("key_file");
+  signing.read_int("link_id", &c.signing.link_id, 0, 255);
+  signing.read_int("peer_link_id", &c.signing.peer_link_id, 0, 255);
+  if (!key_file.empty()) {
+    if (key_file[0] != '/') {
+      // Relative to the directory of the configuration file.
+      const std::size_t slash = path.find_last_of('/');
+      if (slash != std::string::npos) key_file = path.substr(0, slash + 1) + key_file;
+    }
+    std::string error;
+    if (!load_link_key(key_file, c.signing.key, &error)) {
+      fail(path, signing.raw("key_file"), "signing.key_file", error);
+    }
+  } else if (c.signing.enabled) {
+    fail(path, signing.raw("enabled"), "signing.key_file",
+         "required when signing.enabled is true (or give --link-key FILE)");
+  }
+  signing.finish();
 
   Section laser = top.child("laser");
   laser.read_int("start_step", &c.laser.start_step, 0, 65535);

@@ -10,7 +10,8 @@ namespace host {
 
 const char* host_usage() {
   return "usage: pasillo-firmware-host --link DEVICE [--laser DEVICE] "
-         "[--mode companion|standalone] --pwm-log FILE [--config FILE] [--baud N]\n";
+         "[--mode companion|standalone] --pwm-log FILE [--config FILE] [--baud N] "
+         "[--link-key FILE]\n";
 }
 
 bool parse_host_options(int argc, char** argv, HostOptions* options, std::string* error) {
@@ -21,7 +22,8 @@ bool parse_host_options(int argc, char** argv, HostOptions* options, std::string
       return true;
     }
     const bool takes_value = arg == "--link" || arg == "--laser" || arg == "--mode" ||
-                             arg == "--pwm-log" || arg == "--config" || arg == "--baud";
+                             arg == "--pwm-log" || arg == "--config" || arg == "--baud" ||
+                             arg == "--link-key";
     if (!takes_value) {
       *error = "unknown option '" + arg + "'";
       return false;
@@ -39,6 +41,8 @@ bool parse_host_options(int argc, char** argv, HostOptions* options, std::string
       options->pwm_log = value;
     } else if (arg == "--config") {
       options->config_file = value;
+    } else if (arg == "--link-key") {
+      options->link_key = value;
     } else if (arg == "--mode") {
       if (!parse_mode(value, &options->mode)) {
         *error = "option --mode: expected companion or standalone, got '" + value + "'";

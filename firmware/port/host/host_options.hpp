@@ -19,6 +19,7 @@ struct HostOptions {
   core::link::FirmwareMode mode = core::link::FirmwareMode::kCompanion;
   std::string pwm_log;      ///< --pwm-log FILE (required)
   std::string config_file;  ///< --config FILE
+  std::string link_key;     ///< --link-key FILE: sign the link with this key (overrides config)
   uint32_t baud = 115200;   ///< --baud N, both SCI ports [bit/s]
   bool help = false;        ///< --help
 };

@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "components/common/link_key_file.hpp"
 #include "components/common/serial/serial_port.hpp"
 #include "firmware/app/app.hpp"
 #include "firmware/port/host/firmware_config_loader.hpp"
@@ -26,6 +27,18 @@ void on_signal(int) {
 int usage_error(const std::string& message) {
   std::fprintf(stderr, "pasillo-firmware-host: %s\n", message.c_str());
   return 2;
+}
+
+/// "unsigned=0 unknown_link=0 bad_tag=3 replay=1 crc=0 ..." of the message rejections.
+std::string reject_counts(const pasillo::firmware::LinkStats& ls) {
+  std::string out;
+  for (size_t i = 0; i < pasillo::core::link::kMessageRejectCount; ++i) {
+    if (!out.empty()) out += ' ';
+    out += pasillo::core::link::message_reject_name(
+        static_cast<pasillo::core::link::MessageReject>(i));
+    out += '=' + std::to_string(ls.message_rejects[i]);
+  }
+  return out;
 }
 
 bool make_non_blocking(int fd) {
@@ -54,6 +67,12 @@ int main(int argc, char** argv) {
     }
   }
   if (options.mode_given) config.mode = options.mode;
+  if (!options.link_key.empty()) {
+    if (!pasillo::load_link_key(options.link_key, config.signing.key, &error)) {
+      return usage_error("option --link-key: " + error);
+    }
+    config.signing.enabled = true;
+  }
   const bool standalone = config.mode == core::link::FirmwareMode::kStandalone;
   if (standalone && options.laser_device.empty()) {
     return usage_error("standalone mode needs --laser DEVICE");
@@ -95,9 +114,18 @@ int main(int argc, char** argv) {
       standalone ? "standalone" : "companion", options.link_device.c_str(),
       standalone ? ", laser " : "", standalone ? options.laser_device.c_str() : "",
       kHspClkDivValues[t.hspclkdiv_code], 1u << t.clkdiv_code, t.tbprd, t.actual_frequency_hz);
+  if (config.signing.enabled) {
+    std::printf("pasillo-firmware-host: link signing on (link id %u, accepts link id %u only)\n",
+                config.signing.link_id, config.signing.peer_link_id);
+  } else {
+    std::printf("pasillo-firmware-host: link signing off\n");
+  }
+  for (uint8_t& b : config.signing.key) b = 0;  // the app keeps only the HMAC pad states
   std::fflush(stdout);
 
   bool link_lost_reported = false;
+  uint32_t logged_rejects = 0;
+  uint32_t last_reject_log_ms = clock.now_ms();
   bool laser_lost_reported = false;
   while (g_stop == 0) {
     pollfd fds[2];
@@ -110,6 +138,18 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "pasillo-firmware-host: link device %s lost\n",
                    options.link_device.c_str());
       link_lost_reported = true;
+    }
+    // Rejected messages (a rogue radio, noise): at most one line a second.
+    const LinkStats& live = app->link_stats();
+    uint32_t rejects = 0;
+    for (uint32_t c : live.message_rejects) rejects += c;
+    const uint32_t now_ms = clock.now_ms();
+    if (rejects != logged_rejects && now_ms - last_reject_log_ms >= 1000u) {
+      std::fprintf(stderr, "pasillo-firmware-host: messages rejected %u (last %s): %s\n", rejects,
+                   core::link::message_reject_name(app->last_message_reject()),
+                   reject_counts(live).c_str());
+      logged_rejects = rejects;
+      last_reject_log_ms = now_ms;
     }
     if (laser_sci.failed() && !laser_lost_reported) {
       std::fprintf(stderr, "pasillo-firmware-host: laser device %s lost\n",
@@ -124,5 +164,7 @@ int main(int argc, char** argv) {
                "watchdog trips %u, scans %u navigated %u, pwm rows %llu\n",
                ls.messages_good, ls.bad(), ls.frame_rejects, s.watchdog_trips, s.scans_received,
                s.scans_navigated, static_cast<unsigned long long>(pwm.rows()));
+  std::fprintf(stderr, "pasillo-firmware-host: messages rejected by reason: %s\n",
+               reject_counts(ls).c_str());
   return 0;
 }

@@ -7,3 +7,10 @@ pasillo_add_test(test_link SOURCES
   test_messages.cpp
   test_link_roundtrip.cpp
   test_link_corruption.cpp)
+
+# SHA-256 / HMAC-SHA256 (vectors and OpenSSL as the reference) and signed messages.
+find_package(OpenSSL REQUIRED)
+pasillo_add_test(test_link_signing SOURCES
+  test_sha256_hmac.cpp
+  test_message_signing.cpp
+  LIBS OpenSSL::Crypto)

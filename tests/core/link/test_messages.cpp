@@ -137,19 +137,33 @@ TEST(Messages, EveryRejectionReason) {
   for (size_t i = 0; i < plink::kMessageRejectCount; ++i) {
     names.emplace_back(plink::message_reject_name(static_cast<MessageReject>(i)));
   }
-  EXPECT_EQ(names, (std::vector<std::string>{"too_short", "version", "crc", "unknown_type",
-                                             "length", "value"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"too_short", "version", "crc", "unknown_type", "length",
+                                      "value", "unsigned", "unknown_link", "bad_tag", "replay"}));
 }
 
-TEST(Messages, FlagsPassThrough) {
+TEST(Messages, FlagsPassThroughAndBitZeroMeansSigned) {
   auto m = sample_messages(false)[1];
-  m.flags = 0x01;  // bit 0: reserved for signing (later issue); carried, not interpreted
+  m.flags = 0x02;  // other bits: carried, not interpreted
   const auto bytes = encode(m);
-  EXPECT_EQ(bytes[1], 0x01u);
+  EXPECT_EQ(bytes[1], 0x02u);
   plink::Message back{};
   MessageReject why{};
   ASSERT_EQ(plink::decode_message(bytes.data(), bytes.size(), &back, &why), Status::kOk);
-  EXPECT_EQ(back.flags, 0x01u);
+  EXPECT_EQ(back.flags, 0x02u);
+  // bit 0 is the signed layout: only core/link/message_signing.hpp writes it.
+  m.flags = plink::kMessageFlagSigned;
+  uint8_t out[plink::kMaxRfPayload];
+  size_t n = 1;
+  EXPECT_EQ(plink::encode_message(m, out, sizeof(out), &n), Status::kInvalidArgument);
+  EXPECT_EQ(n, 0u);
+  // An unsigned layout with bit 0 set is 15 bytes short of a signed one.
+  auto forged = bytes;
+  forged[1] = 0x01;
+  const uint16_t crc = plink::crc16(forged.data(), forged.size() - 2);
+  forged[forged.size() - 2] = static_cast<uint8_t>(crc & 0xFFu);
+  forged[forged.size() - 1] = static_cast<uint8_t>(crc >> 8);
+  EXPECT_EQ(reject_of(forged), MessageReject::kLength);
 }
 
 // The worked example of docs/LINK.md: one YawSetpoint in a 0x10 frame, API mode 2.
