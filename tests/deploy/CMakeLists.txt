@@ -19,7 +19,7 @@ foreach(profile lan discovery)
   add_test(NAME TwoHost.${profile}
     COMMAND ${PASILLO_IP_PROGRAM} netns exec pasillo-companion $<TARGET_FILE:test_two_host> --profile ${profile})
   set_tests_properties(TwoHost.${profile} PROPERTIES
-    FIXTURES_REQUIRED two_host_net RESOURCE_LOCK two_host_net TIMEOUT 300
+    FIXTURES_REQUIRED two_host_net RESOURCE_LOCK two_host_net RUN_SERIAL TRUE TIMEOUT 300
     ENVIRONMENT "PASILLO_SHARED_DIR=${PASILLO_SHARED_DIR}")
 endforeach()
 
