@@ -36,3 +36,28 @@ if(TARGET pasillo-viewer)
   pasillo_target_warnings(viewer_rate)
   add_test(NAME viewer_rate_smoke COMMAND viewer_rate --seconds 2 --iterations 5)
 endif()
+
+# Link signing (docs/PERFORMANCE.md "Link signing"): instructions per message of the
+# firmware's decode + verify, checked against a budget under callgrind.
+add_executable(signing_instructions signing_instructions.cpp)
+target_link_libraries(signing_instructions PRIVATE pasillo::core)
+pasillo_target_warnings(signing_instructions)
+if(VALGRIND)
+  add_test(NAME signing_instructions_budget
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/count_signing_instructions.sh
+            $<TARGET_FILE:signing_instructions> 14000)
+endif()
+
+# DDS security (docs/SECURITY.md, docs/PERFORMANCE.md "DDS security"): round trips of
+# rt/yaw_cmd and rt/scan between processes, loopback vs secure profile, printed.
+if(TARGET pasillo_testkit_dds)
+  find_package(CLI11 CONFIG REQUIRED)
+  add_executable(secure_latency secure_latency.cpp)
+  target_link_libraries(secure_latency PRIVATE pasillo_testkit_dds CLI11::CLI11)
+  pasillo_target_warnings(secure_latency)
+  # Runtime ownership-strength changes of rt/yaw_cmd under each profile (a Fast DDS 2.9
+  # limitation on secure, docs/SECURITY.md), printed.
+  add_executable(secure_ownership secure_ownership.cpp)
+  target_link_libraries(secure_ownership PRIVATE pasillo_testkit_dds CLI11::CLI11)
+  pasillo_target_warnings(secure_ownership)
+endif()

@@ -6,6 +6,8 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <memory>
 #include <sstream>
@@ -155,6 +157,12 @@ void apply_environment(fdds::DomainParticipantQos& qos, const std::string& profi
   for (auto& property : qos.properties().properties()) {
     if (property.value().find("${") == std::string::npos) continue;
     property.value(expand(property.value(), property.name(), identity, env));
+    // A certificate, key or signed document that is not there: say which, not
+    // "cannot create a participant".
+    const std::string& value = property.value();
+    if (value.rfind("file://", 0) == 0 && ::access(value.c_str() + 7, R_OK) != 0) {
+      throw DdsError("property " + property.name() + ": cannot read " + value.substr(7));
+    }
   }
   const std::string interface_address = env("PASILLO_DDS_INTERFACE");
   if (!interface_address.empty()) set_interface(qos, interface_address);

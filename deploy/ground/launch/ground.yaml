@@ -11,6 +11,7 @@
 args:
   navigator_id: nav_ground
   navigator_strength: "50"
+  navigator_identity: navigator_ground   # its certificate under the secure profile
   hold_ms: "400"
   snapshot: ${run_dir}/ground.png
   shared_config_dir: ${PASILLO_CONFIG_DIR:-${launch_dir}/../../config}
@@ -18,6 +19,7 @@ processes:
   - name: navigator
     cmd: [pasillo-navigator, --method, nd, --id, "${navigator_id}",
           --strength, "${navigator_strength}", --hold-ms, "${hold_ms}",
+          --identity, "${navigator_identity}",
           --config, "${shared_config_dir}/navigator.yaml"]
     restart: on-failure
   - name: viewer

@@ -152,6 +152,14 @@ TEST(ParticipantEnvironment, PropertiesExpandVariablesAndTheIdentity) {
   }
   EXPECT_EQ(certificate, "file:/etc/pasillo/s/identities/gateway/cert.pem");
 
+  fdds::DomainParticipantQos missing_file;
+  missing_file.properties().properties().emplace_back(
+      "dds.sec.auth.builtin.PKI-DH.private_key",
+      "file://${PASILLO_SECURITY_DIR}/identities/${PASILLO_IDENTITY}/key.pem");
+  EXPECT_EQ(error_of(missing_file, "secure", env_of({{"PASILLO_SECURITY_DIR", "/nonexistent"}})),
+            "property dds.sec.auth.builtin.PKI-DH.private_key: cannot read "
+            "/nonexistent/identities/navigator/key.pem");
+
   fdds::DomainParticipantQos unterminated;
   unterminated.properties().properties().emplace_back("p", "file:${PASILLO_SECURITY_DIR");
   EXPECT_EQ(error_of(unterminated, "secure", env_of({{"PASILLO_SECURITY_DIR", "/s"}})),
