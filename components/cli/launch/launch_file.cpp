@@ -6,18 +6,16 @@
 #include <cstdlib>
 #include <set>
 
+#include "components/common/yaml_section.hpp"
+
 namespace pasillo {
 namespace launch {
 namespace {
 
-std::string where(const std::string& file, const YAML::Node& node) {
-  const YAML::Mark mark = node.Mark();
-  if (mark.line < 0) return file;
-  return file + ":" + std::to_string(mark.line + 1);
-}
+using config::yaml_where;
 
 [[noreturn]] void fail(const std::string& file, const YAML::Node& node, const std::string& what) {
-  throw LaunchError(where(file, node) + ": " + what);
+  throw LaunchError(yaml_where(file, node) + ": " + what);
 }
 
 std::string scalar(const std::string& file, const YAML::Node& node, const std::string& key) {
@@ -55,7 +53,7 @@ void reject_unknown_keys(const std::string& file, const YAML::Node& map,
 
 RestartPolicy restart_policy(const std::string& file, const YAML::Node& node,
                              const std::map<std::string, std::string>& vars) {
-  const std::string text = expand(scalar(file, node, "restart"), vars, where(file, node));
+  const std::string text = expand(scalar(file, node, "restart"), vars, yaml_where(file, node));
   if (text == "never") return RestartPolicy::kNever;
   if (text == "on-failure") return RestartPolicy::kOnFailure;
   if (text == "always") return RestartPolicy::kAlways;
@@ -79,14 +77,14 @@ ProcessSpec load_process(const std::string& file, const YAML::Node& node,
     fail(file, cmd ? cmd : node, "process '" + spec.name + "' needs 'cmd': a non-empty list");
   }
   for (const YAML::Node& word : cmd) {
-    spec.argv.push_back(expand(scalar(file, word, "cmd"), vars, where(file, word)));
+    spec.argv.push_back(expand(scalar(file, word, "cmd"), vars, yaml_where(file, word)));
   }
   spec.env = common_env;
   if (const YAML::Node env = node["env"]) {
     if (!env.IsMap()) fail(file, env, "'env' must be a map of NAME: value");
     for (const auto& entry : env) {
       spec.env[entry.first.as<std::string>()] =
-          expand(scalar(file, entry.second, "env"), vars, where(file, entry.second));
+          expand(scalar(file, entry.second, "env"), vars, yaml_where(file, entry.second));
     }
   }
   if (node["restart"]) spec.restart = restart_policy(file, node["restart"], vars);
@@ -95,7 +93,8 @@ ProcessSpec load_process(const std::string& file, const YAML::Node& node,
     if (!ready.IsMap()) fail(file, ready, "'ready' must be a map {path, timeout_s}");
     reject_unknown_keys(file, ready, {"path", "timeout_s"}, "'ready'");
     if (!ready["path"]) fail(file, ready, "'ready' needs a 'path'");
-    spec.ready_path = expand(scalar(file, ready["path"], "path"), vars, where(file, ready["path"]));
+    spec.ready_path =
+        expand(scalar(file, ready["path"], "path"), vars, yaml_where(file, ready["path"]));
     if (ready["timeout_s"]) {
       spec.ready_timeout_s = number(file, ready["timeout_s"], "timeout_s", 0.1, 600.0);
     }
@@ -191,9 +190,9 @@ LaunchFile load(const std::string& path, const std::vector<std::string>& overrid
       if (name == "run_dir" || name == "launch_dir")
         fail(path, entry.first, "'" + name + "' is built in");
       const auto over = given.find(name);
-      vars[name] = over != given.end()
-                       ? over->second
-                       : expand(scalar(path, entry.second, name), vars, where(path, entry.second));
+      vars[name] = over != given.end() ? over->second
+                                       : expand(scalar(path, entry.second, name), vars,
+                                                yaml_where(path, entry.second));
       launch.args[name] = vars[name];
       if (over != given.end()) given.erase(over);
     }
@@ -207,7 +206,7 @@ LaunchFile load(const std::string& path, const std::vector<std::string>& overrid
     if (!env.IsMap()) fail(path, env, "'env' must be a map of NAME: value");
     for (const auto& entry : env) {
       common_env[entry.first.as<std::string>()] =
-          expand(scalar(path, entry.second, "env"), vars, where(path, entry.second));
+          expand(scalar(path, entry.second, "env"), vars, yaml_where(path, entry.second));
     }
   }
   const YAML::Node processes = root["processes"];

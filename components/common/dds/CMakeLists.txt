@@ -13,7 +13,8 @@ add_library(pasillo_dds STATIC
   shutdown_signal.cpp
   logging.cpp)
 add_library(pasillo::dds ALIAS pasillo_dds)
-target_link_libraries(pasillo_dds PUBLIC pasillo::core pasillo::idl spdlog::spdlog yaml-cpp)
+target_link_libraries(pasillo_dds PUBLIC pasillo::core pasillo::idl spdlog::spdlog yaml-cpp
+  pasillo_yaml_section)
 target_compile_definitions(pasillo_dds PRIVATE
   PASILLO_PROFILES_DIR="${PROJECT_SOURCE_DIR}/deploy/profiles")
 pasillo_target_warnings(pasillo_dds)

@@ -1,5 +1,8 @@
-// YAML loading with yaml-cpp: a Section reads known keys and rejects the rest.
+// YAML loading of the component configs with the shared strict reader
+// (components/common/yaml_section.hpp).
 #include "components/common/dds/config.hpp"
+
+#include "components/common/yaml_section.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -13,130 +16,19 @@ namespace dds {
 
 namespace {
 
-std::string where(const std::string& file, const YAML::Node& node) {
-  const YAML::Mark mark = node.Mark();
-  if (mark.line < 0) return file;
-  return file + ":" + std::to_string(mark.line + 1);
-}
-
-[[noreturn]] void fail(const std::string& file, const YAML::Node& node, const std::string& key,
-                       const std::string& reason) {
-  throw ConfigError(where(file, node) + ": key '" + key + "': " + reason);
-}
-
-// One YAML mapping: typed reads of known keys; finish() rejects any other key.
-class Section {
- public:
-  Section(const YAML::Node& node, const std::string& file, const std::string& prefix)
-      : node_(node), file_(file), prefix_(prefix) {
-    if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
-      fail(file_, node_, prefix_.empty() ? "(top level)" : prefix_.substr(0, prefix_.size() - 1),
-           "expected a mapping of keys to values");
-    }
-  }
-
-  bool present() const { return node_.IsDefined() && node_.IsMap(); }
-
-  Section child(const char* key) {
-    known_.insert(key);
-    const YAML::Node& map = node_;
-    return Section(present() ? map[key] : YAML::Node(YAML::NodeType::Undefined), file_,
-                   prefix_ + key + ".");
-  }
-
-  void read(const char* key, float* out, float lo, float hi) {
-    YAML::Node v = scalar(key);
-    if (!v.IsDefined()) return;
-    double value = 0.0;
-    try {
-      value = v.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(file_, v, prefix_ + key, "expected a number, got '" + v.Scalar() + "'");
-    }
-    if (!std::isfinite(value) || value < lo || value > hi) {
-      fail(file_, v, prefix_ + key,
-           "expected a finite number in [" + fmt(lo) + ", " + fmt(hi) + "], got '" + v.Scalar() +
-               "'");
-    }
-    *out = static_cast<float>(value);
-  }
-
-  void read(const char* key, uint16_t* out) {
-    YAML::Node v = scalar(key);
-    if (!v.IsDefined()) return;
-    long long value = 0;
-    try {
-      value = v.as<long long>();
-    } catch (const YAML::Exception&) {
-      fail(file_, v, prefix_ + key, "expected an integer, got '" + v.Scalar() + "'");
-    }
-    if (value < 0 || value > std::numeric_limits<uint16_t>::max()) {
-      fail(file_, v, prefix_ + key, "expected an integer in 0..65535, got '" + v.Scalar() + "'");
-    }
-    *out = static_cast<uint16_t>(value);
-  }
-
-  void read(const char* key, bool* out) {
-    YAML::Node v = scalar(key);
-    if (!v.IsDefined()) return;
-    try {
-      *out = v.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(file_, v, prefix_ + key, "expected true or false, got '" + v.Scalar() + "'");
-    }
-  }
-
-  // Reads a string and hands it to parse(text, out) -> bool; expected lists the choices.
-  template <class T, class Parse>
-  void read_choice(const char* key, T* out, Parse parse, const char* expected) {
-    YAML::Node v = scalar(key);
-    if (!v.IsDefined()) return;
-    if (!parse(v.Scalar(), out)) {
-      fail(file_, v, prefix_ + key,
-           std::string("expected ") + expected + ", got '" + v.Scalar() + "'");
-    }
-  }
-
-  void finish() const {
-    if (!present()) return;
-    for (const auto& kv : node_) {
-      const std::string key = kv.first.Scalar();
-      if (known_.count(key) == 0) fail(file_, kv.first, prefix_ + key, "unknown key");
-    }
-  }
-
- private:
-  static std::string fmt(float x) {
-    std::string s = std::to_string(x);
-    while (s.size() > 1 && s.back() == '0') s.pop_back();
-    if (!s.empty() && s.back() == '.') s.pop_back();
-    return s;
-  }
-
-  // The value of key, or an undefined node when absent; fails unless it is a scalar.
-  YAML::Node scalar(const char* key) {
-    known_.insert(key);
-    if (!present()) return YAML::Node(YAML::NodeType::Undefined);
-    const YAML::Node& map = node_;
-    YAML::Node v = map[key];
-    if (!v.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
-    if (!v.IsScalar()) fail(file_, v, prefix_ + key, "expected a single value");
-    return v;
-  }
-
-  YAML::Node node_;
-  std::string file_;
-  std::string prefix_;
-  std::set<std::string> known_;
-};
+using Section = config::YamlSection;
 
 YAML::Node load_file(const std::string& path) {
+  return config::load_yaml_file(path);
+}
+
+// Runs a loader, turning the YAML reader's errors into ConfigError.
+template <class Load>
+auto translated(Load load) -> decltype(load()) {
   try {
-    return YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(path + ": cannot read the file");
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+    return load();
+  } catch (const config::YamlError& e) {
+    throw ConfigError(e.what());
   }
 }
 
@@ -150,7 +42,7 @@ constexpr float kMax = std::numeric_limits<float>::max();
 
 }  // namespace
 
-core::MedianFilterConfig load_filter_config(const std::string& path) {
+static core::MedianFilterConfig read_filter_config(const std::string& path) {
   const YAML::Node root = load_file(path);
   core::MedianFilterConfig config;
   Section top(root, path, "");
@@ -162,7 +54,7 @@ core::MedianFilterConfig load_filter_config(const std::string& path) {
   return config;
 }
 
-LaserSettings load_laser_config(const std::string& path) {
+static LaserSettings read_laser_config(const std::string& path) {
   const YAML::Node root = load_file(path);
   LaserSettings settings;
   Section top(root, path, "");
@@ -206,7 +98,7 @@ LaserSettings load_laser_config(const std::string& path) {
   return settings;
 }
 
-core::NavigatorConfig load_navigator_config(const std::string& path) {
+static core::NavigatorConfig read_navigator_config(const std::string& path) {
   const YAML::Node root = load_file(path);
   core::NavigatorConfig c;
   Section top(root, path, "");
@@ -280,6 +172,18 @@ core::NavigatorConfig load_navigator_config(const std::string& path) {
   top.finish();
   check(path, "", c.validate());
   return c;
+}
+
+core::MedianFilterConfig load_filter_config(const std::string& path) {
+  return translated([&] { return read_filter_config(path); });
+}
+
+LaserSettings load_laser_config(const std::string& path) {
+  return translated([&] { return read_laser_config(path); });
+}
+
+core::NavigatorConfig load_navigator_config(const std::string& path) {
+  return translated([&] { return read_navigator_config(path); });
 }
 
 }  // namespace dds

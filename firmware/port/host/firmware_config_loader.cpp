@@ -1,4 +1,5 @@
-// YAML loading of the firmware configuration with yaml-cpp.
+// YAML loading of the firmware configuration with the shared strict reader
+// (components/common/yaml_section.hpp).
 #include "firmware/port/host/firmware_config_loader.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -8,6 +9,7 @@
 #include <set>
 
 #include "components/common/link_key_file.hpp"
+#include "components/common/yaml_section.hpp"
 
 namespace pasillo {
 namespace firmware {
@@ -15,119 +17,8 @@ namespace host {
 
 namespace {
 
-std::string where(const std::string& file, const YAML::Node& node) {
-  const YAML::Mark mark = node.Mark();
-  if (mark.line < 0) return file;
-  return file + ":" + std::to_string(mark.line + 1);
-}
-
-[[noreturn]] void fail(const std::string& file, const YAML::Node& node, const std::string& key,
-                       const std::string& reason) {
-  throw FirmwareConfigError(where(file, node) + ": key '" + key + "': " + reason);
-}
-
-// One mapping: typed reads of known keys; finish() rejects the others.
-class Section {
- public:
-  Section(const YAML::Node& node, const std::string& file, const std::string& prefix)
-      : node_(node), file_(file), prefix_(prefix) {
-    if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
-      fail(file_, node_, prefix_.empty() ? "(top level)" : prefix_.substr(0, prefix_.size() - 1),
-           "expected a mapping of keys to values");
-    }
-  }
-  bool present() const { return node_.IsDefined() && node_.IsMap(); }
-  Section child(const char* key) {
-    known_.insert(key);
-    return Section(present() ? node_[key] : YAML::Node(YAML::NodeType::Undefined), file_,
-                   prefix_ + key + ".");
-  }
-  void read(const char* key, float* out) {
-    YAML::Node v = scalar(key);
-    if (!v.IsDefined()) return;
-    double value = 0.0;
-    try {
-      value = v.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(file_, v, prefix_ + key, "expected a number, got '" + v.Scalar() + "'");
-    }
-    if (!std::isfinite(value)) fail(file_, v, prefix_ + key, "expected a finite number");
-    *out = static_cast<float>(value);
-  }
-  template <class T>
-  void read_int(const char* key, T* out, long long lo, long long hi) {
-    YAML::Node v = scalar(key);
-    if (!v.IsDefined()) return;
-    long long value = 0;
-    try {
-      value = v.as<long long>();
-    } catch (const YAML::Exception&) {
-      fail(file_, v, prefix_ + key, "expected an integer, got '" + v.Scalar() + "'");
-    }
-    if (value < lo || value > hi) {
-      fail(file_, v, prefix_ + key,
-           "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got '" +
-               v.Scalar() + "'");
-    }
-    *out = static_cast<T>(value);
-  }
-  void read(const char* key, bool* out) {
-    YAML::Node v = scalar(key);
-    if (!v.IsDefined()) return;
-    try {
-      *out = v.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(file_, v, prefix_ + key, "expected true or false, got '" + v.Scalar() + "'");
-    }
-  }
-  void read_address(const char* key, uint64_t* out) {
-    YAML::Node v = scalar(key);
-    if (!v.IsDefined()) return;
-    const std::string text = v.Scalar();
-    std::size_t used = 0;
-    unsigned long long value = 0;
-    try {
-      value = std::stoull(text, &used, 0);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != text.size()) {
-      fail(file_, v, prefix_ + key,
-           "expected a 64-bit address such as 0x0013A20040A1B2C3, got '" + text + "'");
-    }
-    *out = static_cast<uint64_t>(value);
-  }
-  std::string read_text(const char* key) {
-    YAML::Node v = scalar(key);
-    return v.IsDefined() ? v.Scalar() : std::string();
-  }
-  void finish() const {
-    if (!present()) return;
-    for (const auto& kv : node_) {
-      const std::string key = kv.first.Scalar();
-      if (known_.count(key) == 0) fail(file_, kv.first, prefix_ + key, "unknown key");
-    }
-  }
-  const std::string& file() const { return file_; }
-  const std::string& prefix() const { return prefix_; }
-  YAML::Node raw(const char* key) const {
-    return present() ? node_[key] : YAML::Node(YAML::NodeType::Undefined);
-  }
-
- private:
-  YAML::Node scalar(const char* key) {
-    known_.insert(key);
-    if (!present()) return YAML::Node(YAML::NodeType::Undefined);
-    YAML::Node v = node_[key];
-    if (!v.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
-    if (!v.IsScalar()) fail(file_, v, prefix_ + key, "expected a single value");
-    return v;
-  }
-  YAML::Node node_;
-  std::string file_;
-  std::string prefix_;
-  std::set<std::string> known_;
-};
+using Section = config::YamlSection;
+using config::yaml_fail;
 
 }  // namespace
 
@@ -143,21 +34,16 @@ bool parse_mode(const std::string& text, core::link::FirmwareMode* mode) {
   return false;
 }
 
-FirmwareConfig load_firmware_config(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw FirmwareConfigError(path + ": cannot read the file");
-  } catch (const YAML::ParserException& e) {
-    throw FirmwareConfigError(path + ":" + std::to_string(e.mark.line + 1) +
-                              ": not valid YAML: " + e.msg);
-  }
+namespace {
+
+FirmwareConfig read_firmware_config(const std::string& path) {
+  const YAML::Node root = config::load_yaml_file(path);
   FirmwareConfig c;
   Section top(root, path, "");
   const std::string mode = top.read_text("mode");
   if (!mode.empty() && !parse_mode(mode, &c.mode)) {
-    fail(path, top.raw("mode"), "mode", "expected companion or standalone, got '" + mode + "'");
+    yaml_fail(path, top.raw("mode"), "mode",
+              "expected companion or standalone, got '" + mode + "'");
   }
   top.read("companion_start_sending", &c.companion_start_sending);
 
@@ -179,7 +65,8 @@ FirmwareConfig load_firmware_config(const std::string& path) {
   int api_mode = static_cast<int>(c.link.api_mode);
   link.read_int("api_mode", &api_mode, 1, 2);
   c.link.api_mode = static_cast<core::link::ApiMode>(api_mode);
-  link.read_address("ground_address64", &c.link.ground_address64);
+  link.read_unsigned("ground_address64", &c.link.ground_address64, 0, UINT64_MAX,
+                     "a 64-bit address such as 0x0013A20040A1B2C3");
   link.read_int("frame_timeout_ms", &c.link.frame_timeout_ms, 0, 4000000000LL);
   link.read_int("telemetry_period_ms", &c.link.telemetry_period_ms, 0, 4000000000LL);
   link.finish();
@@ -197,11 +84,11 @@ FirmwareConfig load_firmware_config(const std::string& path) {
     }
     std::string error;
     if (!load_link_key(key_file, c.signing.key, &error)) {
-      fail(path, signing.raw("key_file"), "signing.key_file", error);
+      yaml_fail(path, signing.raw("key_file"), "signing.key_file", error);
     }
   } else if (c.signing.enabled) {
-    fail(path, signing.raw("enabled"), "signing.key_file",
-         "required when signing.enabled is true (or give --link-key FILE)");
+    yaml_fail(path, signing.raw("enabled"), "signing.key_file",
+              "required when signing.enabled is true (or give --link-key FILE)");
   }
   signing.finish();
 
@@ -238,6 +125,16 @@ FirmwareConfig load_firmware_config(const std::string& path) {
     throw FirmwareConfigError(path + ": key '" + check.field + "': " + check.reason);
   }
   return c;
+}
+
+}  // namespace
+
+FirmwareConfig load_firmware_config(const std::string& path) {
+  try {
+    return read_firmware_config(path);
+  } catch (const config::YamlError& e) {
+    throw FirmwareConfigError(e.what());
+  }
 }
 
 }  // namespace host

@@ -7,6 +7,7 @@ pasillo_add_test(test_dds_common
     ${CMAKE_CURRENT_SOURCE_DIR}/test_config.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_shutdown_signal.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_participant_environment.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_yaml_section.cpp
   LIBS pasillo::dds pasillo_test_support pasillo_testkit)
 target_compile_definitions(test_dds_common PRIVATE PASILLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
