@@ -1,13 +1,15 @@
 // libFuzzer target: arbitrary bytes into FrameParser in API modes 1 and 2
 // (with inter-byte gaps derived from the input), checking the byte accounting,
-// that every good frame re-encodes and parses back to itself, and that every
-// frame decoded as an XBee API frame or pasillo message re-encodes identically.
+// that every good frame re-encodes and parses back to itself, that every
+// frame decoded as an XBee API frame or unsigned pasillo message re-encodes
+// identically, and that a signed one goes through verification to a reason.
 #include <stddef.h>
 #include <stdint.h>
 
 #include <cstdio>
 #include <cstdlib>
 
+#include "core/link/message_signing.hpp"
 #include "core/link/messages.hpp"
 #include "core/link/xbee_api.hpp"
 #include "core/link/xbee_frame.hpp"
@@ -32,6 +34,26 @@ bool same(const uint8_t* a, const uint8_t* b, size_t n) {
   return true;
 }
 
+/// A signed message that decodes has a signature block, and verification under a
+/// key gives a verdict: accepted, or rejected for a signing reason (never unsigned).
+void check_signed(const uint8_t* data, size_t n) {
+  plink::SignatureFields fields{};
+  check(plink::read_signature(data, n, &fields));
+  plink::SigningConfig config;
+  config.enabled = true;
+  // The key and link ids of docs/LINK.md's worked example (the seed
+  // yaw_setpoint_signed_*.bin): the firmware's end, accepting the gateway's link id 0.
+  for (size_t i = 0; i < plink::kLinkKeySize; ++i) config.key[i] = static_cast<uint8_t>(i);
+  config.link_id = 1;
+  config.peer_link_id = 0;
+  plink::LinkSigner signer(config);
+  plink::MessageReject why = plink::MessageReject::kTooShort;
+  if (!signer.accept(data, n, &why)) {
+    check(why == plink::MessageReject::kUnknownLink || why == plink::MessageReject::kBadTag ||
+          why == plink::MessageReject::kReplay);
+  }
+}
+
 /// A message that decodes must encode back to exactly the same bytes.
 void check_message(const uint8_t* data, size_t n) {
   plink::Message m{};
@@ -40,6 +62,10 @@ void check_message(const uint8_t* data, size_t n) {
   if (s != Status::kOk) {
     check(static_cast<size_t>(why) < plink::kMessageRejectCount);
     check((s == Status::kChecksum) == (why == plink::MessageReject::kCrc));
+    return;
+  }
+  if ((m.flags & plink::kMessageFlagSigned) != 0) {
+    check_signed(data, n);
     return;
   }
   uint8_t out[plink::kMaxRfPayload];
