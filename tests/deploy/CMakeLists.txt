@@ -1,6 +1,6 @@
 # Deployment tests: the two-host flight in two network namespaces (needs root:
 # `ip netns`, veth, nftables or tc netem), once per network profile, and the
-# systemd units and install script.
+# systemd units and install script. `secure` is DDS Security over the veth.
 add_executable(test_two_host test_two_host.cpp)
 target_link_libraries(test_two_host PRIVATE pasillo_testkit_dds GTest::gtest)
 find_program(PASILLO_IP_PROGRAM ip PATHS /usr/sbin /sbin REQUIRED)
@@ -15,7 +15,7 @@ add_test(NAME two_host_net_up COMMAND ${two_host_net} up)
 add_test(NAME two_host_net_down COMMAND ${two_host_net} down)
 set_tests_properties(two_host_net_up PROPERTIES FIXTURES_SETUP two_host_net)
 set_tests_properties(two_host_net_down PROPERTIES FIXTURES_CLEANUP two_host_net)
-foreach(profile lan discovery)
+foreach(profile lan discovery secure)
   add_test(NAME TwoHost.${profile}
     COMMAND ${PASILLO_IP_PROGRAM} netns exec pasillo-companion $<TARGET_FILE:test_two_host> --profile ${profile})
   set_tests_properties(TwoHost.${profile} PROPERTIES

@@ -13,7 +13,9 @@
 //      commands keep reaching the gateway (gaps, latency and the gateway's
 //      deadline alarms measured);
 //   4. the flight reaches its goal.
-// The profile (lan or discovery) is the test's argument --profile.
+// The profile (lan, discovery, or secure: DDS Security on the veth, with
+// material made for the run by deploy/security/make_security.sh) is the
+// test's argument --profile.
 #include <dirent.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -65,17 +67,43 @@ std::map<std::string, std::string> read_env_file(const std::string& path) {
 }
 
 // A host's environment for this run: its env file, on this test's domain,
-// profile and profiles folder.
-std::map<std::string, std::string> host_env(const std::string& host, int domain) {
+// profile, profiles folder and (secure) security material.
+std::map<std::string, std::string> host_env(const std::string& host, int domain,
+                                            const std::string& security_dir) {
   auto vars = read_env_file(source_path("deploy/" + host + "/pasillo.env"));
   vars["PASILLO_DDS_PROFILE"] = g_profile;
   vars["ROS_DOMAIN_ID"] = std::to_string(domain);
   vars["PASILLO_PROFILES_DIR"] = source_path("deploy/profiles");
   vars["PASILLO_CONFIG_DIR"] = source_path("deploy/config");
-  vars.erase("PASILLO_SECURITY_DIR");
+  vars["PASILLO_SECURITY_DIR"] = security_dir;
+  if (security_dir.empty()) vars.erase("PASILLO_SECURITY_DIR");
   vars.erase("DISPLAY");
   return vars;
 }
+
+// The secure profile's material for this run, made by the real script in a
+// temporary folder (removed at the end); empty for the other profiles.
+class SecurityMaterial {
+ public:
+  SecurityMaterial() {
+    if (g_profile != "secure") return;
+    char dir[] = "/tmp/pasillo-two-host-security.XXXXXX";
+    if (::mkdtemp(dir) == nullptr) return;
+    root_ = dir;
+    const std::string cmd = source_path("deploy/security/make_security.sh") + " " + root_ +
+                            "/material > " + root_ + "/make_security.log 2>&1";
+    if (std::system(cmd.c_str()) == 0) path_ = root_ + "/material";
+  }
+  ~SecurityMaterial() {
+    if (!root_.empty()) std::system(("rm -rf '" + root_ + "'").c_str());
+  }
+  bool ok() const { return g_profile != "secure" || !path_.empty(); }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string root_;
+  std::string path_;
+};
 
 std::vector<std::string> as_entries(const std::map<std::string, std::string>& vars) {
   std::vector<std::string> entries;
@@ -150,8 +178,10 @@ TEST(TwoHost, FlightFailoverToTheGroundAndLossyLink) {
   kit::ShmGuard shm;
   ASSERT_EQ(net("loss 0"), 0);
   const int domain = kit::fresh_domain_id();
-  const auto companion = host_env("companion", domain);
-  const auto ground = host_env("ground", domain);
+  SecurityMaterial security;
+  ASSERT_TRUE(security.ok()) << "deploy/security/make_security.sh failed";
+  const auto companion = host_env("companion", domain, security.path());
+  const auto ground = host_env("ground", domain, security.path());
   // This process is the companion's test participant: same host environment.
   for (const auto& kv : companion) ::setenv(kv.first.c_str(), kv.second.c_str(), 1);
 
@@ -166,6 +196,7 @@ TEST(TwoHost, FlightFailoverToTheGroundAndLossyLink) {
 
   dds::NodeOptions options;
   options.name = "two-host-test";
+  options.identity = "observer";  // secure: reads everything, may write nothing
   dds::Node node(options);
   std::mutex mutex;
   std::vector<YawArrival> arrivals;
