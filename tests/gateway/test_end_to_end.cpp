@@ -37,6 +37,7 @@
 #include "pasillo/msg/LinkStatusPubSubTypes.h"
 #include "pasillo/msg/NavTelemetryPubSubTypes.h"
 #include "pasillo/msg/YawCommandPubSubTypes.h"
+#include "tests/gateway/gateway_topics_fixture.hpp"
 #include "tests/gateway/line_tap.hpp"
 #include "tests/kit/loopback_domain.hpp"
 
@@ -74,19 +75,13 @@ long expected_pulse(float yaw) {
   return static_cast<long>(firmware::yaw_to_pulse_us(firmware::PwmConfig{}, yaw));
 }
 
-class EndToEnd : public ::testing::Test {
+class EndToEnd : public test::GatewayTopicsTest {
  protected:
+  EndToEnd() : GatewayTopicsTest("e2e-test", "nav-e2e") {}
+
   void SetUp() override {
-    domain_ = std::make_unique<kit::LoopbackDomain>("e2e-test");
-    status_ = domain_->sample<pasillo::msg::LinkStatusPubSubType>("rt/link_status", "telemetry");
-    telemetry_ = domain_->sample<pasillo::msg::FirmwareTelemetryPubSubType>("rt/firmware_telemetry",
-                                                                            "telemetry");
-    nav_ = domain_->sample<pasillo::msg::NavTelemetryPubSubType>("rt/nav_telemetry", "telemetry");
-    yaw_writer_ = domain_->writer<pasillo::msg::YawCommandPubSubType>("rt/yaw_cmd", "yaw_cmd");
-    laser_writer_ =
-        domain_->writer<pasillo::msg::LaserCommandPubSubType>("rt/laser_cmd", "command");
-    const std::string base = ::testing::TempDir() + "e2e-" + std::to_string(getpid()) + "-" +
-                             ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    GatewayTopicsTest::SetUp();
+    const std::string base = temp_base("e2e");
     a_link_ = base + "-gw";
     b_link_ = base + "-fw";
     laser_link_ = base + "-urg";
@@ -124,29 +119,6 @@ class EndToEnd : public ::testing::Test {
         domain_->env());
     ASSERT_TRUE(kit::LoopbackDomain::wait_matched(yaw_writer_, 1, 20.0)) << gateway_->stderr_text();
   }
-  void publish_every(float yaw, int period_ms) {
-    stop_publishing();
-    publishing_ = true;
-    publisher_ = std::thread([this, yaw, period_ms] {
-      uint32_t seq = 0;
-      while (publishing_) {
-        pasillo::msg::YawCommand c;
-        c.stamp(dds::now_time());
-        c.yaw_rad(yaw);
-        c.yaw_rate_limit_rad_s(3.0f);
-        c.method(2);
-        c.situation(2);
-        c.source("nav-e2e");
-        c.sequence_number(seq++);
-        yaw_writer_->write(c);
-        std::this_thread::sleep_for(std::chrono::milliseconds(period_ms));
-      }
-    });
-  }
-  void stop_publishing() {
-    publishing_ = false;
-    if (publisher_.joinable()) publisher_.join();
-  }
   // The first PWM row at or after t_s with this pulse; t < 0 when none within timeout_s.
   double wait_pulse(long pulse, double after_s, double timeout_s) {
     double at = -1.0;
@@ -170,20 +142,11 @@ class EndToEnd : public ::testing::Test {
     return s;
   }
 
-  kit::ShmGuard shm_;
-  std::unique_ptr<kit::LoopbackDomain> domain_;
-  std::shared_ptr<kit::Sampler<pasillo::msg::LinkStatusPubSubType>> status_;
-  std::shared_ptr<kit::Sampler<pasillo::msg::FirmwareTelemetryPubSubType>> telemetry_;
-  std::shared_ptr<kit::Sampler<pasillo::msg::NavTelemetryPubSubType>> nav_;
-  dds::Writer<pasillo::msg::YawCommandPubSubType>* yaw_writer_ = nullptr;
-  dds::Writer<pasillo::msg::LaserCommandPubSubType>* laser_writer_ = nullptr;
   std::string a_link_, b_link_, laser_link_, pwm_log_;
   std::unique_ptr<test::LineTap> tap_;
   std::unique_ptr<kit::ChildProcess> firmware_;
   std::unique_ptr<kit::ChildProcess> gateway_;
   std::unique_ptr<kit::ChildProcess> urg_;
-  std::atomic<bool> publishing_{false};
-  std::thread publisher_;
 };
 
 TEST_F(EndToEnd, YawCommandGivesTheExpectedPulse) {

@@ -31,6 +31,7 @@
 #include "pasillo/msg/NavTelemetryPubSubTypes.h"
 #include "pasillo/msg/YawCommandPubSubTypes.h"
 #include "tests/gateway/fake_firmware.hpp"
+#include "tests/gateway/gateway_topics_fixture.hpp"
 #include "tests/kit/loopback_domain.hpp"
 
 namespace pasillo {
@@ -45,19 +46,13 @@ double seconds(Clock::duration d) {
   return std::chrono::duration<double>(d).count();
 }
 
-class GatewayProcess : public ::testing::Test {
+class GatewayProcess : public test::GatewayTopicsTest {
  protected:
+  GatewayProcess() : GatewayTopicsTest("gateway-test", "nav-test") {}
+
   void SetUp() override {
-    domain_ = std::make_unique<kit::LoopbackDomain>("gateway-test");
-    status_ = domain_->sample<pasillo::msg::LinkStatusPubSubType>("rt/link_status", "telemetry");
-    telemetry_ = domain_->sample<pasillo::msg::FirmwareTelemetryPubSubType>("rt/firmware_telemetry",
-                                                                            "telemetry");
-    nav_ = domain_->sample<pasillo::msg::NavTelemetryPubSubType>("rt/nav_telemetry", "telemetry");
-    yaw_writer_ = domain_->writer<pasillo::msg::YawCommandPubSubType>("rt/yaw_cmd", "yaw_cmd");
-    laser_writer_ =
-        domain_->writer<pasillo::msg::LaserCommandPubSubType>("rt/laser_cmd", "command");
-    link_ = ::testing::TempDir() + "gw-test-" + std::to_string(getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    GatewayTopicsTest::SetUp();
+    link_ = temp_base("gw-test");
   }
   void TearDown() override {
     stop_publishing();
@@ -84,62 +79,10 @@ class GatewayProcess : public ::testing::Test {
     ASSERT_TRUE(kit::LoopbackDomain::wait_matched(yaw_writer_, 1, 20.0)) << gateway_->stderr_text();
   }
 
-  pasillo::msg::YawCommand command(float yaw, uint32_t seq) {
-    pasillo::msg::YawCommand c;
-    c.stamp(dds::now_time());
-    c.yaw_rad(yaw);
-    c.yaw_rate_limit_rad_s(3.0f);
-    c.method(2);
-    c.situation(2);
-    c.source("nav-test");
-    c.sequence_number(seq);
-    return c;
-  }
-  // Publishes `yaw` every `period_ms` on a thread until stop_publishing().
-  void publish_every(float yaw, int period_ms) {
-    stop_publishing();
-    publishing_ = true;
-    publisher_ = std::thread([this, yaw, period_ms] {
-      uint32_t seq = 0;
-      while (publishing_) {
-        yaw_writer_->write(command(yaw, seq++));
-        last_publish_ns_ = Clock::now().time_since_epoch().count();
-        std::this_thread::sleep_for(std::chrono::milliseconds(period_ms));
-      }
-    });
-  }
-  void stop_publishing() {
-    publishing_ = false;
-    if (publisher_.joinable()) publisher_.join();
-  }
-  Clock::time_point last_publish() const {
-    return Clock::time_point(Clock::duration(last_publish_ns_.load()));
-  }
-  std::optional<pasillo::msg::LinkStatus> last_status() { return status_->last(); }
-  bool wait_status(const std::function<bool(const pasillo::msg::LinkStatus&)>& pred,
-                   double timeout_s) {
-    return kit::wait_until(
-        [&] {
-          auto s = status_->last();
-          return s && pred(*s);
-        },
-        timeout_s);
-  }
-
-  kit::ShmGuard shm_;
-  std::unique_ptr<kit::LoopbackDomain> domain_;
-  std::shared_ptr<kit::Sampler<pasillo::msg::LinkStatusPubSubType>> status_;
-  std::shared_ptr<kit::Sampler<pasillo::msg::FirmwareTelemetryPubSubType>> telemetry_;
-  std::shared_ptr<kit::Sampler<pasillo::msg::NavTelemetryPubSubType>> nav_;
-  dds::Writer<pasillo::msg::YawCommandPubSubType>* yaw_writer_ = nullptr;
-  dds::Writer<pasillo::msg::LaserCommandPubSubType>* laser_writer_ = nullptr;
   std::string link_;
   std::unique_ptr<serial::PseudoTerminal> pty_;
   std::unique_ptr<FakeFirmware> firmware_;
   std::unique_ptr<kit::ChildProcess> gateway_;
-  std::atomic<bool> publishing_{false};
-  std::atomic<Clock::rep> last_publish_ns_{0};
-  std::thread publisher_;
 };
 
 // Set-points with this yaw among the received messages.
@@ -494,10 +437,7 @@ TEST(GatewayOptions, BadInputExitsTwoWithOneLine) {
   ::chmod(open_key.c_str(), 0644);
   ::chmod(short_key.c_str(), 0600);
   ::chmod(good_key.c_str(), 0600);
-  const struct {
-    std::vector<std::string> argv;
-    std::string expect;
-  } cases[] = {
+  kit::expect_refused({
       {{PASILLO_GATEWAY}, "--port"},
       {{PASILLO_GATEWAY, "--port", "/dev/null", "--transport", "radio"}, "--transport"},
       {{PASILLO_GATEWAY, "--port", "/dev/null", "--baud", "12345"}, "--baud 12345"},
@@ -516,17 +456,7 @@ TEST(GatewayOptions, BadInputExitsTwoWithOneLine) {
        bad_state + ": not a signing state file"},
       {{PASILLO_XBEE_EMULATOR, "--rogue-link", tmp + "-r", "--rogue-addr", "0013A20040000001"},
        "--rogue-addr"},
-  };
-  for (const auto& c : cases) {
-    kit::ChildProcess p(c.argv);
-    const auto status = p.wait_exit(20.0);
-    ASSERT_TRUE(status.has_value()) << c.argv[0];
-    EXPECT_TRUE(WIFEXITED(*status));
-    EXPECT_EQ(WEXITSTATUS(*status), 2) << c.expect;
-    const std::string err = p.stderr_text();
-    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
-    EXPECT_NE(err.find(c.expect), std::string::npos) << err;
-  }
+  });
   for (const std::string& f : {open_key, short_key, good_key, bad_state}) std::remove(f.c_str());
 }
 

@@ -181,6 +181,19 @@ std::vector<std::string> component_env(int domain_id, const std::string& profile
   return {"ROS_DOMAIN_ID=" + std::to_string(domain_id), "PASILLO_PROFILES_DIR=" + profiles_dir};
 }
 
+void expect_refused(const std::vector<BadInvocation>& cases) {
+  for (const BadInvocation& c : cases) {
+    ChildProcess p(c.argv);
+    const auto status = p.wait_exit(20.0);
+    ASSERT_TRUE(status.has_value()) << c.argv[0] << " did not exit (" << c.expect << ")";
+    EXPECT_TRUE(WIFEXITED(*status)) << c.expect;
+    EXPECT_EQ(WEXITSTATUS(*status), 2) << c.expect;
+    const std::string err = p.stderr_text();
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_NE(err.find(c.expect), std::string::npos) << err;
+  }
+}
+
 bool wait_until(const std::function<bool()>& condition, double timeout_s) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (!condition()) {

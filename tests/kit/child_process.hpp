@@ -68,6 +68,15 @@ class ShmGuard {
 /// Fast DDS profiles of `profiles_dir` (ROS_DOMAIN_ID, PASILLO_PROFILES_DIR).
 std::vector<std::string> component_env(int domain_id, const std::string& profiles_dir);
 
+/// A command line that must be refused: exit status 2 with one line on stderr
+/// that contains `expect`.
+struct BadInvocation {
+  std::vector<std::string> argv;
+  std::string expect;
+};
+/// Runs every invocation and checks it (GoogleTest expectations naming the case).
+void expect_refused(const std::vector<BadInvocation>& cases);
+
 /// Polls `condition` every 5 ms until it holds or `timeout_s` passes; its last value [s].
 bool wait_until(const std::function<bool()>& condition, double timeout_s);
 

@@ -175,10 +175,7 @@ TEST_F(LaserProcess, BadFramesAreCountedAndLogged) {
 }
 
 TEST(ComponentOptions, BadInputExitsTwoWithOneLine) {
-  const struct {
-    std::vector<std::string> argv;
-    std::string expect;
-  } cases[] = {
+  kit::expect_refused({
       {{PASILLO_LASER}, "--port"},
       {{PASILLO_LASER, "--port", "/dev/null", "--baud", "12345"}, "--baud 12345"},
       {{PASILLO_LASER, "--port", "/dev/null", "--config", "/nonexistent/laser.yaml"},
@@ -187,17 +184,7 @@ TEST(ComponentOptions, BadInputExitsTwoWithOneLine) {
       {{PASILLO_NAVIGATOR, "--config", "/nonexistent.yaml"}, "/nonexistent.yaml"},
       {{PASILLO_NAVIGATOR, "--strength", "50", "--active-strength", "10"}, "--active-strength"},
       {{PASILLO_NAVIGATOR, "--profile", "nosuchprofile"}, "nosuchprofile"},
-  };
-  for (const auto& c : cases) {
-    kit::ChildProcess p(c.argv);
-    const auto status = p.wait_exit(20.0);
-    ASSERT_TRUE(status.has_value()) << c.argv[0];
-    EXPECT_TRUE(WIFEXITED(*status));
-    EXPECT_EQ(WEXITSTATUS(*status), 2) << c.expect;
-    const std::string err = p.stderr_text();
-    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
-    EXPECT_NE(err.find(c.expect), std::string::npos) << err;
-  }
+  });
 }
 
 }  // namespace
