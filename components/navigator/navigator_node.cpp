@@ -12,7 +12,7 @@ namespace {
 constexpr double kDefaultPeriodS = 0.1;  // URG-04LX scan period, for the first scan [s]
 constexpr double kMaxPeriodS = 1.0;      // a longer gap restarts the rate limit's clock [s]
 
-constexpr auto kHoldTick = std::chrono::milliseconds(10);  // hold re-send resolution
+constexpr auto kWorkerTick = std::chrono::milliseconds(10);  // hold and writer-swap resolution
 
 double monotonic_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -45,7 +45,7 @@ NavigatorNode::NavigatorNode(const core::NavigatorConfig& config, const Navigato
   telemetry_msg_.source() = identity_.id;
   node_ = std::make_unique<dds::Node>(options);
   yaw_writer_ = node_->make_writer<pasillo::msg::YawCommandPubSubType>(kYawTopic, "yaw_cmd");
-  apply_strength(policy_.role().strength);
+  set_strength(policy_.role().strength);  // at start: set_qos counts on every profile
   telemetry_writer_ =
       node_->make_writer<pasillo::msg::NavTelemetryPubSubType>(kTelemetryTopic, "telemetry");
   select_reader_ = node_->make_reader<pasillo::msg::NavigatorSelectPubSubType>(
@@ -58,7 +58,9 @@ NavigatorNode::NavigatorNode(const core::NavigatorConfig& config, const Navigato
       [this](const sensor_msgs::msg::LaserScan& msg, const eprosima::fastdds::dds::SampleInfo&) {
         on_scan(msg);
       });
-  if (identity_.hold.hold_s > 0.0) hold_thread_ = std::thread([this] { hold_loop(); });
+  if (identity_.hold.hold_s > 0.0 || node_->secure()) {
+    worker_thread_ = std::thread([this] { worker_loop(); });
+  }
   log_->info("started id={} method={} strength={} hold_ms={:.0f} domain={}", identity_.id,
              core::method_name(policy_.role().method), policy_.role().strength,
              identity_.hold.hold_s * 1e3, node_->domain_id());
@@ -70,7 +72,7 @@ NavigatorNode::~NavigatorNode() {
     stopping_ = true;
   }
   stop_cv_.notify_all();
-  if (hold_thread_.joinable()) hold_thread_.join();
+  if (worker_thread_.joinable()) worker_thread_.join();
   node_.reset();
   log_->info("stopped id={} scans={} commands={} held={} invalid={} selections={}", identity_.id,
              scans_.load(), commands_.load(), held_.load(), invalid_.load(), selections_.load());
@@ -81,19 +83,48 @@ NavigatorCounters NavigatorNode::counters() const {
                            held_.load()};
 }
 
-void NavigatorNode::hold_loop() {
+void NavigatorNode::worker_loop() {
   std::unique_lock<std::mutex> stop_lock(stop_mutex_);
-  while (!stop_cv_.wait_for(stop_lock, kHoldTick, [this] { return stopping_; })) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (!policy_.role().writes_yaw) {
-      hold_.clear();
-      continue;
+  while (!stop_cv_.wait_for(stop_lock, kWorkerTick, [this] { return stopping_; })) {
+    std::optional<int32_t> strength;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      strength = pending_strength_;
+      pending_strength_.reset();
+      hold_step();
     }
-    const std::optional<float> yaw = hold_.due(monotonic_s());
-    if (!yaw) continue;
-    // The same command (stamp, sequence) with the faded yaw: its age stays visible.
-    yaw_msg_.yaw_rad(*yaw);
-    if (yaw_writer_->write(yaw_msg_)) ++held_;
+    if (strength) replace_yaw_writer(*strength);
+  }
+}
+
+void NavigatorNode::hold_step() {
+  if (!policy_.role().writes_yaw) {
+    hold_.clear();
+    return;
+  }
+  const std::optional<float> yaw = hold_.due(monotonic_s());
+  if (!yaw) return;
+  // The same command (stamp, sequence) with the faded yaw: its age stays visible.
+  yaw_msg_.yaw_rad(*yaw);
+  if (yaw_writer_->write(yaw_msg_)) ++held_;
+}
+
+void NavigatorNode::replace_yaw_writer(int32_t strength) {
+  // Outside the listener callbacks and without the lock while Fast DDS makes and
+  // deletes entities; the swap itself is under the lock that every write holds.
+  try {
+    eprosima::fastdds::dds::DataWriter* old = yaw_writer_->get();
+    eprosima::fastdds::dds::DataWriterQos qos = old->get_qos();
+    qos.ownership_strength().value = static_cast<uint32_t>(strength < 0 ? 0 : strength);
+    eprosima::fastdds::dds::DataWriter* fresh = node_->create_raw_writer_like(old, qos);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      yaw_writer_->reset(fresh);
+    }
+    node_->delete_raw_writer(old);
+    log_->info("strength_applied value={} writer=new", strength);
+  } catch (const dds::DdsError& e) {
+    log_->warn("strength_not_set value={} error={}", strength, e.what());
   }
 }
 
@@ -102,12 +133,23 @@ Role NavigatorNode::role() const {
   return policy_.role();
 }
 
-void NavigatorNode::apply_strength(int32_t strength) {
+void NavigatorNode::set_strength(int32_t strength) {
   eprosima::fastdds::dds::DataWriterQos qos = yaw_writer_->get()->get_qos();
   qos.ownership_strength().value = static_cast<uint32_t>(strength < 0 ? 0 : strength);
   if (yaw_writer_->get()->set_qos(qos) != ReturnCode_t::RETCODE_OK) {
     log_->warn("strength_not_set value={}", strength);
   }
+}
+
+void NavigatorNode::apply_strength(int32_t strength) {
+  if (node_->secure()) {
+    // Fast DDS 2.9.1 with DDS Security: remote readers keep a running writer's old
+    // strength (docs/SECURITY.md), so the worker thread swaps in a new writer with
+    // the new strength (entities cannot be deleted from this listener callback).
+    pending_strength_ = strength;
+    return;
+  }
+  set_strength(strength);
 }
 
 void NavigatorNode::on_select(const pasillo::msg::NavigatorSelect& msg) {

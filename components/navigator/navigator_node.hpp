@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -69,7 +70,10 @@ class NavigatorNode {
   void on_scan(const sensor_msgs::msg::LaserScan& msg);
   void on_select(const pasillo::msg::NavigatorSelect& msg);
   void apply_strength(int32_t strength);
-  void hold_loop();
+  void set_strength(int32_t strength);
+  void worker_loop();
+  void hold_step();
+  void replace_yaw_writer(int32_t strength);
 
   core::NavigatorConfig config_;
   NavigatorIdentity identity_;
@@ -94,7 +98,8 @@ class NavigatorNode {
   std::mutex stop_mutex_;
   std::condition_variable stop_cv_;
   bool stopping_ = false;
-  std::thread hold_thread_;
+  std::optional<int32_t> pending_strength_;  // secure: a strength for worker_loop to apply
+  std::thread worker_thread_;
   std::unique_ptr<dds::Node> node_;
   dds::Writer<pasillo::msg::YawCommandPubSubType>* yaw_writer_ = nullptr;
   dds::Writer<pasillo::msg::NavTelemetryPubSubType>* telemetry_writer_ = nullptr;

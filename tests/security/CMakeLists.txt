@@ -45,3 +45,11 @@ if(TARGET pasillo-sim)
   add_dependencies(test_secure_flight pasillo-sim pasillo-laser pasillo-filter pasillo-navigator
     pasillo-gateway)
 endif()
+
+if(TARGET pasillo-navigator)
+  pasillo_add_test(test_secure_select SOURCES test_secure_select.cpp
+    LIBS pasillo_testkit_dds pasillo_test_support)
+  target_compile_definitions(test_secure_select PRIVATE ${security_defs}
+    PASILLO_NAVIGATOR="$<TARGET_FILE:pasillo-navigator>")
+  add_dependencies(test_secure_select pasillo-navigator)
+endif()

@@ -93,6 +93,9 @@ Node::Node(const NodeOptions& options) {
   }
   apply_environment(qos, profile, resolve_identity(options.identity, options.name, env), env);
   if (!options.name.empty()) qos.name(options.name);
+  for (const auto& property : qos.properties().properties()) {
+    if (property.name() == "dds.sec.auth.plugin" && !property.value().empty()) secure_ = true;
+  }
   // The participant listener gets discovery and the other statuses, but never the
   // data statuses: a participant listener that takes DATA_ON_READERS or
   // DATA_AVAILABLE would keep the readers' own on_data_available from firing.
@@ -165,6 +168,20 @@ fdds::DataWriter* Node::create_writer(fdds::Topic* topic, const std::string& qos
                    qos_profile + "'");
   }
   return writer;
+}
+
+fdds::DataWriter* Node::create_raw_writer_like(fdds::DataWriter* like,
+                                               const fdds::DataWriterQos& qos) {
+  fdds::Topic* topic = like->get_topic();
+  fdds::DataWriter* writer = publisher_->create_datawriter(topic, qos, nullptr);
+  if (writer == nullptr) throw DdsError("cannot create a new writer on " + topic->get_name());
+  return writer;
+}
+
+void Node::delete_raw_writer(fdds::DataWriter* writer) {
+  if (publisher_->delete_datawriter(writer) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("cannot delete a writer on " + writer->get_topic()->get_name());
+  }
 }
 
 void Node::attach_reader(fdds::Topic* topic, const std::string& qos_profile, ReaderBase* reader) {

@@ -132,6 +132,8 @@ class Writer : public WriterBase {
   }
   /// The Fast DDS writer.
   eprosima::fastdds::dds::DataWriter* get() const { return writer_; }
+  /// Points this Writer at another Fast DDS writer of the same topic and Node.
+  void reset(eprosima::fastdds::dds::DataWriter* writer) { writer_ = writer; }
 
  private:
   eprosima::fastdds::dds::DataWriter* writer_;
@@ -173,6 +175,16 @@ class Node {
     return raw;
   }
 
+  /// A new Fast DDS writer on the topic of `like` with `qos` (for QoS that a running
+  /// writer cannot change for its remote readers: swap it in with Writer::reset, then
+  /// delete_raw_writer the old one); throws DdsError. Not from a listener callback.
+  eprosima::fastdds::dds::DataWriter* create_raw_writer_like(
+      eprosima::fastdds::dds::DataWriter* like, const eprosima::fastdds::dds::DataWriterQos& qos);
+  /// Deletes a writer made by create_raw_writer_like (or swapped out of a Writer).
+  void delete_raw_writer(eprosima::fastdds::dds::DataWriter* writer);
+
+  /// True when the participant runs DDS Security (the secure profile).
+  bool secure() const { return secure_; }
   /// The Fast DDS participant.
   eprosima::fastdds::dds::DomainParticipant* participant() const { return participant_; }
   /// The domain id in use.
@@ -188,6 +200,7 @@ class Node {
   void destroy();
 
   int domain_id_ = 0;
+  bool secure_ = false;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
