@@ -116,13 +116,11 @@ void read_gateway_config(const std::string& path, GatewayConfig* config) {
   YAML::Node enabled_at = where;
   signing.read_unsigned("link_id", &c.signing.link_id, 0, 255);
   signing.read_unsigned("peer_link_id", &c.signing.peer_link_id, 0, 255);
-  const std::string dir =
-      path.find('/') == std::string::npos ? std::string() : path.substr(0, path.rfind('/') + 1);
   if (signing.read_text("state_file", &s, &where)) {
-    c.signing_state_file = (s.empty() || s[0] == '/') ? s : dir + s;
+    c.signing_state_file = config::path_beside(path, s);
   }
   if (signing.read_text("key_file", &s, &where)) {
-    const std::string key_path = (s.empty() || s[0] == '/') ? s : dir + s;
+    const std::string key_path = config::path_beside(path, s);
     std::string error;
     if (!pasillo::load_link_key(key_path, c.signing.key, &error)) {
       yaml_fail(path, where, "signing.key_file", error);

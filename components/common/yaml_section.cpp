@@ -28,6 +28,12 @@ void yaml_fail(const std::string& file, const YAML::Node& node, const std::strin
   throw YamlError(yaml_where(file, node) + ": key '" + key + "': " + reason);
 }
 
+std::string path_beside(const std::string& file, const std::string& path) {
+  if (path.empty() || path[0] == '/') return path;
+  const std::size_t slash = file.rfind('/');
+  return slash == std::string::npos ? path : file.substr(0, slash + 1) + path;
+}
+
 YAML::Node load_yaml_file(const std::string& path) {
   try {
     return YAML::LoadFile(path);

@@ -29,6 +29,9 @@ std::string yaml_where(const std::string& file, const YAML::Node& node);
 /// Throws YamlError "FILE:LINE: key 'key': reason".
 [[noreturn]] void yaml_fail(const std::string& file, const YAML::Node& node, const std::string& key,
                             const std::string& reason);
+/// A path named in config `file`: unchanged when empty or absolute, else relative to
+/// the folder of `file`.
+std::string path_beside(const std::string& file, const std::string& path);
 /// Parses the file; YamlError "FILE: cannot read the file" or "FILE:LINE: not valid YAML: ...".
 YAML::Node load_yaml_file(const std::string& path);
 

@@ -73,15 +73,10 @@ FirmwareConfig read_firmware_config(const std::string& path) {
 
   Section signing = top.child("signing");
   signing.read("enabled", &c.signing.enabled);
-  std::string key_file = signing.read_text("key_file");
+  const std::string key_file = config::path_beside(path, signing.read_text("key_file"));
   signing.read_int("link_id", &c.signing.link_id, 0, 255);
   signing.read_int("peer_link_id", &c.signing.peer_link_id, 0, 255);
   if (!key_file.empty()) {
-    if (key_file[0] != '/') {
-      // Relative to the directory of the configuration file.
-      const std::size_t slash = path.find_last_of('/');
-      if (slash != std::string::npos) key_file = path.substr(0, slash + 1) + key_file;
-    }
     std::string error;
     if (!load_link_key(key_file, c.signing.key, &error)) {
       yaml_fail(path, signing.raw("key_file"), "signing.key_file", error);

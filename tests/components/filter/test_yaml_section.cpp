@@ -90,6 +90,14 @@ TEST(YamlSection, ErrorsNameTheFileLineAndKey) {
             "f.yaml:1: key 'a': expected true or false, got 'maybe'");
 }
 
+TEST(YamlSection, PathsInAConfigAreRelativeToItsFolder) {
+  EXPECT_EQ(path_beside("/etc/pasillo/config/gateway.yaml", "link.key"),
+            "/etc/pasillo/config/link.key");
+  EXPECT_EQ(path_beside("/etc/pasillo/config/gateway.yaml", "/keys/link.key"), "/keys/link.key");
+  EXPECT_EQ(path_beside("gateway.yaml", "link.key"), "link.key");
+  EXPECT_EQ(path_beside("/etc/gateway.yaml", ""), "");
+}
+
 TEST(YamlSection, AFileThatIsNotAMappingOrNotYamlIsOneLine) {
   try {
     YamlSection top(YAML::Load("- 1\n- 2\n"), "f.yaml");
