@@ -40,6 +40,7 @@
 #include "pasillo/msg/NavTelemetryPubSubTypes.h"
 #include "pasillo/msg/YawCommandPubSubTypes.h"
 #include "tests/kit/child_process.hpp"
+#include "tests/kit/loopback_domain.hpp"
 
 namespace pasillo {
 namespace {
@@ -48,9 +49,7 @@ std::string g_profile = "lan";  // set from --profile in main()
 
 using Clock = std::chrono::steady_clock;
 
-std::string source_path(const std::string& relative) {
-  return std::string(PASILLO_SOURCE_DIR) + "/" + relative;
-}
+using kit::source_path;
 
 // KEY=VALUE lines of an environment file (comments and blanks skipped).
 std::map<std::string, std::string> read_env_file(const std::string& path) {

@@ -1,8 +1,10 @@
 // The DDS side of the gateway's process tests: a loopback domain with
 // samplers of what the gateway publishes (rt/link_status,
 // rt/firmware_telemetry, rt/nav_telemetry), writers of what it takes
-// (rt/yaw_cmd, rt/laser_cmd), a yaw publisher thread, and per-test temporary
-// path names. Fixtures derive from it and add their far end of the link.
+// (rt/yaw_cmd, rt/laser_cmd), a yaw publisher thread, per-test temporary
+// path names, and the pasillo-gateway process itself (PASILLO_GATEWAY, a
+// compile definition of the test). Fixtures derive from it and add their far
+// end of the link.
 #ifndef PASILLO_TESTS_GATEWAY_GATEWAY_TOPICS_FIXTURE_HPP
 #define PASILLO_TESTS_GATEWAY_GATEWAY_TOPICS_FIXTURE_HPP
 
@@ -16,6 +18,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "components/common/dds/conversions.hpp"
 #include "pasillo/msg/FirmwareTelemetryPubSubTypes.h"
@@ -51,6 +54,14 @@ class GatewayTopicsTest : public ::testing::Test {
   static std::string temp_base(const std::string& prefix) {
     return ::testing::TempDir() + prefix + "-" + std::to_string(getpid()) + "-" +
            ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  }
+
+  /// Starts pasillo-gateway with `args` on this domain and waits until it reads rt/yaw_cmd.
+  void start_gateway(const std::vector<std::string>& args) {
+    std::vector<std::string> argv = {PASILLO_GATEWAY};
+    argv.insert(argv.end(), args.begin(), args.end());
+    gateway_ = std::make_unique<kit::ChildProcess>(argv, domain_->env());
+    ASSERT_TRUE(kit::LoopbackDomain::wait_matched(yaw_writer_, 1, 20.0)) << gateway_->stderr_text();
   }
 
   /// A navigator's command with this yaw and sequence number.
@@ -104,6 +115,7 @@ class GatewayTopicsTest : public ::testing::Test {
   std::shared_ptr<kit::Sampler<pasillo::msg::NavTelemetryPubSubType>> nav_;
   dds::Writer<pasillo::msg::YawCommandPubSubType>* yaw_writer_ = nullptr;
   dds::Writer<pasillo::msg::LaserCommandPubSubType>* laser_writer_ = nullptr;
+  std::unique_ptr<kit::ChildProcess> gateway_;
 
  private:
   std::string participant_;

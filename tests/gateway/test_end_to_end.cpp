@@ -113,12 +113,7 @@ class EndToEnd : public test::GatewayTopicsTest {
     ASSERT_TRUE(kit::wait_until([&] { return ::access(pwm_log_.c_str(), F_OK) == 0; }, 10.0))
         << firmware_->stderr_text();
   }
-  void start_gateway() {
-    gateway_ = std::make_unique<kit::ChildProcess>(
-        std::vector<std::string>{PASILLO_GATEWAY, "--port", a_link_, "--transport", "uart"},
-        domain_->env());
-    ASSERT_TRUE(kit::LoopbackDomain::wait_matched(yaw_writer_, 1, 20.0)) << gateway_->stderr_text();
-  }
+  void start_uart_gateway() { start_gateway({"--port", a_link_, "--transport", "uart"}); }
   // The first PWM row at or after t_s with this pulse; t < 0 when none within timeout_s.
   double wait_pulse(long pulse, double after_s, double timeout_s) {
     double at = -1.0;
@@ -145,13 +140,12 @@ class EndToEnd : public test::GatewayTopicsTest {
   std::string a_link_, b_link_, laser_link_, pwm_log_;
   std::unique_ptr<test::LineTap> tap_;
   std::unique_ptr<kit::ChildProcess> firmware_;
-  std::unique_ptr<kit::ChildProcess> gateway_;
   std::unique_ptr<kit::ChildProcess> urg_;
 };
 
 TEST_F(EndToEnd, YawCommandGivesTheExpectedPulse) {
   start_firmware("companion");
-  start_gateway();
+  start_uart_gateway();
   for (float yaw : {0.3f, -0.2f}) {
     const long want = expected_pulse(yaw);
     ASSERT_NE(want, 1500) << "pick a yaw outside the dead band";
@@ -181,7 +175,7 @@ TEST_F(EndToEnd, YawCommandGivesTheExpectedPulse) {
 
 TEST_F(EndToEnd, GatewayLossGoesNeutralAndRestartResumes) {
   start_firmware("companion");
-  start_gateway();
+  start_uart_gateway();
   const float yaw = 0.4f;
   const long want = expected_pulse(yaw);
   publish_every(yaw, 50);
@@ -199,7 +193,7 @@ TEST_F(EndToEnd, GatewayLossGoesNeutralAndRestartResumes) {
 
   // Restarted: control resumes.
   double t = now_s();
-  start_gateway();
+  start_uart_gateway();
   const double resumed = wait_pulse(want, t, 20.0);
   ASSERT_GT(resumed, 0.0) << logs();
   std::printf("[ figures  ] gateway restarted -> control resumed after %.1f ms\n",
@@ -217,7 +211,7 @@ TEST_F(EndToEnd, GatewayLossGoesNeutralAndRestartResumes) {
 
 TEST_F(EndToEnd, CorruptedBytesAreCountedAndNeverGiveAWrongPulse) {
   start_firmware("companion");
-  start_gateway();
+  start_uart_gateway();
   const float yaw = 0.3f;
   const long want = expected_pulse(yaw);
   publish_every(yaw, 50);
@@ -284,10 +278,7 @@ TEST_F(EndToEnd, OverThePairOfXbeeRadiosWithLoss) {
       [&] { return ::access(a_link_.c_str(), F_OK) == 0 && ::access(b_link_.c_str(), F_OK) == 0; },
       10.0));
   start_firmware("companion");
-  gateway_ = std::make_unique<kit::ChildProcess>(
-      std::vector<std::string>{PASILLO_GATEWAY, "--port", a_link_, "--transport", "xbee"},
-      domain_->env());
-  ASSERT_TRUE(kit::LoopbackDomain::wait_matched(yaw_writer_, 1, 20.0)) << gateway_->stderr_text();
+  start_gateway({"--port", a_link_, "--transport", "xbee"});
   const float yaw = -0.35f;
   const double t0 = now_s();
   publish_every(yaw, 50);
@@ -325,7 +316,7 @@ TEST_F(EndToEnd, StandaloneNavigatesTheLaserAndPublishesNavSummaries) {
       PASILLO_URG_EMULATOR, "--log", kLog, "--pty-link", laser_link_, "--baud", "115200"});
   ASSERT_TRUE(kit::wait_until([&] { return ::access(laser_link_.c_str(), F_OK) == 0; }, 10.0));
   start_firmware("standalone");
-  start_gateway();
+  start_uart_gateway();
   ASSERT_TRUE(kit::LoopbackDomain::wait_matched(laser_writer_, 1, 20.0));
   for (uint8_t code :
        {pasillo::msg::LaserCommand_Constants::INIT, pasillo::msg::LaserCommand_Constants::START}) {
@@ -436,11 +427,9 @@ TEST_F(EndToEnd, SignedLinkWithARogueRadioAndAGatewayRestart) {
       PASILLO_FIRMWARE_HOST, "--link", b_link_, "--pwm-log", pwm_log_, "--link-key", key});
   ASSERT_TRUE(kit::wait_until([&] { return ::access(pwm_log_.c_str(), F_OK) == 0; }, 10.0))
       << firmware_->stderr_text();
-  const std::vector<std::string> gateway_argv = {
-      PASILLO_GATEWAY, "--port", a_link_,           "--transport", "xbee",
-      "--link-key",    key,      "--signing-state", state};
-  gateway_ = std::make_unique<kit::ChildProcess>(gateway_argv, domain_->env());
-  ASSERT_TRUE(kit::LoopbackDomain::wait_matched(yaw_writer_, 1, 20.0)) << gateway_->stderr_text();
+  const std::vector<std::string> gateway_args = {"--port",     a_link_, "--transport",     "xbee",
+                                                 "--link-key", key,     "--signing-state", state};
+  start_gateway(gateway_args);
   const float yaw = -0.35f;
   double t0 = now_s();
   publish_every(yaw, 50);
@@ -519,8 +508,7 @@ TEST_F(EndToEnd, SignedLinkWithARogueRadioAndAGatewayRestart) {
   EXPECT_EQ(gateway_->terminate(), 0) << gateway_->stderr_text();
   EXPECT_NE(gateway_->stderr_text().find("signing on link_id=0 peer_link_id=1"), std::string::npos)
       << gateway_->stderr_text();
-  gateway_ = std::make_unique<kit::ChildProcess>(gateway_argv, domain_->env());
-  ASSERT_TRUE(kit::LoopbackDomain::wait_matched(yaw_writer_, 1, 20.0)) << gateway_->stderr_text();
+  start_gateway(gateway_args);
   const float yaw2 = 0.25f;
   t0 = now_s();
   publish_every(yaw2, 50);

@@ -72,17 +72,10 @@ class GatewayProcess : public test::GatewayTopicsTest {
     ASSERT_TRUE(pty_->open(115200, link_, &error)) << error;
     firmware_ = std::make_unique<FakeFirmware>(pty_->master_fd(), true);
   }
-  void start_gateway(std::vector<std::string> extra) {
-    std::vector<std::string> argv = {PASILLO_GATEWAY};
-    argv.insert(argv.end(), extra.begin(), extra.end());
-    gateway_ = std::make_unique<kit::ChildProcess>(argv, domain_->env());
-    ASSERT_TRUE(kit::LoopbackDomain::wait_matched(yaw_writer_, 1, 20.0)) << gateway_->stderr_text();
-  }
 
   std::string link_;
   std::unique_ptr<serial::PseudoTerminal> pty_;
   std::unique_ptr<FakeFirmware> firmware_;
-  std::unique_ptr<kit::ChildProcess> gateway_;
 };
 
 // Set-points with this yaw among the received messages.

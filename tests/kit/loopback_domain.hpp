@@ -64,6 +64,26 @@ class Sampler {
   std::vector<Message> samples_;
 };
 
+/// A path in the source tree (deploy files, scenarios, scripts).
+inline std::string source_path(const std::string& relative) {
+  return std::string(PASILLO_SOURCE_DIR) + "/" + relative;
+}
+
+/// A sampler of `topic` on `node` with the data_reader QoS profile `qos`; the
+/// caller keeps it alive as long as the node (its reader's callback uses it).
+template <class PubSubType>
+std::shared_ptr<Sampler<PubSubType>> make_sampler(dds::Node& node, const std::string& topic,
+                                                  const std::string& qos) {
+  auto sampler = std::make_shared<Sampler<PubSubType>>();
+  Sampler<PubSubType>* raw = sampler.get();
+  sampler->reader_ = node.make_reader<PubSubType>(
+      topic, qos,
+      [raw](const typename PubSubType::type& m, const eprosima::fastdds::dds::SampleInfo&) {
+        raw->add(m);
+      });
+  return sampler;
+}
+
 /// A participant of this test on a domain no other process holds, with the
 /// loopback profile of the source tree; env() is what child components need.
 class LoopbackDomain {
@@ -86,13 +106,7 @@ class LoopbackDomain {
   /// A sampler of `topic` with the data_reader QoS profile `qos`.
   template <class PubSubType>
   std::shared_ptr<Sampler<PubSubType>> sample(const std::string& topic, const std::string& qos) {
-    auto sampler = std::make_shared<Sampler<PubSubType>>();
-    Sampler<PubSubType>* raw = sampler.get();
-    sampler->reader_ = node_->make_reader<PubSubType>(
-        topic, qos,
-        [raw](const typename PubSubType::type& m, const eprosima::fastdds::dds::SampleInfo&) {
-          raw->add(m);
-        });
+    auto sampler = make_sampler<PubSubType>(*node_, topic, qos);
     samplers_.push_back(sampler);
     return sampler;
   }

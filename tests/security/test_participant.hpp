@@ -57,13 +57,7 @@ class TestParticipant {
   template <class PubSubType>
   std::shared_ptr<kit::Sampler<PubSubType>> sample(const std::string& topic,
                                                    const std::string& qos) {
-    auto sampler = std::make_shared<kit::Sampler<PubSubType>>();
-    kit::Sampler<PubSubType>* raw = sampler.get();
-    sampler->reader_ = node_->make_reader<PubSubType>(
-        topic, qos,
-        [raw](const typename PubSubType::type& m, const eprosima::fastdds::dds::SampleInfo&) {
-          raw->add(m);
-        });
+    auto sampler = kit::make_sampler<PubSubType>(*node_, topic, qos);
     samplers_.push_back(sampler);
     return sampler;
   }

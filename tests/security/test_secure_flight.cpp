@@ -19,6 +19,7 @@
 
 #include "pasillo/msg/SimStatePubSubTypes.h"
 #include "tests/kit/child_process.hpp"
+#include "tests/kit/loopback_domain.hpp"
 #include "tests/security/security_material.hpp"
 #include "tests/security/test_participant.hpp"
 
@@ -27,9 +28,7 @@ namespace {
 
 using kit::ChildProcess;
 
-std::string source_path(const std::string& relative) {
-  return std::string(PASILLO_SOURCE_DIR) + "/" + relative;
-}
+using kit::source_path;
 
 bool exists(const std::string& path) {
   std::error_code ec;
