@@ -17,6 +17,13 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# ccache, when present, shares compiled objects across build trees and worktrees.
+find_program(PASILLO_CCACHE ccache)
+if(PASILLO_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${PASILLO_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${PASILLO_CCACHE})
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(PasilloCompileOptions)
 

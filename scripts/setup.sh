@@ -10,13 +10,13 @@ packages=(
   libeigen3-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
   # tests, fuzzing, benchmarks, instruction counts
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
-  clang-format valgrind
+  clang-format valgrind ccache
   # DDS components: Fast DDS 2.9, its IDL generator and tools, config, logs, ptys
   libfastrtps-dev fastddsgen fastdds-tools libyaml-cpp-dev libspdlog-dev socat
   # viewer: OpenCV; a virtual display, screenshots (xwd) and key presses for its window test
   libopencv-dev xvfb x11-apps xdotool
   # portable-core cross check (Cortex-M4 as a stand-in for a non-x86 target)
-  gcc-arm-none-eabi binutils-arm-none-eabi libnewlib-arm-none-eabi
+  gcc-arm-none-eabi binutils-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
   # deployment: two-host test (network namespaces, veth, loss), unit checks, DDS Security material
   iproute2 nftables systemd openssl libssl-dev
 )
