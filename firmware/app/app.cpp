@@ -23,6 +23,7 @@ App::App(const FirmwareConfig& config, const hal::Hal& hal)
       hal_(hal),
       started_(false),
       timing_(),
+      tasks_(),
       boot_ms_(0u),
       state_(),
       data_(),
@@ -55,6 +56,19 @@ core::ConfigCheck App::start() {
       core::Status::kOk) {
     return core::ConfigCheck::fail("pwm.frequency_hz", "no ePWM prescaler fits");
   }
+  if (make_task_set(config_, &tasks_) != core::Status::kOk) {
+    return core::ConfigCheck::fail("laser.baud", "gives no scan timing for the laser steps");
+  }
+  // The failsafe trips early by its reaction, so the pin is neutral by timeout_ms.
+  const uint32_t trip_ms = failsafe_trip_age_ms(config_, tasks_);
+  if (trip_ms == 0u) {
+    return core::ConfigCheck::fail("failsafe.timeout_ms",
+                                   "must exceed the failsafe reaction (xbee period + deadline + "
+                                   "one PWM frame)");
+  }
+  FailsafeConfig trip = config_.failsafe;
+  trip.timeout_ms = trip_ms;
+  failsafe_ = Failsafe(trip);
   const uint32_t now = hal_.clock->now_ms();
   boot_ms_ = now;
   last_telemetry_ms_ = now;

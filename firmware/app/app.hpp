@@ -1,9 +1,10 @@
-// The F28335 application (thesis chapter 5): four tasks over three servers.
-//   Laser reception (prio 4): SCI bytes -> SCIP frames -> Data server (raw)
-//   Decode          (prio 3): raw -> metres -> median filter -> Data server
-//   Navigation      (prio 2): principal axis + ND -> Navigation server -> PWM
-//   XBee            (prio 1): link frames -> set-points / heartbeats / laser
-//                             commands; telemetry at 5 Hz, NavSummary per scan
+// The F28335 application (thesis chapter 5): four tasks over three servers,
+// with deadline-monotonic priorities (firmware/app/task_set.hpp):
+//   Laser reception (prio 4, 10 ms): SCI bytes -> SCIP frames -> Data server (raw)
+//   XBee            (prio 3, 10 ms): link frames -> set-points / heartbeats /
+//                   laser commands; failsafe check; telemetry at 5 Hz, NavSummary per scan
+//   Decode          (prio 2, per scan): raw -> metres -> median filter -> Data server
+//   Navigation      (prio 1, per scan): principal axis + ND -> Navigation server -> PWM
 // A port runs each *_task() from its own task (SYS/BIOS: after a semaphore
 // or a clock tick) or calls step() from one loop (host, simulator). A task
 // with nothing to do returns false at once.
@@ -21,17 +22,12 @@
 #include "firmware/app/link_endpoint.hpp"
 #include "firmware/app/nd_pipeline.hpp"
 #include "firmware/app/servers.hpp"
+#include "firmware/app/task_set.hpp"
 #include "firmware/app/yaw_pwm.hpp"
 #include "firmware/hal/hal.hpp"
 
 namespace pasillo {
 namespace firmware {
-
-/// Task priorities of the thesis (higher runs first).
-constexpr uint8_t kLaserTaskPriority = 4u;
-constexpr uint8_t kDecodeTaskPriority = 3u;
-constexpr uint8_t kNavigationTaskPriority = 2u;
-constexpr uint8_t kXbeeTaskPriority = 1u;
 
 /// A snapshot of the app for tests, logs and simulators.
 struct AppStatus {
@@ -67,7 +63,8 @@ class App : private ScanSink {
   bool decode_task();      ///< prio 3; true if it filtered a scan
   bool navigation_task();  ///< prio 2; true if it navigated a scan
   bool xbee_task();        ///< prio 1; true if it handled bytes or sent something
-  /// Every task once, in priority order.
+  /// Every task once, in pipeline order (laser, decode, navigation, xbee: a scan's
+  /// NavSummary leaves in the same step), for ports without preemption.
   void step();
 
   /// A snapshot (takes the gate).
@@ -80,6 +77,8 @@ class App : private ScanSink {
   const LaserStats& laser_stats() const { return laser_.stats(); }
   /// The ePWM time base in use.
   const PwmTiming& pwm_timing() const { return timing_; }
+  /// Task periods, deadlines and priorities (valid after a successful start()).
+  const TaskSet& task_set() const { return tasks_; }
   /// The configuration.
   const FirmwareConfig& config() const { return config_; }
   /// Last on-chip navigation result (standalone; navigation task's storage).
@@ -99,6 +98,7 @@ class App : private ScanSink {
   hal::Hal hal_;
   bool started_;
   PwmTiming timing_;
+  TaskSet tasks_;
   uint32_t boot_ms_;
 
   // Servers (gate-protected).

@@ -2,6 +2,8 @@
 # the static RAM report for the Cortex-M4 image and the F28335 port's compile check.
 pasillo_add_test(test_firmware_pwm SOURCES test_yaw_pwm.cpp LIBS pasillo_firmware_app)
 pasillo_add_test(test_firmware_failsafe SOURCES test_failsafe.cpp LIBS pasillo_firmware_app)
+pasillo_add_test(test_firmware_task_set SOURCES test_task_set.cpp LIBS pasillo_firmware_app)
+target_compile_definitions(test_firmware_task_set PRIVATE PASILLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pasillo_add_test(test_firmware_link SOURCES test_link_endpoint.cpp LIBS pasillo_firmware_app)
 pasillo_add_test(test_firmware_app_companion SOURCES test_app_companion.cpp LIBS pasillo_firmware_app)
 pasillo_add_test(test_firmware_app_signing SOURCES test_app_signing.cpp LIBS pasillo_firmware_app)
@@ -63,6 +65,6 @@ target_compile_definitions(test_firmware_signing_config PRIVATE
 add_test(NAME firmware_task_costs
   COMMAND pasillo-firmware-task-costs --log ${PASILLO_SHARED_DIR}/data/real/urg04lx-breezyslam/exp1.dat --scans 50)
 set_tests_properties(firmware_task_costs PROPERTIES
-  PASS_REGULAR_EXPRESSION "name,priority,C_ms,T_ms,D_ms,B_ms\nlaser,4,[0-9.]+,100,100,[0-9.]+\ndecode,3,[0-9.]+,100,100,[0-9.]+\nnavigation,2,[0-9.]+,100,100,[0-9.]+\nxbee,1,[0-9.]+,10,10,0")
+  PASS_REGULAR_EXPRESSION "name,priority,C_ms,T_ms,D_ms,B_ms\nlaser,4,[0-9.]+,10.000,10.000,[0-9.]+\nxbee,3,[0-9.]+,10.000,10.000,[0-9.]+\ndecode,2,[0-9.]+,124.566,124.566,[0-9.]+\nnavigation,1,[0-9.]+,124.566,124.566,0.0000")
 pasillo_add_test(test_firmware_nd_pipeline SOURCES test_nd_pipeline.cpp
   LIBS pasillo_firmware_app pasillo_urg_emulator)

@@ -63,7 +63,7 @@ TEST_F(CompanionApp, StartsNeutralWithThe73HzTimeBase) {
   EXPECT_EQ(s.mode, link::FirmwareMode::kCompanion);
 }
 
-TEST_F(CompanionApp, SetpointsGiveTheirPulsesAndTheFailsafeNeutralAfter300ms) {
+TEST_F(CompanionApp, SetpointsGiveTheirPulsesAndTheFailsafeNeutralBy300ms) {
   send(make_setpoint(0.5f));  // 1500 + 500 * 0.49 = 1745
   EXPECT_EQ(app_->status().pulse_us, 1745u);
   EXPECT_EQ(board_.pwm.cmpa.back(), cmpa_of(1745));
@@ -72,8 +72,9 @@ TEST_F(CompanionApp, SetpointsGiveTheirPulsesAndTheFailsafeNeutralAfter300ms) {
   send(make_setpoint(-0.5f), false);  // a direct-UART gateway's 0x10 frame: 1255
   EXPECT_EQ(app_->status().pulse_us, 1255u);
   EXPECT_EQ(app_->status().flags, 0u);
-  // no more set-points: held up to 300 ms, neutral right after
-  board_.clock.advance_ms(300);
+  // no more set-points: held up to the trip age, 266 ms (the 300 ms timeout minus the
+  // 34 ms reaction of firmware/app/task_set.hpp), neutral right after
+  board_.clock.advance_ms(266);
   app_->step();
   EXPECT_EQ(app_->status().pulse_us, 1255u);
   board_.clock.advance_ms(1);
@@ -131,7 +132,7 @@ TEST_F(CompanionApp, TelemetryAtFiveHertzWithTheCounters) {
   EXPECT_EQ(first.flags, 0u);
   EXPECT_EQ(first.setpoint_age_ms, 200u);
   const link::FirmwareTelemetry& last = telemetry.back();
-  EXPECT_EQ(last.pulse_us, 1500u);  // failsafe since 300 ms
+  EXPECT_EQ(last.pulse_us, 1500u);  // failsafe since 266 ms
   EXPECT_EQ(last.flags, link::kTelemetryFailsafe);
   EXPECT_EQ(last.watchdog_trips, 1u);
   EXPECT_EQ(last.uptime_ms, 1000u);

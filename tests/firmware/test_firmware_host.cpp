@@ -99,7 +99,7 @@ class FirmwareHost : public ::testing::Test {
   std::unique_ptr<kit::ChildProcess> process_;
 };
 
-TEST_F(FirmwareHost, SetpointsGivePulseRowsAndSilenceNeutralWithin300ms) {
+TEST_F(FirmwareHost, SetpointsGivePulseRowsAndSilenceNeutralAfterTheTripAge) {
   start();
   const PwmConfig pwm;
   const long p1 = yaw_to_pulse_us(pwm, 0.5f);   // 1745
@@ -110,14 +110,15 @@ TEST_F(FirmwareHost, SetpointsGivePulseRowsAndSilenceNeutralWithin300ms) {
   const double last_write = stream(-0.5f, 500);
   const long i2 = wait_for_pulse(pwm_log_, p2, static_cast<std::size_t>(i1), 10.0);
   ASSERT_GE(i2, 0);
-  // Silence: neutral after the 300 ms failsafe timeout.
+  // Silence: neutral after the failsafe's trip age (266 ms: on the F28335 the pin is then
+  // neutral by the 300 ms timeout, firmware/app/task_set.hpp).
   const long i3 = wait_for_pulse(pwm_log_, 1500, static_cast<std::size_t>(i2), 10.0);
   ASSERT_GE(i3, 0);
   const auto rows = test::read_pwm_log(pwm_log_);
   const double delay_ms = (rows[static_cast<std::size_t>(i3)].t_s - last_write) * 1000.0;
   std::printf("failsafe: neutral %.1f ms after the last set-point was written (timeout 300 ms)\n",
               delay_ms);
-  EXPECT_GE(delay_ms, 299.0);
+  EXPECT_GE(delay_ms, 265.0);
   EXPECT_LT(delay_ms, 300.0 + 1500.0);  // generous slack for a busy machine
   // exactly the expected rows: neutral, p1, p2, neutral
   std::vector<long> pulses;

@@ -1,10 +1,14 @@
 // F28335 entry point: board set-up, the App as a static, the four SYS/BIOS
-// tasks of the thesis with their priorities, the SCI receive interrupts and
-// the clocks that activate the periodic work, then BIOS_start().
-//   Laser reception (4): SCI-B RX interrupt + 5 ms clock (command timeouts)
-//   Decode (3):          posted by the app when a scan frame is complete
-//   Navigation (2):      posted by the app when a filtered scan is ready
-//   XBee (1):            SCI-C RX interrupt + 10 ms clock (failsafe, 5 Hz telemetry)
+// tasks with the deadline-monotonic priorities of the app's task set
+// (firmware/app/task_set.hpp), the SCI receive interrupts and the clocks that
+// release the periodic work, then BIOS_start().
+//   Laser reception (4): 10 ms clock; the SCI-B RX interrupt only fills the ring
+//   XBee (3):            10 ms clock (link, failsafe, 5 Hz telemetry); SCI-C RX
+//                        interrupt only fills the ring
+//   Decode (2):          posted by the app when a scan frame is complete
+//   Navigation (1):      posted by the app when a filtered scan is ready
+// The receive interrupts post nothing, so every task has the period or minimum
+// inter-arrival time that the response-time analysis (docs/RTA.md) assumes.
 #include "firmware/app/app.hpp"
 #include "firmware/port/f28335/bios_shim.hpp"
 #include "firmware/port/f28335/f28335_hal.hpp"
@@ -72,11 +76,9 @@ void xbee_task(UArg, UArg) {
 
 void laser_rx_isr(UArg) {
   g_laser_sci.on_receive_interrupt();
-  g_laser_wake.post();
 }
 void xbee_rx_isr(UArg) {
   g_xbee_sci.on_receive_interrupt();
-  g_xbee_wake.post();
 }
 void laser_tick(UArg) {
   g_laser_wake.post();
@@ -119,18 +121,20 @@ int main() {
   }
   f28335::start_time_bases();
 
-  // Priorities of the thesis (chapter 5); stacks in bytes (ND needs the most).
-  create_task(laser_task, 4, 1024u);
-  create_task(decode_task, 3, 768u);
-  create_task(navigation_task, 2, 1536u);
-  create_task(xbee_task, 1, 1536u);
+  // Deadline-monotonic priorities from the app's task set; stacks in bytes (ND needs the most).
+  const pasillo::firmware::TaskTiming* tasks = g_app.task_set().task;
+  create_task(laser_task, tasks[pasillo::firmware::kLaserTask].priority, 1024u);
+  create_task(xbee_task, tasks[pasillo::firmware::kXbeeTask].priority, 1536u);
+  create_task(decode_task, tasks[pasillo::firmware::kDecodeTask].priority, 768u);
+  create_task(navigation_task, tasks[pasillo::firmware::kNavigationTask].priority, 1536u);
 
   Hwi_Params hwi;
   Hwi_Params_init(&hwi);
   Hwi_create(PASILLO_INT_SCIRXINTB, laser_rx_isr, &hwi, 0);
   Hwi_create(PASILLO_INT_SCIRXINTC, xbee_rx_isr, &hwi, 0);
-  create_clock(laser_tick, 5u);  // Clock tick = 1 ms (BIOS.clockTickPeriod default 1000 us)
-  create_clock(xbee_tick, 10u);
+  // Clock tick = 1 ms (BIOS.clockTickPeriod default 1000 us).
+  create_clock(laser_tick, pasillo::firmware::kLaserTaskPeriodMs);
+  create_clock(xbee_tick, pasillo::firmware::kXbeeTaskPeriodMs);
 
   BIOS_start();
   return 0;

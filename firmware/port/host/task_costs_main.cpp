@@ -5,9 +5,10 @@
 //   C_ms: the longest activation seen (laser: the bytes of one scan; decode,
 //         navigation: one scan; xbee: one YawSetpoint frame in + telemetry and
 //         NavSummary out); B_ms: the longest gate hold of a lower-priority task.
-//   T_ms/D_ms: the URG-04LX scan period (100 ms, one MS scan each) for the
-//         scan tasks, deadline = period; XBee runs every 10 ms, deadline = period
-//         (docs/FIRMWARE.md). The thesis's own table used 126/127 ms.
+//   T_ms/D_ms and priorities: the app's own task set (firmware/app/task_set.hpp:
+//         laser and xbee every 10 ms, decode and navigation once per scan period,
+//         which the laser line sets: 124.6 ms at 115200 baud; deadline-monotonic).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -194,6 +195,10 @@ int main(int argc, char** argv) {
     return 1;
   }
   Cost laser_cost, decode_cost, nav_cost, xbee_cost;
+  // Bytes an 8N1 line at the laser's rate carries in one laser task period [bytes].
+  const size_t bytes_per_laser_period = static_cast<size_t>(
+      (static_cast<uint64_t>(config.laser.baud) * kLaserTaskPeriodMs + 10u * 1000u - 1u) /
+      (10u * 1000u));
   size_t bytes_total = 0;
   const std::vector<uint8_t> frame = setpoint_frame(0.1f);
   for (int k = 0; k < scans; ++k) {
@@ -204,13 +209,19 @@ int main(int argc, char** argv) {
     size_t n = 0;
     core::scip::encode_scan_reply(ms, static_cast<uint32_t>(k * 100), raw.data(), raw.size(),
                                   bytes.data(), bytes.size(), &n);
-    laser.rx.insert(laser.rx.end(), bytes.begin(), bytes.begin() + static_cast<long>(n));
     bytes_total += n;
     gate.running = 0;
-    double t0 = now_ms_d();
-    while (!laser.rx.empty()) app->laser_task();
-    laser_cost.add(now_ms_d() - t0);
+    // One laser activation per clock period, with the bytes the line brings in that time.
+    for (size_t at = 0; at < n; at += bytes_per_laser_period) {
+      const size_t end = std::min(n, at + bytes_per_laser_period);
+      laser.rx.insert(laser.rx.end(), bytes.begin() + static_cast<long>(at),
+                      bytes.begin() + static_cast<long>(end));
+      const double t = now_ms_d();
+      app->laser_task();
+      laser_cost.add(now_ms_d() - t);
+    }
     gate.running = 1;
+    double t0 = 0.0;
     t0 = now_ms_d();
     app->decode_task();
     decode_cost.add(now_ms_d() - t0);
@@ -230,20 +241,31 @@ int main(int argc, char** argv) {
     return 1;
   }
   const double* h = gate.max_hold;
-  const double b_laser = std::max(h[1], std::max(h[2], h[3]));
-  const double b_decode = std::max(h[2], h[3]);
-  const double b_nav = h[3];
   std::printf(
       "# pasillo-firmware-task-costs: %d scans of %s on this host; C = max (mean in "
-      "brackets): laser %.4f (%.4f) ms = %.3f us/byte, decode %.4f (%.4f), navigation "
+      "brackets): laser %.4f (%.4f) ms per activation = %.3f us/byte, decode %.4f (%.4f), "
+      "navigation "
       "%.4f (%.4f), xbee %.4f (%.4f)\n",
-      laser_cost.n, log.c_str(), laser_cost.max_ms, laser_cost.mean(),
+      decode_cost.n, log.c_str(), laser_cost.max_ms, laser_cost.mean(),
       1000.0 * laser_cost.sum_ms / static_cast<double>(bytes_total), decode_cost.max_ms,
       decode_cost.mean(), nav_cost.max_ms, nav_cost.mean(), xbee_cost.max_ms, xbee_cost.mean());
+  // T, D and priorities are the app's own task set (deadline-monotonic, scan period from
+  // the laser line); B of a task = the longest gate hold of a lower-priority one.
+  const TaskSet& set = app->task_set();
+  const double cost[kTaskCount] = {laser_cost.max_ms, xbee_cost.max_ms, decode_cost.max_ms,
+                                   nav_cost.max_ms};
+  const int gate_index[kTaskCount] = {0, 3, 1, 2};  // TaskId -> TimingGate::max_hold
+  std::printf("# scan period %.3f ms (line-bound), failsafe reaction %.3f ms\n",
+              set.scan_period_us / 1000.0, set.failsafe_reaction_us / 1000.0);
   std::printf("name,priority,C_ms,T_ms,D_ms,B_ms\n");
-  std::printf("laser,%u,%.4f,100,100,%.4f\n", kLaserTaskPriority, laser_cost.max_ms, b_laser);
-  std::printf("decode,%u,%.4f,100,100,%.4f\n", kDecodeTaskPriority, decode_cost.max_ms, b_decode);
-  std::printf("navigation,%u,%.4f,100,100,%.4f\n", kNavigationTaskPriority, nav_cost.max_ms, b_nav);
-  std::printf("xbee,%u,%.4f,10,10,0\n", kXbeeTaskPriority, xbee_cost.max_ms);
+  for (int i = 0; i < kTaskCount; ++i) {
+    const TaskTiming& t = set.task[i];
+    double blocking = 0.0;
+    for (int j = 0; j < kTaskCount; ++j) {
+      if (set.task[j].priority < t.priority) blocking = std::max(blocking, h[gate_index[j]]);
+    }
+    std::printf("%s,%u,%.4f,%.3f,%.3f,%.4f\n", t.name, t.priority, cost[i], t.period_us / 1000.0,
+                t.deadline_us / 1000.0, blocking);
+  }
   return 0;
 }
