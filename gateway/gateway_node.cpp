@@ -75,8 +75,15 @@ GatewayNode::GatewayNode(const GatewayConfig& config, const dds::NodeOptions& op
                                &telemetry_msg_);
     telemetry_writer_->write(telemetry_msg_);
   };
+  handlers.on_nav_obstacles = [this](const link::NavObstacles& o, uint16_t /*sequence*/) {
+    obstacles_ = o;
+    have_obstacles_ = true;
+  };
   handlers.on_nav_summary = [this](const link::NavSummary& s, uint16_t /*sequence*/) {
-    dds::to_nav_telemetry(s, dds::now_time(), nav_sequence_++, &nav_msg_);
+    // The obstacles precede their scan's summary; a lost one leaves this scan without.
+    dds::to_nav_telemetry(s, have_obstacles_ ? &obstacles_ : nullptr, dds::now_time(),
+                          nav_sequence_++, &nav_msg_);
+    have_obstacles_ = false;
     nav_writer_->write(nav_msg_);
   };
   session_ = std::make_unique<LinkSession>(

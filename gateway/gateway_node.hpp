@@ -123,6 +123,8 @@ class GatewayNode {
   uint32_t nav_sequence_ = 0;
   pasillo::msg::FirmwareTelemetry telemetry_msg_;
   pasillo::msg::NavTelemetry nav_msg_;
+  core::link::NavObstacles obstacles_{};  // the last NavObstacles, until its NavSummary
+  bool have_obstacles_ = false;
   pasillo::msg::LinkStatus status_msg_;
 
   std::unique_ptr<dds::Node> node_;

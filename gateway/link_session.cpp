@@ -215,6 +215,10 @@ void LinkSession::on_message(const link::Message& msg, uint32_t now_ms) {
       telemetry_sequence_ = msg.sequence;
       if (handlers_.on_telemetry) handlers_.on_telemetry(msg.firmware_telemetry, msg.sequence);
       break;
+    case link::MessageType::kNavObstacles:
+      ++counters_.nav_obstacles_received;
+      if (handlers_.on_nav_obstacles) handlers_.on_nav_obstacles(msg.nav_obstacles, msg.sequence);
+      break;
     case link::MessageType::kNavSummary:
       ++counters_.nav_summaries_received;
       if (handlers_.on_nav_summary) handlers_.on_nav_summary(msg.nav_summary, msg.sequence);

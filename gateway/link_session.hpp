@@ -42,6 +42,7 @@ struct LinkCounters {
   uint32_t telemetry_received = 0;      ///< FirmwareTelemetry messages
   uint32_t telemetry_gaps = 0;          ///< FirmwareTelemetry sequence numbers skipped
   uint32_t nav_summaries_received = 0;  ///< NavSummary messages
+  uint32_t nav_obstacles_received = 0;  ///< NavObstacles messages
   uint32_t heartbeats_received = 0;     ///< Heartbeat messages
   uint32_t write_errors = 0;            ///< frames the line did not take
   /// Sum of messages_rejected.
@@ -52,6 +53,8 @@ struct LinkCounters {
 struct LinkHandlers {
   std::function<void(const core::link::FirmwareTelemetry&, uint16_t sequence)> on_telemetry;
   std::function<void(const core::link::NavSummary&, uint16_t sequence)> on_nav_summary;
+  /// The obstacles of the scan whose NavSummary follows.
+  std::function<void(const core::link::NavObstacles&, uint16_t sequence)> on_nav_obstacles;
 };
 
 class LinkSession {

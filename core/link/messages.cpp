@@ -16,6 +16,8 @@ constexpr size_t kHeartbeatPayload = 8u;
 constexpr size_t kLaserCommandPayload = 1u;
 constexpr size_t kFirmwareTelemetryPayload = 21u;
 constexpr size_t kNavSummaryPayload = 15u;
+constexpr size_t kObstaclePointBytes = 4u;
+constexpr size_t kNavObstaclesMaxPayload = 1u + kObstaclePointBytes * kMaxObstaclePoints;
 constexpr size_t kOverhead = kMessageHeaderSize + kMessageCrcSize;
 static_assert(kOverhead + kYawSetpointPayload <= kMaxRfPayload, "YawSetpoint too large");
 static_assert(kOverhead + kHeartbeatPayload <= kMaxRfPayload, "Heartbeat too large");
@@ -27,6 +29,8 @@ static_assert(kOverhead + kSignatureSize + kFirmwareTelemetryPayload <= kMaxRfPa
               "signed Telemetry too large");
 static_assert(kOverhead + kSignatureSize + kNavSummaryPayload <= kMaxRfPayload,
               "signed NavSummary too large");
+static_assert(kOverhead + kSignatureSize + kNavObstaclesMaxPayload <= kMaxRfPayload,
+              "signed NavObstacles too large");
 
 // Largest valid codes of the enumerations carried as bytes.
 constexpr uint8_t kMaxSituation = 5u;  // core::nav::Situation::kNoValidData
@@ -76,16 +80,45 @@ uint32_t get_u32(const uint8_t* in) {
          (static_cast<uint32_t>(in[2]) << 16) | (static_cast<uint32_t>(in[3]) << 24);
 }
 
-/// Payload size of a type; 0 for an unknown type byte.
-size_t payload_size(uint8_t type) {
+void put_i16(int16_t v, uint8_t* out) {
+  put_u16(static_cast<uint16_t>(v), out);
+}
+int16_t get_i16(const uint8_t* in) {
+  const uint16_t u = get_u16(in);
+  // Two's complement by arithmetic, so it holds where int is 16 bits (the C28x).
+  return u >= 0x8000u ? static_cast<int16_t>(static_cast<int32_t>(u) - 65536)
+                      : static_cast<int16_t>(u);
+}
+
+/// Payload size of a fixed-size type (the largest for NavObstacles); 0 for an unknown type byte.
+size_t fixed_payload_size(uint8_t type) {
   switch (type) {
     case static_cast<uint8_t>(MessageType::kYawSetpoint): return kYawSetpointPayload;
     case static_cast<uint8_t>(MessageType::kHeartbeat): return kHeartbeatPayload;
     case static_cast<uint8_t>(MessageType::kLaserCommand): return kLaserCommandPayload;
     case static_cast<uint8_t>(MessageType::kFirmwareTelemetry): return kFirmwareTelemetryPayload;
     case static_cast<uint8_t>(MessageType::kNavSummary): return kNavSummaryPayload;
+    case static_cast<uint8_t>(MessageType::kNavObstacles): return kNavObstaclesMaxPayload;
     default: return 0u;
   }
+}
+
+/// Payload size of a message: fixed per type, or 1 + 4 * count for NavObstacles;
+/// 0 for an unknown type.
+size_t payload_size(const Message& msg) {
+  if (msg.type == MessageType::kNavObstacles) {
+    return 1u + kObstaclePointBytes * static_cast<size_t>(msg.nav_obstacles.count);
+  }
+  return fixed_payload_size(static_cast<uint8_t>(msg.type));
+}
+
+/// True when `length` payload bytes can be a message of type byte `type`.
+bool payload_length_ok(uint8_t type, size_t length, const uint8_t* payload) {
+  if (type == static_cast<uint8_t>(MessageType::kNavObstacles)) {
+    return length >= 1u && length <= kNavObstaclesMaxPayload &&
+           length == 1u + kObstaclePointBytes * static_cast<size_t>(payload[0]);
+  }
+  return length == fixed_payload_size(type);
 }
 
 /// True when every field of `msg` is in range (same rules on both sides).
@@ -112,6 +145,7 @@ bool values_valid(const Message& msg) {
       return finite(m.axis_rad) && finite(m.yaw_rad) && finite(m.confidence) &&
              m.confidence >= 0.0f && m.confidence <= 1.0f && m.situation <= kMaxSituation;
     }
+    case MessageType::kNavObstacles: return msg.nav_obstacles.count <= kMaxObstaclePoints;
   }
   return false;
 }
@@ -152,6 +186,15 @@ void encode_payload(const Message& msg, uint8_t* p) {
       put_f32(m.confidence, p + 8);
       put_u16(m.compute_us, p + 12);
       p[14] = m.situation;
+      return;
+    }
+    case MessageType::kNavObstacles: {
+      const NavObstacles& m = msg.nav_obstacles;
+      p[0] = m.count;
+      for (size_t i = 0; i < m.count; ++i) {
+        put_i16(m.point[i].x_cm, p + 1 + kObstaclePointBytes * i);
+        put_i16(m.point[i].y_cm, p + 3 + kObstaclePointBytes * i);
+      }
       return;
     }
   }
@@ -205,6 +248,16 @@ bool decode_payload(MessageType type, const uint8_t* p, Message* out) {
       m.situation = p[14];
       break;
     }
+    case MessageType::kNavObstacles: {
+      NavObstacles& m = out->nav_obstacles;
+      m.count = p[0];
+      if (m.count > kMaxObstaclePoints) return false;
+      for (size_t i = 0; i < m.count; ++i) {
+        m.point[i].x_cm = get_i16(p + 1 + kObstaclePointBytes * i);
+        m.point[i].y_cm = get_i16(p + 3 + kObstaclePointBytes * i);
+      }
+      break;
+    }
   }
   return values_valid(*out);
 }
@@ -235,8 +288,11 @@ const char* message_reject_name(MessageReject reason) {
 Status encode_message(const Message& msg, uint8_t* out, size_t capacity, size_t* written) {
   if (written != nullptr) *written = 0;
   if (out == nullptr || written == nullptr) return Status::kInvalidArgument;
-  const size_t payload = payload_size(static_cast<uint8_t>(msg.type));
-  if (payload == 0u || !values_valid(msg) || (msg.flags & kMessageFlagSigned) != 0u) {
+  if (!values_valid(msg) || (msg.flags & kMessageFlagSigned) != 0u) {
+    return Status::kInvalidArgument;  // the signed layout is sign_message's
+  }
+  const size_t payload = payload_size(msg);
+  if (payload == 0u) {
     return Status::kInvalidArgument;  // the signed layout is sign_message's
   }
   const size_t total = kOverhead + payload;
@@ -266,9 +322,12 @@ Status decode_message(const uint8_t* data, size_t n, Message* out, MessageReject
   if (crc16(data, body) != get_u16(data + body)) {
     return fail(MessageReject::kCrc, why, Status::kChecksum);
   }
-  const size_t expected = payload_size(data[2]);
-  if (expected == 0u) return fail(MessageReject::kUnknownType, why, Status::kMalformed);
-  if (length != expected) return fail(MessageReject::kLength, why, Status::kMalformed);
+  if (fixed_payload_size(data[2]) == 0u) {
+    return fail(MessageReject::kUnknownType, why, Status::kMalformed);
+  }
+  if (!payload_length_ok(data[2], length, data + kMessageHeaderSize)) {
+    return fail(MessageReject::kLength, why, Status::kMalformed);
+  }
   Message m{};
   m.flags = data[1];
   m.sequence = get_u16(data + 3);

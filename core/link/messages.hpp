@@ -35,6 +35,7 @@ enum class MessageType : uint8_t {
   kLaserCommand = 3u,       ///< ground -> firmware: init / start / stop
   kFirmwareTelemetry = 4u,  ///< firmware -> ground: mode, pulse, counters
   kNavSummary = 5u,         ///< firmware -> ground (standalone): axis, yaw, situation
+  kNavObstacles = 6u,       ///< firmware -> ground (standalone): obstacle points inside R
 };
 
 /// Yaw set-point of the navigator that owns rt/yaw_cmd.
@@ -87,6 +88,24 @@ struct NavSummary {
   uint8_t situation;    ///< core::nav situation code
 };
 
+/// Most obstacle points in one NavObstacles message (61 payload bytes: fits signed).
+constexpr size_t kMaxObstaclePoints = 15u;
+
+/// One obstacle point in the robot frame, whole centimetres (REP-103: x forward, y left).
+struct ObstaclePoint {
+  int16_t x_cm;  ///< [cm]
+  int16_t y_cm;  ///< [cm]
+};
+
+/// Standalone mode: the obstacles the on-chip navigator saw on the scan of the
+/// NavSummary that follows it (the nearest reading inside the safety radius in each
+/// of up to kMaxObstaclePoints equal sectors of the scan), what the thesis's ground
+/// station showed. Variable length: 1 + 4 * count payload bytes.
+struct NavObstacles {
+  uint8_t count;                            ///< points used, 0..kMaxObstaclePoints
+  ObstaclePoint point[kMaxObstaclePoints];  ///< in scan order
+};
+
 /// One decoded or to-be-encoded message.
 struct Message {
   MessageType type;
@@ -98,6 +117,7 @@ struct Message {
     LaserCommand laser_command;
     FirmwareTelemetry firmware_telemetry;
     NavSummary nav_summary;
+    NavObstacles nav_obstacles;
   };
 };
 

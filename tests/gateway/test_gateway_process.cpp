@@ -301,8 +301,14 @@ TEST_F(GatewayProcess, FirmwareTelemetryNavSummaryAndRoundTripArePublished) {
   s.nav_summary.confidence = 0.5f;
   s.nav_summary.compute_us = 28000;
   s.nav_summary.situation = 2;
+  link::Message o{};
+  o.type = link::MessageType::kNavObstacles;
+  o.nav_obstacles.count = 2;
+  o.nav_obstacles.point[0] = link::ObstaclePoint{150, 30};
+  o.nav_obstacles.point[1] = link::ObstaclePoint{90, -120};  // 1.5 m away
   for (int i = 0; i < 10; ++i) {
     ASSERT_TRUE(firmware_->send(t));
+    ASSERT_TRUE(firmware_->send(o));  // the firmware sends a scan's obstacles, then its summary
     ASSERT_TRUE(firmware_->send(s));
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
@@ -320,6 +326,10 @@ TEST_F(GatewayProcess, FirmwareTelemetryNavSummaryAndRoundTripArePublished) {
   EXPECT_FLOAT_EQ(nt.yaw_rad(), 0.25f);
   EXPECT_FLOAT_EQ(nt.axis_angle_rad(), 0.125f);
   EXPECT_EQ(nt.compute_us(), 28000u);
+  ASSERT_EQ(nt.obstacles().size(), 2u);
+  EXPECT_FLOAT_EQ(nt.obstacles()[0].x_m(), 1.5f);
+  EXPECT_FLOAT_EQ(nt.obstacles()[1].y_m(), -1.2f);
+  EXPECT_NEAR(nt.nearest_m(), 1.5f, 1e-6f);
   ASSERT_TRUE(wait_status([](const auto& st) { return st.rtt_samples() >= 5; }, 10.0));
   const auto st = *last_status();
   std::printf("[ figures  ] heartbeat round trip over the pty: last %.1f ms, mean %.1f ms (%u)\n",

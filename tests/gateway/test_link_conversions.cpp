@@ -121,7 +121,10 @@ TEST(LinkConversions, NavSummaryAsNavTelemetryFromTheFirmware) {
   builtin_interfaces::msg::Time at;
   pasillo::msg::NavTelemetry m;
   m.gaps().resize(3);
-  dds::to_nav_telemetry(s, at, 12, &m);
+  m.obstacles().resize(2);
+  dds::to_nav_telemetry(s, nullptr, at, 12, &m);
+  EXPECT_TRUE(m.obstacles().empty());
+  EXPECT_TRUE(std::isnan(m.nearest_m()));
   EXPECT_EQ(m.source(), "firmware");
   EXPECT_EQ(m.method(), pasillo::msg::YawCommand_Constants::METHOD_ND);
   EXPECT_EQ(m.situation(), 2u);
@@ -134,6 +137,24 @@ TEST(LinkConversions, NavSummaryAsNavTelemetryFromTheFirmware) {
   EXPECT_EQ(m.chosen_gap(), -1);
   EXPECT_TRUE(m.grid().values().empty());
   EXPECT_EQ(m.sequence_number(), 12u);
+}
+
+TEST(LinkConversions, NavObstaclesBecomeTheTelemetrysPointsInMetres) {
+  core::link::NavSummary s{0.0f, 0.1f, 0.9f, 900, 2};
+  core::link::NavObstacles o{};
+  o.count = 3;
+  o.point[0] = core::link::ObstaclePoint{120, -40};
+  o.point[1] = core::link::ObstaclePoint{-5, 250};
+  o.point[2] = core::link::ObstaclePoint{80, 60};  // nearest: 1.0 m
+  builtin_interfaces::msg::Time at;
+  pasillo::msg::NavTelemetry m;
+  dds::to_nav_telemetry(s, &o, at, 1, &m);
+  ASSERT_EQ(m.obstacles().size(), 3u);
+  EXPECT_FLOAT_EQ(m.obstacles()[0].x_m(), 1.2f);
+  EXPECT_FLOAT_EQ(m.obstacles()[0].y_m(), -0.4f);
+  EXPECT_FLOAT_EQ(m.obstacles()[1].x_m(), -0.05f);
+  EXPECT_FLOAT_EQ(m.obstacles()[1].y_m(), 2.5f);
+  EXPECT_NEAR(m.nearest_m(), 1.0f, 1e-6f);
 }
 
 TEST(GatewayConfig, DefaultsAreValidAndTheDeployedFileHoldsThem) {

@@ -86,8 +86,9 @@ void to_firmware_telemetry(const core::link::FirmwareTelemetry& in, uint16_t seq
   out->sequence_gaps(sequence_gaps);
 }
 
-void to_nav_telemetry(const core::link::NavSummary& in, const builtin_interfaces::msg::Time& stamp,
-                      uint32_t sequence_number, pasillo::msg::NavTelemetry* out) {
+void to_nav_telemetry(const core::link::NavSummary& in, const core::link::NavObstacles* obstacles,
+                      const builtin_interfaces::msg::Time& stamp, uint32_t sequence_number,
+                      pasillo::msg::NavTelemetry* out) {
   out->stamp(stamp);
   out->source(kFirmwareSource);
   out->method(yawc::METHOD_ND);
@@ -95,7 +96,18 @@ void to_nav_telemetry(const core::link::NavSummary& in, const builtin_interfaces
   out->axis_valid(std::isfinite(in.axis_rad));
   out->axis_angle_rad(in.axis_rad);
   out->axis_confidence(in.confidence);
-  out->nearest_m(std::numeric_limits<float>::quiet_NaN());
+  float nearest = std::numeric_limits<float>::quiet_NaN();
+  out->obstacles().clear();
+  const size_t count = obstacles == nullptr ? 0u : obstacles->count;
+  for (size_t i = 0; i < count && i < core::link::kMaxObstaclePoints; ++i) {
+    pasillo::msg::Point2 p;
+    p.x_m(0.01f * static_cast<float>(obstacles->point[i].x_cm));
+    p.y_m(0.01f * static_cast<float>(obstacles->point[i].y_cm));
+    const float r = std::hypot(p.x_m(), p.y_m());
+    if (!(r >= nearest)) nearest = r;  // NaN at first
+    out->obstacles().push_back(p);
+  }
+  out->nearest_m(nearest);
   out->gaps().clear();
   out->chosen_gap(-1);
   out->chosen_point(pasillo::msg::Point2{});

@@ -52,9 +52,11 @@ void to_firmware_telemetry(const core::link::FirmwareTelemetry& in, uint16_t seq
 
 /// rt/nav_telemetry from the firmware's NavSummary (standalone mode): source "firmware",
 /// method ND, axis, confidence, situation, yaw (target = sent), compute time; gaps and
-/// grid empty, chosen_gap -1, nearest_m NaN (not carried by the link).
-void to_nav_telemetry(const core::link::NavSummary& in, const builtin_interfaces::msg::Time& stamp,
-                      uint32_t sequence_number, pasillo::msg::NavTelemetry* out);
+/// grid empty, chosen_gap -1; the obstacle points of `obstacles` in metres (none when
+/// null) and nearest_m their nearest (NaN without points: the link carries no more).
+void to_nav_telemetry(const core::link::NavSummary& in, const core::link::NavObstacles* obstacles,
+                      const builtin_interfaces::msg::Time& stamp, uint32_t sequence_number,
+                      pasillo::msg::NavTelemetry* out);
 
 }  // namespace dds
 }  // namespace pasillo

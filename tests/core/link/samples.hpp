@@ -55,6 +55,14 @@ inline std::vector<plink::Message> sample_messages(bool nasty) {
   m.nav_summary.compute_us = nasty ? 0x7E11 : 850;
   m.nav_summary.situation = 5;
   out.push_back(m);
+  m = make(plink::MessageType::kNavObstacles, nasty ? 0x137D : 10);
+  m.nav_obstacles.count = static_cast<uint8_t>(plink::kMaxObstaclePoints);
+  for (size_t i = 0; i < plink::kMaxObstaclePoints; ++i) {
+    const int v = static_cast<int>(i);
+    m.nav_obstacles.point[i].x_cm = static_cast<int16_t>(nasty ? 0x7E7D - v : 100 + 10 * v);
+    m.nav_obstacles.point[i].y_cm = static_cast<int16_t>(nasty ? -0x11 * v - 0x13 : -250 + 35 * v);
+  }
+  out.push_back(m);
   return out;
 }
 
@@ -104,6 +112,13 @@ inline void expect_same(const plink::Message& a, const plink::Message& b) {
       EXPECT_EQ(bits(a.nav_summary.confidence), bits(b.nav_summary.confidence));
       EXPECT_EQ(a.nav_summary.compute_us, b.nav_summary.compute_us);
       EXPECT_EQ(a.nav_summary.situation, b.nav_summary.situation);
+      break;
+    case plink::MessageType::kNavObstacles:
+      ASSERT_EQ(a.nav_obstacles.count, b.nav_obstacles.count);
+      for (size_t i = 0; i < a.nav_obstacles.count; ++i) {
+        EXPECT_EQ(a.nav_obstacles.point[i].x_cm, b.nav_obstacles.point[i].x_cm);
+        EXPECT_EQ(a.nav_obstacles.point[i].y_cm, b.nav_obstacles.point[i].y_cm);
+      }
       break;
   }
 }

@@ -40,7 +40,7 @@ struct Rng {
 };
 
 plink::Message random_message(Rng* r, uint16_t sequence) {
-  plink::Message m = make(static_cast<plink::MessageType>(1 + r->below(5)), sequence);
+  plink::Message m = make(static_cast<plink::MessageType>(1 + r->below(6)), sequence);
   switch (m.type) {
     case plink::MessageType::kYawSetpoint:
       m.yaw_setpoint.yaw_rad = r->real(-3.2f, 3.2f);
@@ -73,6 +73,13 @@ plink::Message random_message(Rng* r, uint16_t sequence) {
       m.nav_summary.confidence = r->real(0.0f, 1.0f);
       m.nav_summary.compute_us = r->u16();
       m.nav_summary.situation = static_cast<uint8_t>(r->below(6));
+      break;
+    case plink::MessageType::kNavObstacles:
+      m.nav_obstacles.count = static_cast<uint8_t>(r->below(16));
+      for (size_t i = 0; i < m.nav_obstacles.count; ++i) {
+        m.nav_obstacles.point[i].x_cm = static_cast<int16_t>(r->u16());
+        m.nav_obstacles.point[i].y_cm = static_cast<int16_t>(r->u16());
+      }
       break;
   }
   return m;

@@ -73,11 +73,11 @@ TEST(LinkRoundTrip, AllMessagesBothModesBothCarriers) {
           ++checked;
         }
         EXPECT_EQ(parser.stats().total_rejected(), 0u);
-        EXPECT_EQ(parser.stats().good, 5u);
+        EXPECT_EQ(parser.stats().good, sample_messages(false).size());
       }
     }
   }
-  EXPECT_EQ(checked, 40u);
+  EXPECT_EQ(checked, 8u * sample_messages(false).size());  // 6 types
   EXPECT_GT(escapes, 100u);  // the nasty values really exercised escaping
 }
 

@@ -52,7 +52,7 @@ TEST(Messages, GoldenLayoutLittleEndian) {
 }
 
 TEST(Messages, EveryTypeFitsTheRfPayload) {
-  const size_t expected_sizes[] = {22u, 16u, 9u, 29u, 23u};
+  const size_t expected_sizes[] = {22u, 16u, 9u, 29u, 23u, 69u};
   size_t i = 0;
   for (const auto& m : sample_messages(true)) {
     const auto bytes = encode(m);
@@ -63,6 +63,32 @@ TEST(Messages, EveryTypeFitsTheRfPayload) {
     ASSERT_EQ(plink::decode_message(bytes.data(), bytes.size(), &back, &why), Status::kOk);
     expect_same(m, back);
   }
+}
+
+TEST(Messages, NavObstaclesGoldenLayoutAndLengthRule) {
+  plink::Message m = make(plink::MessageType::kNavObstacles, 0x0304);
+  m.nav_obstacles.count = 2;
+  m.nav_obstacles.point[0] = plink::ObstaclePoint{250, -1};    // 0x00FA, 0xFFFF
+  m.nav_obstacles.point[1] = plink::ObstaclePoint{-300, 128};  // 0xFED4, 0x0080
+  const auto bytes = encode(m);
+  ASSERT_EQ(bytes.size(), 6u + 9u + 2u);  // 1 + 2 * 4 payload bytes
+  EXPECT_EQ(to_hex(bytes.data(), 15), "01 00 06 04 03 09 02 FA 00 FF FF D4 FE 80 00");
+  plink::Message back{};
+  MessageReject why{};
+  ASSERT_EQ(plink::decode_message(bytes.data(), bytes.size(), &back, &why), Status::kOk);
+  expect_same(m, back);
+  // No points is a valid scan with nothing inside R.
+  m.nav_obstacles.count = 0;
+  EXPECT_EQ(encode(m).size(), 9u);
+  // A count that disagrees with the length, or above 15, is rejected.
+  EXPECT_EQ(reject_of(with_crc({1, 0, 6, 0, 0, 5, 2, 1, 2, 3, 4})), MessageReject::kLength);
+  std::vector<uint8_t> big = {1, 0, 6, 0, 0, 65, 16};
+  big.resize(6 + 65, 0);
+  EXPECT_EQ(reject_of(with_crc(big)), MessageReject::kLength);
+  m.nav_obstacles.count = 16;
+  uint8_t out[plink::kMaxRfPayload];
+  size_t n = 0;
+  EXPECT_EQ(plink::encode_message(m, out, sizeof(out), &n), Status::kInvalidArgument);
 }
 
 TEST(Messages, EncoderRejectsBadValuesAndSmallBuffers) {

@@ -11,3 +11,4 @@ pasillo_add_test(test_nav
     ${CMAKE_CURRENT_SOURCE_DIR}/test_real_log.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_config.cpp
   LIBS Eigen3::Eigen)
+pasillo_add_test(test_obstacle_sectors SOURCES test_obstacle_sectors.cpp)
