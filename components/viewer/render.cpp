@@ -214,6 +214,15 @@ HeatRange draw_robot_view(cv::Mat roi, const ViewModel& model, const RenderOptio
                  cv::FILLED, cv::LINE_8);
     }
   }
+  if (options.obstacles && nav != nullptr) {
+    // What the firmware saw inside R (no scan topic in standalone mode): the thesis's
+    // ground station showed the obstacles being detected.
+    for (const pasillo::msg::Point2& p : nav->obstacles()) {
+      if (!finite(p)) continue;
+      const cv::Point c = to_point(t.to_pixel(p.x_m(), p.y_m()));
+      cv::circle(roi, c, 6, colour::kObstacle, cv::FILLED, cv::LINE_8);
+    }
+  }
   const bool chosen =
       options.gaps && nav != nullptr && nav->chosen_gap() >= 0 && finite(nav->chosen_point());
   if (chosen) {

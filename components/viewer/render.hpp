@@ -26,6 +26,7 @@ const cv::Scalar kSafety(0, 165, 255);       ///< safety radius: orange
 const cv::Scalar kFootprint(255, 255, 0);    ///< vehicle footprint: cyan
 const cv::Scalar kGradient(200, 200, 200);   ///< descent arrows of the potential: light grey
 const cv::Scalar kText(235, 235, 235);       ///< panel text
+const cv::Scalar kObstacle(60, 20, 220);     ///< obstacles a navigator reported (firmware): crimson
 }  // namespace colour
 
 /// Layout and layers of a frame.
@@ -48,6 +49,7 @@ struct RenderOptions {
   bool gaps = true;
   bool yaw_arrow = true;
   bool footprint = true;
+  bool obstacles = true;  ///< NavTelemetry.obstacles (the firmware's, in standalone mode)
 };
 
 /// Robot frame (REP-103: x forward = up on screen, y left = left) to robot-view pixels.

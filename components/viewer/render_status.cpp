@@ -75,11 +75,12 @@ void draw_overlay_legend(cv::Mat& img, int x, int y) {
     cv::Scalar c;
     const char* text;
   };
-  const Item items[] = {{colour::kScan, "scan points"},          {colour::kAxis, "principal axis"},
-                        {colour::kYaw, "yaw set-point"},         {colour::kGap, "ND gap (fits)"},
-                        {colour::kGapNarrow, "ND gap (narrow)"}, {colour::kChosen, "chosen point"},
-                        {colour::kSafety, "safety radius"},      {colour::kFootprint, "footprint"},
-                        {colour::kGradient, "-grad U"}};
+  const Item items[] = {
+      {colour::kScan, "scan points"},          {colour::kAxis, "principal axis"},
+      {colour::kYaw, "yaw set-point"},         {colour::kGap, "ND gap (fits)"},
+      {colour::kGapNarrow, "ND gap (narrow)"}, {colour::kChosen, "chosen point"},
+      {colour::kSafety, "safety radius"},      {colour::kFootprint, "footprint"},
+      {colour::kGradient, "-grad U"},          {colour::kObstacle, "obstacles (firmware)"}};
   for (const Item& item : items) {
     cv::line(img, cv::Point(x, y - 4), cv::Point(x + 18, y - 4), item.c, 3, cv::LINE_8);
     put_text(img, item.text, x + 24, y, colour::kText, 0.4);

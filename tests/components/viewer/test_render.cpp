@@ -74,7 +74,7 @@ void save(const cv::Mat& frame, const std::string& name) {
 RenderOptions only(bool RenderOptions::*layer) {
   RenderOptions o;
   o.heat_map = o.contours = o.rings = o.gradient = o.scan = o.safety_radius = o.axis = o.gaps =
-      o.yaw_arrow = o.footprint = false;
+      o.yaw_arrow = o.footprint = o.obstacles = false;
   o.*layer = true;
   return o;
 }
@@ -313,6 +313,34 @@ TEST(Render, ScanPointsAreWhiteWhereTheReadingsAre) {
   ASSERT_GT(usable, 300);
   // Overlays drawn later (gap rings, chosen point) may cover a few points.
   EXPECT_GE(white, usable * 95 / 100) << white << " of " << usable;
+}
+
+TEST(Render, FirmwareObstaclesAreDrawnWhereReported) {
+  // Standalone mode: no scan topic, the firmware's summary and its obstacle points.
+  ViewModel m;
+  pasillo::msg::NavTelemetry nav;
+  nav.source("firmware");
+  nav.yaw_rad(0.2f);
+  nav.chosen_gap(-1);
+  const float pts[][2] = {{1.5f, 0.3f}, {0.9f, -1.2f}, {-0.4f, 2.0f}};
+  for (const auto& p : pts) {
+    pasillo::msg::Point2 q;
+    q.x_m(p[0]);
+    q.y_m(p[1]);
+    nav.obstacles().push_back(q);
+  }
+  m.telemetry = nav;
+  const RenderOptions o = only(&RenderOptions::obstacles);
+  const cv::Mat frame = render_view(m, o);
+  save(frame, "firmware_obstacles");
+  const ViewTransform t(o);
+  for (const auto& p : pts) {
+    EXPECT_TRUE(colour_near(frame, t.to_pixel(p[0], p[1]), colour::kObstacle, 0)) << p[0];
+  }
+  // Nothing else is crimson: each point is a disc of radius 6 px (113 pixels at most).
+  const size_t crimson = pixels_of(frame, colour::kObstacle).size();
+  EXPECT_GT(crimson, 3u * 80u);
+  EXPECT_LE(crimson, 3u * 113u);
 }
 
 TEST(Render, NavigatorGridIsDrawnAsSent) {
