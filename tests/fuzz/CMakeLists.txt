@@ -26,3 +26,11 @@ target_compile_options(fuzz_link_parser PRIVATE -fsanitize=fuzzer,address,undefi
   -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 target_link_options(fuzz_link_parser PRIVATE -fsanitize=fuzzer,address,undefined)
 pasillo_target_warnings(fuzz_link_parser)
+
+# The SCIP session: sensor bytes and commands in any order (uses the same core build).
+add_executable(fuzz_scip_session fuzz_scip_session.cpp ${PASILLO_FUZZ_CORE_SOURCES})
+target_include_directories(fuzz_scip_session PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(fuzz_scip_session PRIVATE -fsanitize=fuzzer,address,undefined
+  -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+target_link_options(fuzz_scip_session PRIVATE -fsanitize=fuzzer,address,undefined)
+pasillo_target_warnings(fuzz_scip_session)

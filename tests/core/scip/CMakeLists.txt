@@ -7,4 +7,5 @@ pasillo_add_test(test_scip SOURCES
   test_scan_helpers.cpp
   test_reply_encoder.cpp
   test_fuzz_regressions.cpp
-  test_command_check.cpp)
+  test_command_check.cpp
+  test_session.cpp)
