@@ -5,7 +5,6 @@ add_library(pasillo_firmware_app STATIC
   app/app.cpp
   app/failsafe.cpp
   app/firmware_config.cpp
-  app/laser_driver.cpp
   app/link_endpoint.cpp
   app/nd_pipeline.cpp
   app/yaw_pwm.cpp)

@@ -33,7 +33,7 @@ const char* state_name(LaserStateKind s) {
 
 }  // namespace
 
-LaserNode::LaserNode(const LaserOptions& options, const SessionConfig& session,
+LaserNode::LaserNode(const LaserOptions& options, const core::scip::SessionConfig& session,
                      const dds::NodeOptions& node_options, std::shared_ptr<spdlog::logger> logger)
     : options_(options), session_config_(session), log_(std::move(logger)) {
   node_ = std::make_unique<dds::Node>(node_options);
@@ -45,13 +45,13 @@ LaserNode::LaserNode(const LaserOptions& options, const SessionConfig& session,
       [this](const pasillo::msg::LaserCommand& msg, const eprosima::fastdds::dds::SampleInfo&) {
         on_command(msg);
       });
-  if (options_.autostart) {
+  if (session_config_.autostart) {
     commands_.push_back(cmd::INIT);
     commands_.push_back(cmd::START);
   }
   publish_state("");
   log_->info("started device={} baud={} autostart={} domain={}", options_.device,
-             session_config_.baud, options_.autostart, node_->domain_id());
+             session_config_.baud, session_config_.autostart, node_->domain_id());
   thread_ = std::thread([this] { run(); });
 }
 
@@ -118,9 +118,12 @@ bool LaserNode::initialise(std::string* error) {
   session_ = std::make_unique<ScipSession>(link_, session_config_);
   rejected_base_ = rejected_.load();
   if (!session_->connect(error)) return false;
-  log_->info("connected baud={} model=AMIN {} AMAX {} AFRT {} ARES {}", session_->stats().baud,
-             session_->angle_model().amin, session_->angle_model().amax,
-             session_->angle_model().afrt, session_->angle_model().ares);
+  const core::scip::Identity& id = session_->identity();
+  log_->info(
+      "connected baud={} product=\"{}\" firmware=\"{}\" serial=\"{}\" model=AMIN {} AMAX {} "
+      "AFRT {} ARES {}",
+      session_->stats().baud, id.product, id.firmware, id.serial, session_->angle_model().amin,
+      session_->angle_model().amax, session_->angle_model().afrt, session_->angle_model().ares);
   return true;
 }
 

@@ -35,7 +35,6 @@ constexpr const char* kStateTopic = "rt/laser_state";
 struct LaserOptions {
   std::string device;              ///< serial device (or the emulator's pty link)
   std::string frame_id = "laser";  ///< LaserScan.header.frame_id
-  bool autostart = true;           ///< init and start at launch (else wait for rt/laser_cmd)
   double backoff_min_s = 0.2;      ///< first reconnect delay [s]
   double backoff_max_s = 5.0;      ///< longest reconnect delay [s]
 };
@@ -53,7 +52,7 @@ struct LaserCounters {
 class LaserNode {
  public:
   /// Creates the DDS entities and starts the driver thread; throws dds::DdsError.
-  LaserNode(const LaserOptions& options, const SessionConfig& session,
+  LaserNode(const LaserOptions& options, const core::scip::SessionConfig& session,
             const dds::NodeOptions& node_options, std::shared_ptr<spdlog::logger> logger);
   /// Stops the driver thread (QT to the sensor when streaming), then the DDS entities.
   ~LaserNode();
@@ -73,7 +72,7 @@ class LaserNode {
   bool wait_or_stop(double seconds);
 
   LaserOptions options_;
-  SessionConfig session_config_;
+  core::scip::SessionConfig session_config_;  // autostart: init and start at launch
   std::shared_ptr<spdlog::logger> log_;
   std::atomic<LaserStateKind> state_{LaserStateKind::kUninitialised};
   std::atomic<bool> stop_{false};

@@ -2,6 +2,7 @@
 // rt/scan (sensor_msgs/LaserScan) and rt/laser_state out, rt/laser_cmd in,
 // until SIGINT/SIGTERM. Exit status: 0 after a signal, 2 for a bad option or
 // profile, 1 otherwise.
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -21,7 +22,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Hokuyo URG-04LX driver (SCIP 2.0): rt/scan, rt/laser_state; obeys rt/laser_cmd.",
                kName};
   pasillo::laser::LaserOptions options;
-  pasillo::laser::SessionConfig session;
+  pasillo::core::scip::SessionConfig session;
   pasillo::dds::NodeOptions node;
   node.name = kName;
   bool wait_for_commands = false;
@@ -44,11 +45,11 @@ int main(int argc, char** argv) {
   if (!config_path.empty()) {
     try {
       const pasillo::dds::LaserSettings file = pasillo::dds::load_laser_config(config_path);
-      if (app.count("--baud") == 0) session.baud = file.baud;
-      if (app.count("--start-step") == 0) session.start_step = file.start_step;
-      if (app.count("--end-step") == 0) session.end_step = file.end_step;
-      if (app.count("--cluster") == 0) session.cluster = static_cast<uint8_t>(file.cluster);
-      if (app.count("--three-char") == 0) session.three_char = file.three_char;
+      if (app.count("--baud") == 0) session.baud = file.scip.baud;
+      if (app.count("--start-step") == 0) session.start_step = file.scip.start_step;
+      if (app.count("--end-step") == 0) session.end_step = file.scip.end_step;
+      if (app.count("--cluster") == 0) session.cluster = file.scip.cluster;
+      if (app.count("--three-char") == 0) session.three_char = file.scip.three_char;
       if (app.count("--frame-id") == 0) options.frame_id = file.frame_id;
     } catch (const pasillo::dds::ConfigError& e) {
       return usage_error(e.what(), false);
@@ -63,7 +64,13 @@ int main(int argc, char** argv) {
   if (session.end_step < session.start_step) {
     return usage_error("--end-step must not be below --start-step", false);
   }
-  options.autostart = !wait_for_commands;
+  session.autostart = !wait_for_commands;
+  const pasillo::core::ConfigCheck check = session.validate();
+  if (!check.is_ok()) {
+    std::string option = check.field;
+    std::replace(option.begin(), option.end(), '_', '-');
+    return usage_error("--" + option + ": " + check.reason, false);
+  }
 
   auto log = pasillo::dds::make_logger("laser");
   return pasillo::dds::run_until_signal(kName, log, [&] {

@@ -55,8 +55,7 @@ const char* session_phase_name(SessionPhase phase) {
   return "unknown";
 }
 
-Session::Session(const SessionConfig& config, uint32_t* ranges, size_t capacity,
-                 Identity* identity)
+Session::Session(const SessionConfig& config, uint32_t* ranges, size_t capacity, Identity* identity)
     : config_(config),
       identity_(identity),
       capacity_(ranges == nullptr ? 0u : capacity),
@@ -133,8 +132,8 @@ bool Session::command(link::LaserAction action, uint32_t now_ms) {
       if (identity_ != nullptr) clear_identity(identity_);
       uint8_t line[kMaxCommandLength + 1u];
       size_t n = 0;
-      const Command scan = make_scan_command(stream_command(), config_.start_step,
-                                             config_.end_step, config_.cluster, 0u, 0u, nullptr);
+      const Command scan = make_scan_command(stream_command(), config_.start_step, config_.end_step,
+                                             config_.cluster, 0u, 0u, nullptr);
       if (config_.readings() > capacity_ ||
           build_command(scan, line, sizeof(line), &n) != Status::kOk) {
         fail(SessionFault::kBadCommand, stream_command());
@@ -173,9 +172,8 @@ void Session::send(CommandId id, SessionPhase phase, uint8_t attempt, uint32_t n
   size_t length = 0;
   Status s = Status::kInvalidArgument;
   if (id == CommandId::kMs || id == CommandId::kMd) {
-    const Command scan =
-        make_scan_command(id, config_.start_step, config_.end_step, config_.cluster, 0u, 0u,
-                          nullptr);
+    const Command scan = make_scan_command(id, config_.start_step, config_.end_step,
+                                           config_.cluster, 0u, 0u, nullptr);
     s = build_command(scan, tx_, sizeof(tx_), &length);
   } else if (id == CommandId::kSs) {
     s = build_ss(config_.baud, tx_, sizeof(tx_), &length);

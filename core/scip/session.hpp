@@ -49,11 +49,11 @@ class SessionPort {
 
 /// One scan, valid during ScanSink::on_scan.
 struct ScanDelivery {
-  const uint32_t* raw;            ///< values as sent: < 20 error codes, else [mm]
-  size_t count;                   ///< readings in raw [readings]
-  const ScanGeometry* geometry;   ///< angles, ranges and timing of the configured command
-  uint32_t sensor_ms;             ///< sensor timestamp, 24 bits, wraps [ms]
-  uint32_t received_ms;           ///< caller's clock when the last byte was fed [ms]
+  const uint32_t* raw;           ///< values as sent: < 20 error codes, else [mm]
+  size_t count;                  ///< readings in raw [readings]
+  const ScanGeometry* geometry;  ///< angles, ranges and timing of the configured command
+  uint32_t sensor_ms;            ///< sensor timestamp, 24 bits, wraps [ms]
+  uint32_t received_ms;          ///< caller's clock when the last byte was fed [ms]
 };
 
 /// Receives decoded scans.
@@ -151,7 +151,9 @@ class Session {
   link::LaserStateCode state() const;
   SessionPhase phase() const { return phase_; }
   /// True while an init is in progress (commands wait for it to end).
-  bool initialising() const { return phase_ >= SessionPhase::kProbe && phase_ <= SessionPhase::kPp; }
+  bool initialising() const {
+    return phase_ >= SessionPhase::kProbe && phase_ <= SessionPhase::kPp;
+  }
   /// True while a reply is awaited (init, start, stop).
   bool busy() const;
   /// The rate the port was last asked for (0 before the first init) [bit/s].
@@ -190,14 +192,14 @@ class Session {
   AngleModel model_;
   ScanGeometry geometry_;
   SessionPhase phase_;
-  CommandId awaited_;       // the command whose reply is awaited
-  uint8_t attempt_;         // sends of the awaited command so far
-  uint8_t probe_round_;     // rounds of the probe sequence so far
-  uint8_t probe_index_;     // rate of the probe sequence in use
-  uint32_t sent_ms_;        // when the awaited command was queued [ms]
-  uint32_t last_scan_ms_;   // last good scan (or the start) [ms]
-  uint32_t baud_;           // rate asked of the port [bit/s]
-  uint32_t pending_baud_;   // rate to set before the next bytes (0 = none) [bit/s]
+  CommandId awaited_;      // the command whose reply is awaited
+  uint8_t attempt_;        // sends of the awaited command so far
+  uint8_t probe_round_;    // rounds of the probe sequence so far
+  uint8_t probe_index_;    // rate of the probe sequence in use
+  uint32_t sent_ms_;       // when the awaited command was queued [ms]
+  uint32_t last_scan_ms_;  // last good scan (or the start) [ms]
+  uint32_t baud_;          // rate asked of the port [bit/s]
+  uint32_t pending_baud_;  // rate to set before the next bytes (0 = none) [bit/s]
   uint8_t tx_[kMaxCommandLength + 1u];
   uint8_t tx_length_;
   uint8_t tx_sent_;

@@ -15,7 +15,7 @@ namespace scip {
 
 /// The rates of the URG family in the order they are probed (after baud and power_on_baud)
 /// [bit/s].
-constexpr uint32_t kUrgRates[] = {19200u, 115200u, 38400u, 57600u,
+constexpr uint32_t kUrgRates[] = {19200u,  115200u, 38400u,  57600u,
                                   230400u, 250000u, 500000u, 750000u};
 /// Entries of kUrgRates.
 constexpr size_t kUrgRateCount = sizeof(kUrgRates) / sizeof(kUrgRates[0]);

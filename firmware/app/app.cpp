@@ -16,6 +16,17 @@ namespace {
 // Bytes moved per SCI read [bytes].
 constexpr size_t kReadChunk = 64u;
 
+// The laser SCI as the SCIP session's port.
+class LaserPort : public core::scip::SessionPort {
+ public:
+  explicit LaserPort(hal::SciPort& sci) : sci_(sci) {}
+  size_t write(const uint8_t* data, size_t n) override { return sci_.write(data, n); }
+  bool set_baud(uint32_t baud) override { return sci_.set_baud(baud); }
+
+ private:
+  hal::SciPort& sci_;
+};
+
 }  // namespace
 
 App::App(const FirmwareConfig& config, const hal::Hal& hal)
@@ -28,7 +39,8 @@ App::App(const FirmwareConfig& config, const hal::Hal& hal)
       data_(),
       navigation_(),
       failsafe_(config.failsafe),
-      laser_(config.laser),
+      laser_ranges_(),
+      laser_(config.laser, laser_ranges_, kMaxReadings),
       metres_(),
       decoded_seq_(0u),
       previous_sensor_ms_(0u),
@@ -103,7 +115,8 @@ bool App::laser_task() {
     laser_.receive(buffer, n, now, *this);
     worked = true;
   }
-  laser_.poll(now, *hal_.laser);
+  LaserPort port(*hal_.laser);
+  laser_.poll(now, port);
   {
     hal::GateLock lock(hal_.gate);
     state_.laser_state = laser_.state();
@@ -111,19 +124,18 @@ bool App::laser_task() {
   return worked;
 }
 
-void App::on_scan(const uint32_t* raw, size_t count, const core::scip::ScanGeometry& geometry,
-                  uint32_t sensor_ms, uint32_t now_ms) {
-  if (count > kMaxReadings) return;
+void App::on_scan(const core::scip::ScanDelivery& scan) {
+  if (scan.count > kMaxReadings) return;
   {
     hal::GateLock lock(hal_.gate);
-    for (size_t i = 0; i < count; ++i) {
-      data_.raw[i] =
-          raw[i] > 0xFFFFu ? static_cast<uint16_t>(0xFFFFu) : static_cast<uint16_t>(raw[i]);
+    for (size_t i = 0; i < scan.count; ++i) {
+      data_.raw[i] = scan.raw[i] > 0xFFFFu ? static_cast<uint16_t>(0xFFFFu)
+                                           : static_cast<uint16_t>(scan.raw[i]);
     }
-    data_.raw_count = count;
-    data_.geometry = geometry;
-    data_.raw_sensor_ms = sensor_ms;
-    data_.raw_received_ms = now_ms;
+    data_.raw_count = scan.count;
+    data_.geometry = *scan.geometry;
+    data_.raw_sensor_ms = scan.sensor_ms;
+    data_.raw_received_ms = scan.received_ms;
     ++data_.raw_seq;
   }
   if (hal_.decode_wake != nullptr) hal_.decode_wake->post();

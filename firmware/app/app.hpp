@@ -15,9 +15,9 @@
 
 #include "core/common/status.hpp"
 #include "core/nav/nd.hpp"
+#include "core/scip/session.hpp"
 #include "firmware/app/failsafe.hpp"
 #include "firmware/app/firmware_config.hpp"
-#include "firmware/app/laser_driver.hpp"
 #include "firmware/app/link_endpoint.hpp"
 #include "firmware/app/nd_pipeline.hpp"
 #include "firmware/app/servers.hpp"
@@ -52,7 +52,7 @@ struct AppStatus {
 
 /// The application. Holds all its memory (about 30 KB with the ND
 /// workspace): make it a static (or heap object on a host), not a local.
-class App : private ScanSink {
+class App : private core::scip::ScanSink {
  public:
   /// Keeps copies of config and hal; nothing runs before start().
   App(const FirmwareConfig& config, const hal::Hal& hal);
@@ -77,7 +77,7 @@ class App : private ScanSink {
   /// Why the last link message was rejected (valid once link_stats() counts one).
   core::link::MessageReject last_message_reject() const { return link_.last_message_reject(); }
   /// Laser counters (laser task's).
-  const LaserStats& laser_stats() const { return laser_.stats(); }
+  const core::scip::SessionStats& laser_stats() const { return laser_.stats(); }
   /// The ePWM time base in use.
   const PwmTiming& pwm_timing() const { return timing_; }
   /// The configuration.
@@ -86,8 +86,7 @@ class App : private ScanSink {
   const NdStepResult& last_navigation() const { return nav_result_; }
 
  private:
-  void on_scan(const uint32_t* raw, size_t count, const core::scip::ScanGeometry& geometry,
-               uint32_t sensor_ms, uint32_t now_ms);
+  void on_scan(const core::scip::ScanDelivery& scan) override;
   void handle_message(const core::link::Message& msg, uint32_t now_ms);
   void apply_companion_action(core::link::LaserAction action);
   void push_action(core::link::LaserAction action);  // caller holds the gate
@@ -107,8 +106,9 @@ class App : private ScanSink {
   NavigationServer navigation_;
   Failsafe failsafe_;
 
-  // Laser task.
-  LaserDriver laser_;
+  // Laser task: the SCIP session and the storage its parser decodes into.
+  uint32_t laser_ranges_[kMaxReadings];
+  core::scip::Session laser_;
   // Decode task.
   float metres_[kMaxReadings];
   uint32_t decoded_seq_;

@@ -1,8 +1,40 @@
 // FirmwareConfig::validate: each section in turn, then the cross-checks.
 #include "firmware/app/firmware_config.hpp"
 
+#include "firmware/app/servers.hpp"
+
 namespace pasillo {
 namespace firmware {
+
+namespace {
+
+// "laser." + a SessionConfig field, as a static text for ConfigCheck.
+const char* laser_field(const char* field) {
+  static const char* const kFields[] = {"laser.start_step",
+                                        "laser.end_step",
+                                        "laser.cluster",
+                                        "laser.three_char",
+                                        "laser.baud",
+                                        "laser.power_on_baud",
+                                        "laser.probe_all_rates",
+                                        "laser.reply_timeout_ms",
+                                        "laser.attempts",
+                                        "laser.scan_timeout_ms",
+                                        "laser.max_consecutive_errors",
+                                        "laser.autostart"};
+  for (const char* full : kFields) {
+    const char* a = full + 6;  // after "laser."
+    const char* b = field;
+    while (*a != '\0' && *a == *b) {
+      ++a;
+      ++b;
+    }
+    if (*a == '\0' && *b == '\0') return full;
+  }
+  return "laser";
+}
+
+}  // namespace
 
 core::ConfigCheck FirmwareConfig::validate() const {
   if (mode != core::link::FirmwareMode::kCompanion &&
@@ -18,7 +50,10 @@ core::ConfigCheck FirmwareConfig::validate() const {
   check = signing.validate();
   if (!check.is_ok()) return check;
   check = laser.validate();
-  if (!check.is_ok()) return check;
+  if (!check.is_ok()) return core::ConfigCheck::fail(laser_field(check.field), check.reason);
+  if (laser.readings() > kMaxReadings) {
+    return core::ConfigCheck::fail("laser.end_step", "more readings than the firmware holds (682)");
+  }
   check = median.validate();
   if (!check.is_ok()) return core::ConfigCheck::fail("median.half_window", check.reason);
   check = nav.validate();

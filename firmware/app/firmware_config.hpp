@@ -8,8 +8,8 @@
 #include "core/link/message_signing.hpp"
 #include "core/link/messages.hpp"
 #include "core/nav/navigator.hpp"
+#include "core/scip/session_config.hpp"
 #include "firmware/app/failsafe.hpp"
-#include "firmware/app/laser_driver.hpp"
 #include "firmware/app/link_endpoint.hpp"
 #include "firmware/app/yaw_pwm.hpp"
 
@@ -37,7 +37,7 @@ struct FirmwareConfig {
   LinkConfig link;          ///< XBee link
   /// Link signing: off by default; the key comes from the port (host: a key file).
   core::link::SigningConfig signing = firmware_signing_defaults();
-  LaserConfig laser;                ///< standalone: URG-04LX session
+  core::scip::SessionConfig laser;  ///< standalone: URG-04LX session
   core::MedianFilterConfig median;  ///< standalone: filter (thesis K = 2)
   core::NavigatorConfig nav;        ///< standalone: navigator; method must be nd
 

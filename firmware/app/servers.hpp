@@ -13,10 +13,12 @@
 #include "core/nav/navigator.hpp"
 #include "core/scip/angle_model.hpp"
 #include "firmware/app/failsafe.hpp"
-#include "firmware/app/laser_driver.hpp"
 
 namespace pasillo {
 namespace firmware {
+
+/// Largest scan the firmware holds: URG-04LX steps 44..725 [readings].
+constexpr size_t kMaxReadings = 682u;
 
 /// Ground laser commands queued for the laser task.
 constexpr uint8_t kPendingActions = 4u;

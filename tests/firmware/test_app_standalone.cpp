@@ -95,6 +95,12 @@ class FakeUrg {
       case scip::CommandId::kScip20:
         scip::encode_status_reply(c, '0', 'E', out, sizeof(out), &n);
         break;
+      case scip::CommandId::kVv: {
+        const char* lines[] = {"VEND:Hokuyo Automatic Co.,Ltd.", "PROD:SOKUIKI Sensor URG-04LX",
+                               "FIRM:3.3.00", "PROT:SCIP 2.0", "SERI:H0000000"};
+        scip::encode_param_reply(c, lines, 5, out, sizeof(out), &n);
+        break;
+      }
       case scip::CommandId::kPp: {
         const char* lines[] = {"MODL:URG-04LX(Hokuyo Automatic Co.,Ltd.)",
                                "DMIN:20",
@@ -157,11 +163,12 @@ TEST_F(StandaloneApp, SessionScansAndNdPulsesEqualTheReferenceNavigator) {
   command(link::LaserAction::kInit);
   command(link::LaserAction::kStart);  // queued until the init has finished
   run_ms(100);
-  ASSERT_GE(urg_->commands.size(), 4u);
+  ASSERT_GE(urg_->commands.size(), 5u);
   EXPECT_EQ(urg_->commands[0], "QT");
   EXPECT_EQ(urg_->commands[1], "SCIP2.0");
-  EXPECT_EQ(urg_->commands[2], "PP");
-  EXPECT_EQ(urg_->commands[3], "MS0044072500000");  // thesis annex A
+  EXPECT_EQ(urg_->commands[2], "VV");
+  EXPECT_EQ(urg_->commands[3], "PP");
+  EXPECT_EQ(urg_->commands[4], "MS0044072500000");  // thesis annex A
   EXPECT_EQ(app_->status().laser_state, link::LaserStateCode::kSending);
   const std::vector<uint8_t> before = board_.link.take_tx();
   (void)before;
@@ -240,18 +247,45 @@ TEST_F(StandaloneApp, StartBeforeInitIsRejectedAndSetpointsAreIgnored) {
 }
 
 TEST_F(StandaloneApp, SilentLaserTimesOutAfterTheRetries) {
-  // Nobody answers: the driver sends QT three times, then gives up.
+  // Nobody answers: QT at every URG rate (115200, the power-on 19200, the others),
+  // three rounds, 400 ms each, then the session gives up.
   urg_.reset();
   command(link::LaserAction::kInit);
-  for (int i = 0; i < 600; ++i) {
+  for (int i = 0; i < 2000; ++i) {
     board_.clock.advance_ms(5);
     app_->step();
   }
   std::string sent(board_.laser.tx.begin(), board_.laser.tx.end());
-  EXPECT_EQ(sent, "QT\nQT\nQT\nQT\nQT\nQT\n");  // 3 at 115200, 3 at the power-on 19200
-  EXPECT_EQ(board_.laser.bauds, (std::vector<uint32_t>{115200u, 19200u}));
+  std::string qt24;
+  for (int i = 0; i < 24; ++i) qt24 += "QT\n";
+  EXPECT_EQ(sent, qt24);
+  const std::vector<uint32_t> round = {115200u, 19200u,  38400u,  57600u,
+                                       230400u, 250000u, 500000u, 750000u};
+  std::vector<uint32_t> rounds;
+  for (int r = 0; r < 3; ++r) rounds.insert(rounds.end(), round.begin(), round.end());
+  EXPECT_EQ(board_.laser.bauds, rounds);
   EXPECT_EQ(app_->laser_stats().timeouts, 1u);
   EXPECT_EQ(app_->status().laser_state, link::LaserStateCode::kUninitialised);
+}
+
+TEST(StandaloneProbe, OnlyTheConfiguredRates) {
+  // probe_all_rates off: 115200 and the power-on 19200, three rounds.
+  test::FakeBoard board;
+  FirmwareConfig c;
+  c.mode = link::FirmwareMode::kStandalone;
+  c.laser.probe_all_rates = false;
+  App app(c, board.hal());
+  ASSERT_TRUE(app.start().is_ok());
+  board.link.inject(test::frame_message(test::make_laser_command(link::LaserAction::kInit)));
+  for (int i = 0; i < 600; ++i) {
+    board.clock.advance_ms(5);
+    app.step();
+  }
+  EXPECT_EQ(std::string(board.laser.tx.begin(), board.laser.tx.end()), "QT\nQT\nQT\nQT\nQT\nQT\n");
+  EXPECT_EQ(board.laser.bauds,
+            (std::vector<uint32_t>{115200u, 19200u, 115200u, 19200u, 115200u, 19200u}));
+  EXPECT_EQ(app.laser_stats().timeouts, 1u);
+  EXPECT_EQ(app.status().laser_state, link::LaserStateCode::kUninitialised);
 }
 
 TEST_F(StandaloneApp, SensorAtPowerOnRateIsSwitchedWithSs) {
@@ -259,13 +293,14 @@ TEST_F(StandaloneApp, SensorAtPowerOnRateIsSwitchedWithSs) {
   command(link::LaserAction::kInit);
   command(link::LaserAction::kStart);
   run_ms(3000);
-  // QT x3 unheard at 115200, QT at 19200, SS115200, then the session at 115200
-  ASSERT_GE(urg_->commands.size(), 5u);
+  // QT unheard at 115200, QT at 19200, SCIP2.0, SS115200, then the session at 115200
+  ASSERT_GE(urg_->commands.size(), 6u);
   EXPECT_EQ(urg_->commands[0], "QT");
-  EXPECT_EQ(urg_->commands[1], "SS115200");
-  EXPECT_EQ(urg_->commands[2], "SCIP2.0");
-  EXPECT_EQ(urg_->commands[3], "PP");
-  EXPECT_EQ(urg_->commands[4], "MS0044072500000");
+  EXPECT_EQ(urg_->commands[1], "SCIP2.0");
+  EXPECT_EQ(urg_->commands[2], "SS115200");
+  EXPECT_EQ(urg_->commands[3], "VV");
+  EXPECT_EQ(urg_->commands[4], "PP");
+  EXPECT_EQ(urg_->commands[5], "MS0044072500000");
   EXPECT_EQ(board_.laser.bauds, (std::vector<uint32_t>{115200u, 19200u, 115200u}));
   EXPECT_EQ(app_->laser_stats().baud_switches, 1u);
   EXPECT_EQ(app_->status().laser_state, link::LaserStateCode::kSending);

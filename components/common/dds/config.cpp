@@ -60,11 +60,9 @@ static LaserSettings read_laser_config(const std::string& path) {
   Section top(root, path, "");
   Section serial = top.child("serial");
   serial.read_choice(
-      "baud", &settings.baud,
+      "baud", &settings.scip.baud,
       [](const std::string& text, uint32_t* baud) {
-        static const uint32_t kRates[] = {19200,  38400,  57600,  115200,
-                                          230400, 250000, 500000, 750000};
-        for (uint32_t rate : kRates) {
+        for (uint32_t rate : core::scip::kUrgRates) {
           if (text == std::to_string(rate)) {
             *baud = rate;
             return true;
@@ -75,10 +73,10 @@ static LaserSettings read_laser_config(const std::string& path) {
       "one of 19200, 38400, 57600, 115200, 230400, 250000, 500000, 750000");
   serial.finish();
   Section scan = top.child("scan");
-  scan.read("start_step", &settings.start_step);
-  scan.read("end_step", &settings.end_step);
-  scan.read("cluster", &settings.cluster);
-  scan.read("three_char", &settings.three_char);
+  scan.read("start_step", &settings.scip.start_step);
+  scan.read("end_step", &settings.scip.end_step);
+  scan.read_int("cluster", &settings.scip.cluster, 0, 99);
+  scan.read("three_char", &settings.scip.three_char);
   scan.finish();
   top.read_choice(
       "frame_id", &settings.frame_id,
@@ -88,13 +86,13 @@ static LaserSettings read_laser_config(const std::string& path) {
       },
       "a non-empty frame id");
   top.finish();
-  if (settings.end_step > 768) {
+  if (settings.scip.end_step > 768) {
     throw ConfigError(path + ": key 'scan.end_step': must be at most 768");
   }
-  if (settings.end_step < settings.start_step) {
+  if (settings.scip.end_step < settings.scip.start_step) {
     throw ConfigError(path + ": key 'scan.end_step': must not be below scan.start_step");
   }
-  if (settings.cluster > 99) throw ConfigError(path + ": key 'scan.cluster': must be at most 99");
+  check(path, "scan.", settings.scip.validate());
   return settings;
 }
 

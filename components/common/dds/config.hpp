@@ -9,6 +9,7 @@
 
 #include "core/filter/median_filter.hpp"
 #include "core/nav/navigator.hpp"
+#include "core/scip/session_config.hpp"
 
 namespace pasillo {
 namespace dds {
@@ -22,13 +23,10 @@ class ConfigError : public std::runtime_error {
 /// Filter settings: `median: {half_window: K}` (missing keys keep their defaults).
 core::MedianFilterConfig load_filter_config(const std::string& path);
 /// Laser driver settings (`serial.baud`, `scan.{start_step, end_step, cluster,
-/// three_char}`, `frame_id`); the driver maps them onto its session.
+/// three_char}`, `frame_id`): the SCIP session's own config plus the frame id.
 struct LaserSettings {
-  uint32_t baud = 115200;          ///< operating baud rate, one of the URG rates [bit/s]
-  uint16_t start_step = 44;        ///< first step [step], 0..768
-  uint16_t end_step = 725;         ///< last step [step], start_step..768
-  uint16_t cluster = 0;            ///< steps merged per reading, 0..99 (0 = 1)
-  bool three_char = false;         ///< MD (3-character encoding) instead of MS
+  core::scip::SessionConfig
+      scip;  ///< baud, start_step, end_step, cluster, three_char from the file
   std::string frame_id = "laser";  ///< LaserScan frame id, not empty
 };
 /// Reads a laser settings file; throws ConfigError naming file and key.

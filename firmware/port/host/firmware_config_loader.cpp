@@ -96,6 +96,10 @@ FirmwareConfig read_firmware_config(const std::string& path) {
   laser.read("autostart", &c.laser.autostart);
   laser.read_int("baud", &c.laser.baud, 0, 4000000000LL);
   laser.read_int("power_on_baud", &c.laser.power_on_baud, 0, 4000000000LL);
+  laser.read("probe_all_rates", &c.laser.probe_all_rates);
+  laser.read_int("cluster", &c.laser.cluster, 0, 255);
+  laser.read("three_char", &c.laser.three_char);
+  laser.read_int("max_consecutive_errors", &c.laser.max_consecutive_errors, 0, 65535);
   laser.finish();
 
   Section median = top.child("median");

@@ -84,7 +84,7 @@ class TimingGate : public hal::Gate {
   double entered_ = 0.0;
 };
 
-// Answers the SCIP session (QT, SCIP2.0, PP, MS) the laser task starts.
+// Answers the SCIP session (QT, SCIP2.0, VV, PP, MS) the laser task starts.
 void answer_commands(BufferSci& laser, core::scip::Command* ms) {
   std::string line;
   for (uint8_t b : laser.tx) {
@@ -101,6 +101,10 @@ void answer_commands(BufferSci& laser, core::scip::Command* ms) {
         const char* lines[] = {"DMIN:20",  "DMAX:5600", "ARES:1024", "AMIN:44",
                                "AMAX:725", "AFRT:384",  "SCAN:600"};
         core::scip::encode_param_reply(c, lines, 7, out, sizeof(out), &n);
+      } else if (c.id == core::scip::CommandId::kVv) {
+        const char* lines[] = {"VEND:Hokuyo Automatic Co.,Ltd.", "PROD:SOKUIKI Sensor URG-04LX",
+                               "FIRM:3.3.00", "PROT:SCIP 2.0", "SERI:H0000000"};
+        core::scip::encode_param_reply(c, lines, 5, out, sizeof(out), &n);
       } else {
         const uint8_t s1 = c.id == core::scip::CommandId::kScip20 ? 'E' : '0';
         core::scip::encode_status_reply(c, '0', s1, out, sizeof(out), &n);

@@ -179,15 +179,15 @@ std::string laser_error(const std::string& text) {
 TEST(Config, LaserSettings) {
   const dds::LaserSettings deployed =
       dds::load_laser_config(std::string(PASILLO_SOURCE_DIR) + "/deploy/config/laser.yaml");
-  EXPECT_EQ(deployed.baud, 115200u);
-  EXPECT_EQ(deployed.start_step, 44);
-  EXPECT_EQ(deployed.end_step, 725);
+  EXPECT_EQ(deployed.scip.baud, 115200u);
+  EXPECT_EQ(deployed.scip.start_step, 44);
+  EXPECT_EQ(deployed.scip.end_step, 725);
   TempYaml file(
       "serial:\n  baud: 500000\nscan:\n  three_char: true\n  cluster: 3\nframe_id: urg\n");
   const dds::LaserSettings s = dds::load_laser_config(file.path());
-  EXPECT_EQ(s.baud, 500000u);
-  EXPECT_TRUE(s.three_char);
-  EXPECT_EQ(s.cluster, 3);
+  EXPECT_EQ(s.scip.baud, 500000u);
+  EXPECT_TRUE(s.scip.three_char);
+  EXPECT_EQ(s.scip.cluster, 3);
   EXPECT_EQ(s.frame_id, "urg");
   EXPECT_NE(laser_error("serial:\n  baud: 12345\n").find("key 'serial.baud'"), std::string::npos);
   EXPECT_NE(laser_error("scan:\n  end_step: 900\n").find("key 'scan.end_step'"), std::string::npos);

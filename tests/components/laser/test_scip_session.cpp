@@ -1,6 +1,8 @@
 // The laser driver's SCIP session against an in-process fake URG: baud
 // detection and SS, SCIP 1.1 switch, a stream left running, streaming with
-// rejections, and the give-up conditions that trigger a reconnect.
+// rejections, and the give-up conditions that trigger a reconnect. The state
+// machine is core::scip::Session (tested alone in tests/core/scip); these
+// tests prove the host's layer: ByteLink rates, reads, error texts, stamps.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,9 +15,9 @@
 namespace pasillo {
 namespace {
 
+using core::scip::SessionConfig;
 using laser::ScanSample;
 using laser::ScipSession;
-using laser::SessionConfig;
 
 bool received(const test::FakeUrg& urg, const std::string& line) {
   return std::find(urg.received.begin(), urg.received.end(), line) != urg.received.end();
@@ -50,8 +52,9 @@ TEST(ScipSession, DetectsTheBaudRateAndSwitchesWithSs) {
   EXPECT_EQ(session.stats().baud, 115200u);
   EXPECT_EQ(session.angle_model().afrt, 384u);
   EXPECT_EQ(session.angle_model().ares, 1024u);
-  ASSERT_FALSE(session.version().empty());
-  EXPECT_EQ(session.version()[1], "PROD:fake URG");
+  EXPECT_STREQ(session.identity().vendor, "Hokuyo Automatic Co.,Ltd.");
+  EXPECT_STREQ(session.identity().product, "fake URG");
+  EXPECT_STREQ(session.identity().serial, "F0000001");
 }
 
 TEST(ScipSession, AlreadyAtTheRateSendsNoSs) {
@@ -175,17 +178,17 @@ TEST(ScipSession, DeviceLossAndSilenceEndThePoll) {
   test::FakeUrg quiet;
   quiet.sensor_baud = 115200;
   SessionConfig config;
-  config.scan_timeout_ms = 50;
+  config.scan_timeout_ms = 100;
   ScipSession silent(quiet, config);
   ASSERT_TRUE(silent.connect(&error)) << error;
   ASSERT_TRUE(silent.start_streaming(&error)) << error;
   quiet.streaming = false;  // the sensor stops sending
   bool ok = true;
-  for (int i = 0; i < 40 && ok; ++i)
+  for (int i = 0; i < 100 && ok; ++i)
     ok = silent.poll(
         10, [](const ScanSample&) {}, &error);
   EXPECT_FALSE(ok);
-  EXPECT_NE(error.find("no scan for 50 ms"), std::string::npos) << error;
+  EXPECT_NE(error.find("no scan for 100 ms"), std::string::npos) << error;
 }
 
 TEST(ScipSession, ALostReplyIsAskedForAgain) {
@@ -197,7 +200,8 @@ TEST(ScipSession, ALostReplyIsAskedForAgain) {
   ScipSession session(urg, config);
   std::string error;
   ASSERT_TRUE(session.connect(&error)) << error;
-  EXPECT_EQ(std::count(urg.received.begin(), urg.received.end(), "VV"), 4);  // 3 + the 2nd VV
+  EXPECT_EQ(std::count(urg.received.begin(), urg.received.end(), "VV"), 3);  // the 3rd is answered
+  EXPECT_EQ(session.core().stats().retries, 2u);
 
   test::FakeUrg deaf;
   deaf.sensor_baud = 115200;

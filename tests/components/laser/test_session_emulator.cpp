@@ -83,7 +83,7 @@ TEST(SessionWithEmulator, EveryScanEqualsTheLog) {
   laser::SerialLink link;
   std::string error;
   ASSERT_TRUE(link.open(emu.link, 19200, &error)) << error;
-  laser::SessionConfig config;
+  core::scip::SessionConfig config;
   config.three_char = true;  // MD: values above 4095 mm arrive intact
   laser::ScipSession session(link, config);
   ASSERT_TRUE(session.connect(&error)) << error;
@@ -112,7 +112,7 @@ TEST(SessionWithEmulator, CorruptedFramesAndGarbageAreCountedAndNoGoodFrameIsLos
   laser::SerialLink link;
   std::string error;
   ASSERT_TRUE(link.open(emu.link, 19200, &error)) << error;
-  laser::SessionConfig config;
+  core::scip::SessionConfig config;
   config.three_char = true;
   config.max_consecutive_errors = 50;
   laser::ScipSession session(link, config);
@@ -147,7 +147,7 @@ TEST(SessionWithEmulator, HangUpEndsThePoll) {
   laser::SerialLink link;
   std::string error;
   ASSERT_TRUE(link.open(emu.link, 19200, &error)) << error;
-  laser::ScipSession session(link, laser::SessionConfig{});
+  laser::ScipSession session(link, core::scip::SessionConfig{});
   ASSERT_TRUE(session.connect(&error)) << error;
   ASSERT_TRUE(session.start_streaming(&error)) << error;
   bool ok = true;

@@ -41,15 +41,15 @@ const std::vector<std::string> kPp = {"MODL:URG-04LX", "DMIN:20",  "DMAX:5600", 
 // A URG on the other end of the port: hears lines only at its own rate, answers
 // through `out`, which the test feeds back at the next step.
 struct Sensor : scip::SessionPort {
-  uint32_t rate = 115200u;      // the sensor's rate [bit/s]
-  uint32_t port_rate = 0u;      // the port's rate [bit/s]
-  bool scip11 = false;          // answers in SCIP 1.1 form until SCIP2.0
-  bool streaming = false;       // a stream is running
-  size_t write_limit = 1000u;   // bytes the port takes per write
-  std::vector<std::string> heard;     // command lines heard, in order
-  std::vector<std::string> written;   // every command line written (heard or not)
-  std::vector<uint32_t> rates;        // set_baud calls
-  std::string out;                    // bytes on their way to the session
+  uint32_t rate = 115200u;                       // the sensor's rate [bit/s]
+  uint32_t port_rate = 0u;                       // the port's rate [bit/s]
+  bool scip11 = false;                           // answers in SCIP 1.1 form until SCIP2.0
+  bool streaming = false;                        // a stream is running
+  size_t write_limit = 1000u;                    // bytes the port takes per write
+  std::vector<std::string> heard;                // command lines heard, in order
+  std::vector<std::string> written;              // every command line written (heard or not)
+  std::vector<uint32_t> rates;                   // set_baud calls
+  std::string out;                               // bytes on their way to the session
   std::function<bool(const std::string&)> drop;  // true: swallow this reply
   std::function<std::string(const std::string&)> answer;  // non-empty: the reply to send
   scip::Command stream{};
@@ -270,8 +270,8 @@ TEST_F(SessionTest, SensorAtThePowerOnRateIsSwitchedWithSs) {
 TEST_F(SessionTest, ProbesEveryUrgRateInOrder) {
   sensor_.rate = 500000u;
   bring_up();
-  EXPECT_EQ(sensor_.rates, (std::vector<uint32_t>{115200u, 19200u, 38400u, 57600u, 230400u,
-                                                  250000u, 500000u, 115200u}));
+  EXPECT_EQ(sensor_.rates, (std::vector<uint32_t>{115200u, 19200u, 38400u, 57600u, 230400u, 250000u,
+                                                  500000u, 115200u}));
   EXPECT_TRUE(std::find(sensor_.heard.begin(), sensor_.heard.end(), "SS115200") !=
               sensor_.heard.end());
 }
@@ -288,8 +288,8 @@ TEST_F(SessionTest, NoSensorAfterAttemptsRoundsOfTheSequence) {
   EXPECT_EQ(session_->state(), LaserStateCode::kUninitialised);
   EXPECT_EQ(session_->failure().fault, SessionFault::kNoSensor);
   EXPECT_EQ(count_written("QT"), 6u);  // 3 rounds of 115200, 19200
-  EXPECT_EQ(sensor_.rates, (std::vector<uint32_t>{115200u, 19200u, 115200u, 19200u, 115200u,
-                                                  19200u}));
+  EXPECT_EQ(sensor_.rates,
+            (std::vector<uint32_t>{115200u, 19200u, 115200u, 19200u, 115200u, 19200u}));
   EXPECT_EQ(session_->stats().timeouts, 1u);
   EXPECT_EQ(session_->stats().failures, 1u);
   EXPECT_GE(now_ - t0, 6u * 50u);
@@ -357,9 +357,9 @@ TEST_F(SessionTest, BadRepliesEndTheInit) {
 
   // A PP reply without AFRT: no angle model.
   sensor_.answer = [this](const std::string& l) {
-    return l == "PP" ? sensor_.params(scip::make_command(scip::CommandId::kPp),
-                                      {"DMIN:20", "DMAX:5600", "ARES:1024", "AMIN:44", "AMAX:725",
-                                       "SCAN:600"})
+    return l == "PP" ? sensor_.params(
+                           scip::make_command(scip::CommandId::kPp),
+                           {"DMIN:20", "DMAX:5600", "ARES:1024", "AMIN:44", "AMAX:725", "SCAN:600"})
                      : std::string();
   };
   ASSERT_TRUE(session_->command(LaserAction::kInit, now_));
@@ -383,9 +383,8 @@ TEST_F(SessionTest, RefusedScanCommandStaysStopped) {
   bring_up();
   sensor_.answer = [this](const std::string& l) {
     return l.compare(0, 2, "MS") == 0
-               ? sensor_.status(scip::make_scan_command(scip::CommandId::kMs, 44, 725, 0, 0, 0,
-                                                        nullptr),
-                                "04")
+               ? sensor_.status(
+                     scip::make_scan_command(scip::CommandId::kMs, 44, 725, 0, 0, 0, nullptr), "04")
                : std::string();
   };
   ASSERT_TRUE(session_->command(LaserAction::kStart, now_));
