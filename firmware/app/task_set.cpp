@@ -24,12 +24,13 @@ void assign_deadline_monotonic(TaskTiming* tasks, size_t count) {
 
 core::Status make_task_set(const FirmwareConfig& config, TaskSet* out) {
   if (out == nullptr) return core::Status::kInvalidArgument;
-  const core::scip::Command ms =
-      core::scip::make_scan_command(core::scip::CommandId::kMs, config.laser.start_step,
-                                    config.laser.end_step, 0u, 0u, 0u, nullptr);
+  const core::scip::SessionConfig& laser = config.laser;
+  const core::scip::Command ms = core::scip::make_scan_command(
+      laser.three_char ? core::scip::CommandId::kMd : core::scip::CommandId::kMs, laser.start_step,
+      laser.end_step, laser.cluster, 0u, 0u, nullptr);
   core::scip::ScanTiming timing;
-  const core::Status s = core::scip::scan_timing(
-      ms, core::scip::expected_readings(ms), config.laser.baud, core::scip::kUrg04lxModel, &timing);
+  const core::Status s = core::scip::scan_timing(ms, core::scip::expected_readings(ms), laser.baud,
+                                                 core::scip::kUrg04lxModel, &timing);
   if (s != core::Status::kOk) return s;
   if (!(config.pwm.frequency_hz > 0.0f)) return core::Status::kInvalidArgument;
   out->scan_period_us = timing.period_us;
