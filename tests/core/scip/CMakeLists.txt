@@ -9,3 +9,4 @@ pasillo_add_test(test_scip SOURCES
   test_fuzz_regressions.cpp
   test_command_check.cpp
   test_session.cpp)
+target_compile_definitions(test_scip PRIVATE PASILLO_SCIP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

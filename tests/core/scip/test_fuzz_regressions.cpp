@@ -60,7 +60,7 @@ TEST(ScipFuzzRegression, FinishAfterGluedEchoReportsOffsetsInOrder) {
 // when a status line followed; its end < start made accept_status reject too,
 // so one byte produced two rejections and the counters disagreed with events.
 TEST(ScipFuzzRegression, CrashFileReinterpretedEchoWithEndBeforeStart) {
-  const std::string dir = std::string(__FILE__).substr(0, std::string(__FILE__).rfind('/'));
+  const std::string dir = PASILLO_SCIP_TEST_DIR;  // __FILE__ is relative in a build under the tree
   std::ifstream in(dir + "/fuzz_crashes/crash-e949037c129ff36c3079f3708d73efb58f8294ec",
                    std::ios::binary);
   ASSERT_TRUE(in.good());
