@@ -7,7 +7,7 @@ add_library(pasillo_gateway_link STATIC
   delivery_tracker.cpp
   link_session.cpp
   signing_state_file.cpp)
-target_link_libraries(pasillo_gateway_link PUBLIC pasillo::dds pasillo_serial pasillo_link_key_file)
+target_link_libraries(pasillo_gateway_link PUBLIC pasillo::dds pasillo_config pasillo_serial pasillo_link_key_file)
 target_include_directories(pasillo_gateway_link PUBLIC ${PROJECT_SOURCE_DIR})
 pasillo_target_warnings(pasillo_gateway_link)
 

@@ -1,16 +1,13 @@
-// GatewayConfig: defaults, ranges and the YAML settings file.
+// GatewayConfig: its parameter table (ranges, docs; gateway.yaml's layout) and the
+// YAML settings file read through it.
 #include "gateway/gateway_config.hpp"
 
+#include <stddef.h>
 #include <yaml-cpp/yaml.h>
 
-#include <cerrno>
-#include <cstdlib>
-#include <set>
-
-#include "components/common/dds/config.hpp"
+#include "components/common/config/config.hpp"
+#include "components/common/config/param_reader.hpp"
 #include "components/common/link_key_file.hpp"
-#include "components/common/serial/serial_port.hpp"
-#include "components/common/yaml_section.hpp"
 
 namespace pasillo {
 namespace gateway {
@@ -30,141 +27,134 @@ bool parse_transport(const std::string& text, Transport* out) {
   return true;
 }
 
+namespace {
+
+using core::ParamEntry;
+
+const core::ParamChoice kTransportChoices[] = {{"xbee", static_cast<uint32_t>(Transport::kXbee)},
+                                               {"uart", static_cast<uint32_t>(Transport::kUart)}};
+const core::ParamChoice kApiModeChoices[] = {
+    {"1", static_cast<uint32_t>(core::link::ApiMode::kUnescaped)},
+    {"2", static_cast<uint32_t>(core::link::ApiMode::kEscaped)}};
+
+const ParamEntry kSerialEntries[] = {
+    core::param_enum(PASILLO_PARAM_SLOT(GatewayConfig, baud), config::kSerialBaudChoices, "bit/s",
+                     "serial rate of the radio or UART (--baud wins)"),
+};
+const core::ParamTable kSerialParams = {"GatewayConfig serial", kSerialEntries, 1u, nullptr};
+
+const ParamEntry kXbeeEntries[] = {
+    core::param_enum(PASILLO_PARAM_SLOT(GatewayConfig, api_mode), kApiModeChoices, "",
+                     "AP of the radio: 1 (no escaping) or 2 (escaped)"),
+    core::param(PASILLO_PARAM_SLOT(GatewayConfig, destination64), "", core::unranged(),
+                "64-bit address of the firmware's radio (0xFFFF: broadcast; --destination wins)",
+                "", core::kParamHex),
+    core::param(PASILLO_PARAM_SLOT(GatewayConfig, max_retries), "", core::counts(0u, 10u),
+                "re-sends after a failed or missing Transmit Status"),
+    core::param(PASILLO_PARAM_SLOT(GatewayConfig, status_timeout_ms), "ms",
+                core::counts(10u, 5000u), "wait for a Transmit Status"),
+};
+const core::ParamTable kXbeeParams = {"GatewayConfig xbee", kXbeeEntries,
+                                      sizeof kXbeeEntries / sizeof kXbeeEntries[0], nullptr};
+
+const ParamEntry kTimingEntries[] = {
+    core::param(PASILLO_PARAM_SLOT(GatewayConfig, setpoint_period_ms), "ms",
+                core::counts(10u, 100u), "re-send of the last set-point (at least 10 Hz)"),
+    core::param(PASILLO_PARAM_SLOT(GatewayConfig, heartbeat_period_ms), "ms",
+                core::counts(20u, 10000u), "heartbeat period (each echo gives a round-trip time)"),
+    core::param(PASILLO_PARAM_SLOT(GatewayConfig, deadline_ms), "ms", core::counts(50u, 10000u),
+                "no valid rt/yaw_cmd for this long: neutral set-point and an alarm"),
+    core::param(PASILLO_PARAM_SLOT(GatewayConfig, status_period_ms), "ms",
+                core::counts(20u, 10000u), "rt/link_status period"),
+    core::param(PASILLO_PARAM_SLOT(GatewayConfig, frame_timeout_ms), "ms", core::counts(5u, 10000u),
+                "a partial frame older than this is dropped"),
+};
+const core::ParamTable kTimingParams = {"GatewayConfig timing", kTimingEntries,
+                                        sizeof kTimingEntries / sizeof kTimingEntries[0], nullptr};
+
+const ParamEntry kReconnectEntries[] = {
+    core::param(PASILLO_PARAM_SLOT(GatewayConfig, backoff_min_ms), "ms", core::counts(10u, 60000u),
+                "first delay before re-opening a lost device"),
+    core::param(PASILLO_PARAM_SLOT(GatewayConfig, backoff_max_ms), "ms", core::counts(10u, 60000u),
+                "longest delay (doubles each failed attempt), >= min"),
+};
+const core::ParamTable kReconnectParams = {"GatewayConfig reconnect", kReconnectEntries, 2u,
+                                           nullptr};
+
+const ParamEntry kSigningEntries[] = {
+    core::param(PASILLO_PARAM_SLOT(core::link::SigningConfig, enabled), "", core::unranged(),
+                "sign every message; act only on the firmware's authentic, fresh ones"),
+    core::param_text("key_file", "per-vehicle key: 64 hex digits, chmod 600, relative to this file",
+                     "required when enabled (--link-key wins)"),
+    core::param(PASILLO_PARAM_SLOT(core::link::SigningConfig, link_id), "", core::counts(0u, 255u),
+                "link id the gateway signs with"),
+    core::param(PASILLO_PARAM_SLOT(core::link::SigningConfig, peer_link_id), "",
+                core::counts(0u, 255u), "the firmware's link id, the only one accepted"),
+    core::param_text("state_file", "timestamps reserved ahead across restarts (--signing-state)",
+                     "optional"),
+};
+const core::ParamTable kSigningParams = {"SigningConfig (gateway)", kSigningEntries,
+                                         sizeof kSigningEntries / sizeof kSigningEntries[0],
+                                         nullptr};
+
+core::ConfigCheck gateway_rules(const void* object) {
+  const GatewayConfig& c = *static_cast<const GatewayConfig*>(object);
+  if (c.backoff_max_ms < c.backoff_min_ms) {
+    return core::ConfigCheck::fail("reconnect.backoff_max_ms",
+                                   "must be >= reconnect.backoff_min_ms");
+  }
+  return c.signing.validate();
+}
+
+const ParamEntry kGatewayEntries[] = {
+    core::param_enum(PASILLO_PARAM_SLOT(GatewayConfig, transport), kTransportChoices, "",
+                     "xbee: a local XBee radio (Transmit Status, retries); uart: a direct line"),
+    core::param_group("serial", 0u, kSerialParams, "the serial line"),
+    core::param_group("xbee", 0u, kXbeeParams, "XBee addressing and retries"),
+    core::param_group("timing", 0u, kTimingParams, "set-point, heartbeat and deadline timing"),
+    core::param_group("reconnect", 0u, kReconnectParams, "reconnect back-off"),
+    core::param_group("signing", offsetof(GatewayConfig, signing), kSigningParams,
+                      "link signing (docs/LINK.md)"),
+};
+
+}  // namespace
+
+const core::ParamTable kGatewayParams = {"GatewayConfig", kGatewayEntries,
+                                         sizeof kGatewayEntries / sizeof kGatewayEntries[0],
+                                         gateway_rules};
+
 core::ConfigCheck GatewayConfig::validate() const {
-  using core::ConfigCheck;
-  if (!serial::is_supported_baud(baud)) {
-    return ConfigCheck::fail("baud",
-                             "must be one of 19200, 38400, 57600, 115200, 230400, 250000, 500000, "
-                             "750000");
-  }
-  if (max_retries > 10) return ConfigCheck::fail("max_retries", "must be in 0..10");
-  if (status_timeout_ms < 10 || status_timeout_ms > 5000) {
-    return ConfigCheck::fail("status_timeout_ms", "must be in 10..5000");
-  }
-  if (setpoint_period_ms < 10 || setpoint_period_ms > 100) {
-    return ConfigCheck::fail("setpoint_period_ms", "must be in 10..100 (at least 10 Hz)");
-  }
-  if (heartbeat_period_ms < 20 || heartbeat_period_ms > 10000) {
-    return ConfigCheck::fail("heartbeat_period_ms", "must be in 20..10000");
-  }
-  if (deadline_ms < 50 || deadline_ms > 10000) {
-    return ConfigCheck::fail("deadline_ms", "must be in 50..10000");
-  }
-  if (status_period_ms < 20 || status_period_ms > 10000) {
-    return ConfigCheck::fail("status_period_ms", "must be in 20..10000");
-  }
-  if (frame_timeout_ms < 5 || frame_timeout_ms > 10000) {
-    return ConfigCheck::fail("frame_timeout_ms", "must be in 5..10000");
-  }
-  if (backoff_min_ms < 10 || backoff_min_ms > 60000) {
-    return ConfigCheck::fail("backoff_min_ms", "must be in 10..60000");
-  }
-  if (backoff_max_ms < backoff_min_ms || backoff_max_ms > 60000) {
-    return ConfigCheck::fail("backoff_max_ms", "must be in backoff_min_ms..60000");
-  }
-  return signing.validate();
+  return core::params_check(kGatewayParams, this);
 }
-
-namespace {
-
-using dds::ConfigError;
-
-using Keys = config::YamlSection;
-using config::yaml_fail;
-
-}  // namespace
-
-namespace {
-
-void read_gateway_config(const std::string& path, GatewayConfig* config) {
-  const YAML::Node root = config::load_yaml_file(path);
-  GatewayConfig c = *config;
-  Keys top(root, path, "");
-  std::string s;
-  YAML::Node where;
-  if (top.read_text("transport", &s, &where) && !parse_transport(s, &c.transport)) {
-    yaml_fail(path, where, "transport", "expected xbee or uart, got '" + s + "'");
-  }
-  Keys serial_keys = top.child("serial");
-  serial_keys.read_unsigned("baud", &c.baud, 1, 4000000);
-  serial_keys.finish();
-  Keys xbee = top.child("xbee");
-  uint32_t api_mode = static_cast<uint32_t>(c.api_mode);
-  xbee.read_unsigned("api_mode", &api_mode, 1, 2);
-  c.api_mode = static_cast<core::link::ApiMode>(api_mode);
-  xbee.read_unsigned("destination64", &c.destination64, 0, UINT64_MAX);
-  xbee.read_unsigned("max_retries", &c.max_retries, 0, 10);
-  xbee.read_unsigned("status_timeout_ms", &c.status_timeout_ms, 0, UINT32_MAX);
-  xbee.finish();
-  Keys timing = top.child("timing");
-  timing.read_unsigned("setpoint_period_ms", &c.setpoint_period_ms, 0, UINT32_MAX);
-  timing.read_unsigned("heartbeat_period_ms", &c.heartbeat_period_ms, 0, UINT32_MAX);
-  timing.read_unsigned("deadline_ms", &c.deadline_ms, 0, UINT32_MAX);
-  timing.read_unsigned("status_period_ms", &c.status_period_ms, 0, UINT32_MAX);
-  timing.read_unsigned("frame_timeout_ms", &c.frame_timeout_ms, 0, UINT32_MAX);
-  timing.finish();
-  Keys signing = top.child("signing");
-  if (signing.read_text("enabled", &s, &where)) {
-    if (s == "true") {
-      c.signing.enabled = true;
-    } else if (s == "false") {
-      c.signing.enabled = false;
-    } else {
-      yaml_fail(path, where, "signing.enabled", "expected true or false, got '" + s + "'");
-    }
-  }
-  YAML::Node enabled_at = where;
-  signing.read_unsigned("link_id", &c.signing.link_id, 0, 255);
-  signing.read_unsigned("peer_link_id", &c.signing.peer_link_id, 0, 255);
-  if (signing.read_text("state_file", &s, &where)) {
-    c.signing_state_file = config::path_beside(path, s);
-  }
-  if (signing.read_text("key_file", &s, &where)) {
-    const std::string key_path = config::path_beside(path, s);
-    std::string error;
-    if (!pasillo::load_link_key(key_path, c.signing.key, &error)) {
-      yaml_fail(path, where, "signing.key_file", error);
-    }
-    c.signing_key_file = key_path;
-  } else if (c.signing.enabled) {
-    yaml_fail(path, enabled_at, "signing.key_file",
-              "required when signing.enabled is true (or give --link-key FILE)");
-  }
-  signing.finish();
-  Keys reconnect = top.child("reconnect");
-  reconnect.read_unsigned("backoff_min_ms", &c.backoff_min_ms, 0, UINT32_MAX);
-  reconnect.read_unsigned("backoff_max_ms", &c.backoff_max_ms, 0, UINT32_MAX);
-  reconnect.finish();
-  top.finish();
-  const core::ConfigCheck check = c.validate();
-  if (!check.is_ok()) {
-    static const struct {
-      const char* field;
-      const char* key;
-    } kKeys[] = {{"baud", "serial.baud"},
-                 {"max_retries", "xbee.max_retries"},
-                 {"status_timeout_ms", "xbee.status_timeout_ms"},
-                 {"backoff_min_ms", "reconnect.backoff_min_ms"},
-                 {"backoff_max_ms", "reconnect.backoff_max_ms"},
-                 {"signing.key", "signing.key_file"},
-                 {"signing.peer_link_id", "signing.peer_link_id"}};
-    std::string key = std::string("timing.") + check.field;
-    for (const auto& k : kKeys) {
-      if (std::string(k.field) == check.field) key = k.key;
-    }
-    throw ConfigError(path + ": key '" + key + "': " + check.reason);
-  }
-  *config = c;
-}
-
-}  // namespace
 
 void load_gateway_config(const std::string& path, GatewayConfig* config) {
-  try {
-    read_gateway_config(path, config);
-  } catch (const config::YamlError& e) {
-    throw ConfigError(e.what());
+  GatewayConfig c = *config;
+  std::string key_file;
+  YAML::Node key_node;
+  const YAML::Node root = config::read_params_file(
+      path, kGatewayParams, &c,
+      [&](const std::string& key, const std::string& text, const YAML::Node& node) {
+        if (key == "signing.state_file") {
+          c.signing_state_file = config::path_beside(path, text);
+        } else {
+          key_file = config::path_beside(path, text);
+          key_node = node;
+        }
+      });
+  if (!key_file.empty()) {
+    std::string error;
+    if (!pasillo::load_link_key(key_file, c.signing.key, &error)) {
+      config::yaml_fail(path, key_node, "signing.key_file", error);
+    }
+    c.signing_key_file = key_file;
+  } else if (c.signing.enabled) {
+    config::yaml_fail(path, config::node_at(root, "signing.enabled"), "signing.key_file",
+                      "required when signing.enabled is true (or give --link-key FILE)");
   }
+  config::check_params(path, root, kGatewayParams, &c, [](const std::string& field) {
+    return field == "signing.key" ? std::string("signing.key_file") : field;
+  });
+  *config = c;
 }
 
 }  // namespace gateway

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <string>
 
+#include "core/common/params.hpp"
 #include "core/common/status.hpp"
 #include "core/link/message_signing.hpp"
 #include "core/link/xbee_frame.hpp"
@@ -24,6 +25,7 @@ const char* transport_name(Transport transport);
 /// Parses "xbee" or "uart"; false leaves *out unchanged.
 bool parse_transport(const std::string& text, Transport* out);
 
+/// Ranges and docs: kGatewayParams (the layout of deploy/config/gateway.yaml).
 struct GatewayConfig {
   Transport transport = Transport::kXbee;                        ///< xbee or uart
   std::string device;                                            ///< serial device (required)
@@ -44,13 +46,17 @@ struct GatewayConfig {
   std::string signing_key_file;    ///< where signing.key came from (signing.key_file / --link-key)
   std::string signing_state_file;  ///< optional: timestamps reserved ahead, kept across restarts
 
-  /// ok, or the first field out of its range.
+  /// ok, or the first key ("serial.baud", "timing.deadline_ms", ...) out of its range:
+  /// kGatewayParams' check.
   core::ConfigCheck validate() const;
 };
 
+/// The description of GatewayConfig, as gateway.yaml lays it out (gateway_config.cpp).
+extern const core::ParamTable kGatewayParams;
+
 /// Reads a gateway settings file (deploy/config/gateway.yaml) over `config` (keys absent keep
 /// their values; signing.key_file is read, relative to the file's directory); throws
-/// dds::ConfigError "<file>[:<line>]: key '<key>': <reason>".
+/// config::ConfigError "<file>[:<line>]: key '<key>': <reason>".
 void load_gateway_config(const std::string& path, GatewayConfig* config);
 
 }  // namespace gateway

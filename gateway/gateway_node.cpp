@@ -10,7 +10,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "components/common/dds/config.hpp"
+#include "components/common/config/config.hpp"
 #include "components/common/dds/conversions.hpp"
 #include "components/common/dds/link_conversions.hpp"
 
@@ -88,7 +88,7 @@ GatewayNode::GatewayNode(const GatewayConfig& config, const dds::NodeOptions& op
     std::string error;
     if (!signing_state_->open(session_->signing_time(), &resume_after, &error)) {
       ::close(wake_fd_);
-      throw dds::ConfigError(error);
+      throw config::ConfigError(error);
     }
     session_->resume_signing_after(resume_after);
   }

@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
   if (!config_path.empty()) {
     try {
       pasillo::gateway::load_gateway_config(config_path, &config);
-    } catch (const pasillo::dds::ConfigError& e) {
+    } catch (const pasillo::config::ConfigError& e) {
       return usage_error(e.what(), false);
     }
   }
@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
   }
   const pasillo::core::ConfigCheck check = config.validate();
   if (!check.is_ok()) {
-    if (std::string(check.field) == "baud") {
+    if (std::string(check.field) == "serial.baud") {
       return usage_error("--baud " + std::to_string(config.baud) + ": " + check.reason, true);
     }
     return usage_error(std::string("config: ") + check.field + ": " + check.reason, false);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "components/cli/commands.hpp"
+#include "components/cli/config_command.hpp"
 #include "components/cli/launch_command.hpp"
 
 namespace {
@@ -193,6 +194,9 @@ int main(int argc, char** argv) {
                    "yaw rate at full pulse override [rad/s]")
       ->check(CLI::Range(0.01, 20.0));
 
+  ConfigDescribeOptions config_describe;
+  CLI::App* config_describe_cmd = add_config_command(app, &config_describe);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -215,5 +219,6 @@ int main(int argc, char** argv) {
   if (*topic_echo) return run_topic_echo(echo);
   if (*topic_hz) return run_topic_hz(hz);
   if (*topic_pub) return run_topic_pub(pub);
+  if (*config_describe_cmd) return run_config_describe(config_describe);
   return kExitBadInput;
 }

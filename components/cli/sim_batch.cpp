@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "components/cli/commands.hpp"
-#include "components/common/dds/config.hpp"
+#include "components/common/config/config.hpp"
 #include "sim/batch_runner.hpp"
 
 namespace pasillo {
@@ -91,9 +91,9 @@ int run_sim_batch(const SimBatchOptions& options) {
   sim::LoopConfig config;
   try {
     config.navigator =
-        dds::load_navigator_config(config_path(options.navigator_config, "navigator.yaml"));
-    config.filter = dds::load_filter_config(config_path(options.filter_config, "filter.yaml"));
-  } catch (const dds::ConfigError& e) {
+        config::load_navigator_config(config_path(options.navigator_config, "navigator.yaml"));
+    config.filter = config::load_filter_config(config_path(options.filter_config, "filter.yaml"));
+  } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "pasillo sim batch: error: %s\n", e.what());
     return kExitBadInput;
   }

@@ -25,7 +25,7 @@ std::string yaml_where(const std::string& file, const YAML::Node& node) {
 
 void yaml_fail(const std::string& file, const YAML::Node& node, const std::string& key,
                const std::string& reason) {
-  throw YamlError(yaml_where(file, node) + ": key '" + key + "': " + reason);
+  throw ConfigError(yaml_where(file, node) + ": key '" + key + "': " + reason);
 }
 
 std::string path_beside(const std::string& file, const std::string& path) {
@@ -38,9 +38,9 @@ YAML::Node load_yaml_file(const std::string& path) {
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
-    throw YamlError(path + ": cannot read the file");
+    throw ConfigError(path + ": cannot read the file");
   } catch (const YAML::ParserException& e) {
-    throw YamlError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
 }
 

@@ -2,7 +2,7 @@
 // configs, the gateway's, the firmware host's, launch files): a YamlSection
 // reads the known keys of one mapping with their types and ranges, and
 // finish() rejects any other key. Every error is one line
-// "FILE:LINE: key 'a.b': reason" thrown as YamlError.
+// "FILE:LINE: key 'a.b': reason" thrown as ConfigError.
 #ifndef PASILLO_COMPONENTS_COMMON_YAML_SECTION_HPP
 #define PASILLO_COMPONENTS_COMMON_YAML_SECTION_HPP
 
@@ -19,20 +19,20 @@ namespace pasillo {
 namespace config {
 
 /// A configuration error: one line naming the file, line and key.
-class YamlError : public std::runtime_error {
+class ConfigError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
 /// "FILE:LINE" of node (1-based), or FILE when the node has no position.
 std::string yaml_where(const std::string& file, const YAML::Node& node);
-/// Throws YamlError "FILE:LINE: key 'key': reason".
+/// Throws ConfigError "FILE:LINE: key 'key': reason".
 [[noreturn]] void yaml_fail(const std::string& file, const YAML::Node& node, const std::string& key,
                             const std::string& reason);
 /// A path named in config `file`: unchanged when empty or absolute, else relative to
 /// the folder of `file`.
 std::string path_beside(const std::string& file, const std::string& path);
-/// Parses the file; YamlError "FILE: cannot read the file" or "FILE:LINE: not valid YAML: ...".
+/// Parses the file; ConfigError "FILE: cannot read the file" or "FILE:LINE: not valid YAML: ...".
 YAML::Node load_yaml_file(const std::string& path);
 
 /// One mapping of a file: typed reads of known keys; finish() rejects the others.
@@ -107,7 +107,7 @@ class YamlSection {
   bool read_text(const char* key, std::string* out, YAML::Node* node);
   /// The node under `key` (undefined when absent), for error positions.
   YAML::Node raw(const char* key) const;
-  /// Throws YamlError for `key` of this section at `node`'s line.
+  /// Throws ConfigError for `key` of this section at `node`'s line.
   [[noreturn]] void fail(const YAML::Node& node, const std::string& key,
                          const std::string& reason) const;
   /// Rejects every key that no read asked for.

@@ -43,14 +43,14 @@ int main(int argc, char** argv) {
   if (auto status = pasillo::dds::parse_options(app, argc, argv, kName)) return *status;
   if (!config_path.empty()) {
     try {
-      const pasillo::dds::LaserSettings file = pasillo::dds::load_laser_config(config_path);
+      const pasillo::config::LaserSettings file = pasillo::config::load_laser_config(config_path);
       if (app.count("--baud") == 0) session.baud = file.baud;
       if (app.count("--start-step") == 0) session.start_step = file.start_step;
       if (app.count("--end-step") == 0) session.end_step = file.end_step;
       if (app.count("--cluster") == 0) session.cluster = static_cast<uint8_t>(file.cluster);
       if (app.count("--three-char") == 0) session.three_char = file.three_char;
       if (app.count("--frame-id") == 0) options.frame_id = file.frame_id;
-    } catch (const pasillo::dds::ConfigError& e) {
+    } catch (const pasillo::config::ConfigError& e) {
       return usage_error(e.what(), false);
     }
   }

@@ -51,8 +51,8 @@ int main(int argc, char** argv) {
 
   pasillo::core::NavigatorConfig config;
   try {
-    if (!config_path.empty()) config = pasillo::dds::load_navigator_config(config_path);
-  } catch (const pasillo::dds::ConfigError& e) {
+    if (!config_path.empty()) config = pasillo::config::load_navigator_config(config_path);
+  } catch (const pasillo::config::ConfigError& e) {
     return usage_error(e.what(), false);
   }
   if (!method.empty()) pasillo::core::parse_method(method.c_str(), &config.method);

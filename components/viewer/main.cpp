@@ -75,9 +75,9 @@ int main(int argc, char** argv) {
   }
   try {
     if (!navigator_config.empty()) {
-      settings.navigator = pasillo::dds::load_navigator_config(navigator_config);
+      settings.navigator = pasillo::config::load_navigator_config(navigator_config);
     }
-  } catch (const pasillo::dds::ConfigError& e) {
+  } catch (const pasillo::config::ConfigError& e) {
     return usage_error(e.what(), false);
   }
   const pasillo::core::ConfigCheck check = settings.navigator.validate();

@@ -1,4 +1,4 @@
-// Names of status codes.
+// Names of status codes and the ConfigCheck result.
 #include "core/common/status.hpp"
 
 namespace pasillo {
@@ -15,6 +15,43 @@ const char* status_name(Status status) {
     case Status::kIncomplete: return "incomplete";
   }
   return "unknown";
+}
+
+namespace {
+
+void copy_text(char* out, size_t capacity, const char* text) {
+  size_t n = 0;
+  if (text != nullptr) {
+    for (; n + 1 < capacity && text[n] != '\0'; ++n) out[n] = text[n];
+  }
+  out[n] = '\0';
+}
+
+}  // namespace
+
+ConfigCheck ConfigCheck::ok() {
+  ConfigCheck c;
+  c.field[0] = '\0';
+  c.reason[0] = '\0';
+  return c;
+}
+
+ConfigCheck ConfigCheck::fail(const char* f, const char* r) {
+  ConfigCheck c;
+  copy_text(c.field, kConfigFieldCapacity, (f == nullptr || f[0] == '\0') ? "(config)" : f);
+  copy_text(c.reason, kConfigReasonCapacity, r);
+  return c;
+}
+
+ConfigCheck& ConfigCheck::prefixed(const char* prefix) {
+  if (is_ok() || prefix == nullptr || prefix[0] == '\0') return *this;
+  char path[kConfigFieldCapacity];
+  size_t n = 0;
+  for (const char* p = prefix; *p != '\0' && n + 1 < kConfigFieldCapacity; ++p) path[n++] = *p;
+  for (const char* p = field; *p != '\0' && n + 1 < kConfigFieldCapacity; ++p) path[n++] = *p;
+  path[n] = '\0';
+  copy_text(field, kConfigFieldCapacity, path);
+  return *this;
 }
 
 }  // namespace core

@@ -2,6 +2,7 @@
 #ifndef PASILLO_CORE_COMMON_STATUS_HPP
 #define PASILLO_CORE_COMMON_STATUS_HPP
 
+#include <stddef.h>
 #include <stdint.h>
 
 namespace pasillo {
@@ -21,14 +22,25 @@ enum class Status : uint8_t {
 /// Stable lower-case name of a status, for logs.
 const char* status_name(Status status);
 
-/// Result of a config struct's validate(): ok, or the offending field and why.
-struct ConfigCheck {
-  const char* field;   ///< name of the offending field, nullptr when valid
-  const char* reason;  ///< human-readable reason, nullptr when valid
+/// Longest key path a ConfigCheck names ("nav.potential.goal_tolerance_m") [chars].
+constexpr size_t kConfigFieldCapacity = 48;
+/// Longest reason a ConfigCheck carries [chars].
+constexpr size_t kConfigReasonCapacity = 96;
 
-  static ConfigCheck ok() { return ConfigCheck{nullptr, nullptr}; }
-  static ConfigCheck fail(const char* f, const char* r) { return ConfigCheck{f, r}; }
-  bool is_ok() const { return field == nullptr; }
+/// Result of a config struct's validate(): ok, or the offending key path and why
+/// (copied into the result, so generated texts need no static storage).
+struct ConfigCheck {
+  char field[kConfigFieldCapacity];    ///< full key path of the offending field, "" when valid
+  char reason[kConfigReasonCapacity];  ///< human-readable reason, "" when valid
+
+  /// The valid result.
+  static ConfigCheck ok();
+  /// field and reason copied (truncated to the capacities).
+  static ConfigCheck fail(const char* f, const char* r);
+  /// True when no field was named.
+  bool is_ok() const { return field[0] == '\0'; }
+  /// Puts prefix ("nav.") before a failing field; ok stays ok.
+  ConfigCheck& prefixed(const char* prefix);
 };
 
 }  // namespace core

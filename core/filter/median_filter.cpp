@@ -53,11 +53,20 @@ bool same_reading(float a, float b) {
 
 }  // namespace
 
+namespace {
+
+const ParamEntry kMedianFilterEntries[] = {
+    param(PASILLO_PARAM_SLOT(MedianFilterConfig, half_window), "readings",
+          counts(0u, kMedianMaxHalfWindow), "K: the median window is 2K+1 neighbouring readings",
+          "0 = copy the scan"),
+};
+
+}  // namespace
+
+const ParamTable kMedianFilterParams = {"MedianFilterConfig", kMedianFilterEntries, 1u, nullptr};
+
 ConfigCheck MedianFilterConfig::validate() const {
-  if (half_window > kMedianMaxHalfWindow) {
-    return ConfigCheck::fail("half_window", "must be at most 15 readings");
-  }
-  return ConfigCheck::ok();
+  return params_check(kMedianFilterParams, this);
 }
 
 Status median_filter(const ScanView& scan, const MedianFilterConfig& config, float* out,

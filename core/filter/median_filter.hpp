@@ -6,6 +6,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "core/common/params.hpp"
 #include "core/common/scan.hpp"
 #include "core/common/status.hpp"
 
@@ -27,11 +28,14 @@ constexpr uint16_t kMedianMaxHalfWindow = 15;
 /// reading is -inf); when error wins it is NaN. Finite values are not
 /// range-checked here: consumers apply range_min_m/range_max_m.
 struct MedianFilterConfig {
-  uint16_t half_window = 2;  ///< K [readings], 0..kMedianMaxHalfWindow; 0 copies the scan
+  uint16_t half_window = 2;  ///< K [readings] (0 copies the scan); range: kMedianFilterParams
 
-  /// Ok, or the offending field and why.
+  /// Ok, or the offending field and why: kMedianFilterParams' check.
   ConfigCheck validate() const;
 };
+
+/// The description of MedianFilterConfig (median_filter.cpp).
+extern const ParamTable kMedianFilterParams;
 
 /// Counts of one filter call, for logs and telemetry.
 struct MedianFilterStats {

@@ -57,23 +57,7 @@ bool parse_method(const char* text, Method* method) {
 }
 
 ConfigCheck NavigatorConfig::validate() const {
-  if (!method_known(method)) return ConfigCheck::fail("method", "must be axis, potential or nd");
-  if (!is_finite(safety_radius_m) || safety_radius_m <= 0.0f || safety_radius_m > 20.0f) {
-    return ConfigCheck::fail("safety_radius_m", "must be in (0, 20] m");
-  }
-  ConfigCheck check = axis.validate();
-  if (!check.is_ok()) return check;
-  check = potential.validate();
-  if (!check.is_ok()) return check;
-  check = nd.validate();
-  if (!check.is_ok()) return check;
-  check = yaw.validate();
-  if (!check.is_ok()) return check;
-  if (safety_radius_m <= 0.5f * nd.required_width_m()) {
-    return ConfigCheck::fail("safety_radius_m",
-                             "must exceed half of nd.vehicle_diameter_m + nd.margin_m");
-  }
-  return ConfigCheck::ok();
+  return params_check(kNavigatorParams, this);
 }
 
 Navigator::Navigator(const NavigatorConfig& config, NavigatorWorkspace& workspace)

@@ -41,19 +41,25 @@ const char* method_name(Method method);
 /// Parses "axis", "potential" or "nd" (exact, lower case); false leaves *method unchanged.
 bool parse_method(const char* text, Method* method);
 
-/// Navigator parameters (one YAML section each in deploy/).
+/// Navigator parameters (deploy/config/navigator.yaml; the `nav` section of
+/// firmware.yaml). Ranges and docs: kNavigatorParams; defaults are the tuned values
+/// every host flies (the F28335 build has no file).
 struct NavigatorConfig {
   Method method = Method::kNd;     ///< steering method
-  float safety_radius_m = 1.0f;    ///< [m] R: obstacles nearer trigger avoidance, (0, 20]
-                                   ///< (deploy/config/navigator.yaml: 2.5, docs/ALGORITHMS.md)
+  float safety_radius_m = 2.5f;    ///< [m] R: obstacles nearer trigger avoidance (closed-loop
+                                   ///< tuned, docs/SIMULATION.md)
   PrincipalAxisConfig axis;        ///< principal axis (the goal direction of every method)
   PotentialFieldConfig potential;  ///< potential field (method kPotential)
   NdConfig nd;                     ///< simplified ND (method kNd)
   YawSetpointConfig yaw;           ///< clamp and rate limit of the set-point
 
-  /// Ok, or the offending field ("safety_radius_m", "nd.margin_m", ...) and why.
+  /// Ok, or the offending field ("safety_radius_m", "nd.margin_m", ...) and why:
+  /// kNavigatorParams' check.
   ConfigCheck validate() const;
 };
+
+/// The description of NavigatorConfig (core/nav/nav_params.cpp).
+extern const ParamTable kNavigatorParams;
 
 /// All fixed-capacity storage of a navigator (~100 KB): a static or a member
 /// in hosts, never on a small stack.

@@ -82,31 +82,7 @@ float safety_push(const NdWorkspace& ws, size_t np, float ds, float sol) {
 }  // namespace
 
 ConfigCheck NdConfig::validate() const {
-  if (!is_finite(vehicle_diameter_m) || vehicle_diameter_m <= 0.0f || vehicle_diameter_m > 5.0f) {
-    return ConfigCheck::fail("nd.vehicle_diameter_m", "must be in (0, 5] m");
-  }
-  if (!is_finite(margin_m) || margin_m < 0.0f || margin_m > 2.0f) {
-    return ConfigCheck::fail("nd.margin_m", "must be in [0, 2] m");
-  }
-  if (!is_finite(width_gain_rad_per_m) || width_gain_rad_per_m < 0.0f ||
-      width_gain_rad_per_m > 10.0f) {
-    return ConfigCheck::fail("nd.width_gain_rad_per_m", "must be in [0, 10] rad/m");
-  }
-  if (!is_finite(width_cap_m) || width_cap_m <= 0.0f || width_cap_m > 10.0f) {
-    return ConfigCheck::fail("nd.width_cap_m", "must be in (0, 10] m");
-  }
-  if (!is_finite(hysteresis_margin_rad) || hysteresis_margin_rad < 0.0f ||
-      hysteresis_margin_rad > kPi) {
-    return ConfigCheck::fail("nd.hysteresis_margin_rad", "must be in [0, pi] rad");
-  }
-  if (!is_finite(hysteresis_match_rad) || hysteresis_match_rad < 0.0f ||
-      hysteresis_match_rad > kPi) {
-    return ConfigCheck::fail("nd.hysteresis_match_rad", "must be in [0, pi] rad");
-  }
-  if (!is_finite(security_distance_m) || security_distance_m < 0.0f || security_distance_m > 5.0f) {
-    return ConfigCheck::fail("nd.security_distance_m", "must be in [0, 5] m");
-  }
-  return ConfigCheck::ok();
+  return params_check(kNdParams, this, "nd.");
 }
 
 float nd_min_distance(const Point2* lo, size_t n_lo, const Point2* hi, size_t n_hi, NdBox* box_lo,

@@ -52,6 +52,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "core/common/params.hpp"
 #include "core/common/scan.hpp"
 #include "core/common/status.hpp"
 
@@ -72,23 +73,24 @@ constexpr size_t kNdMaxObstacles = kNdMaxGaps - 1;
 /// Points per block of the minimum-distance branch and bound.
 constexpr size_t kNdBlock = 16;
 
-/// Simplified ND parameters. Field names are those of NavigatorConfig::nd.
+/// Simplified ND parameters (NavigatorConfig::nd). Ranges and docs: kNdParams.
 struct NdConfig {
-  float vehicle_diameter_m = 0.7f;      ///< [m] overall diameter with propellers, (0, 5]
-  float margin_m = 0.1f;                ///< [m] extra width a gap must have, [0, 2]
-  float width_gain_rad_per_m = 3.0f;    ///< [rad/m] score per metre of spare width, [0, 10]
-  float width_cap_m = 0.5f;             ///< [m] spare width beyond this earns nothing, (0, 10]
-  float hysteresis_margin_rad = 0.15f;  ///< [rad] score a new gap needs over the kept one, [0, pi]
-  float hysteresis_match_rad =
-      0.3f;  ///< [rad] max direction change to count as the same gap, [0, pi]
-  float security_distance_m = 1.0f;  ///< [m] Ds: nearer points push the direction away, 0 = off,
-                                     ///< [0, 5]
+  float vehicle_diameter_m = 0.7f;      ///< [m] overall diameter with propellers
+  float margin_m = 0.1f;                ///< [m] extra width a gap must have
+  float width_gain_rad_per_m = 3.0f;    ///< [rad/m] score per metre of spare width
+  float width_cap_m = 0.5f;             ///< [m] spare width beyond this earns nothing
+  float hysteresis_margin_rad = 0.15f;  ///< [rad] score a new gap needs over the kept one
+  float hysteresis_match_rad = 0.3f;    ///< [rad] max direction change that is the same gap
+  float security_distance_m = 1.0f;     ///< [m] Ds: nearer points push the direction away (0: off)
 
   /// Width a gap needs: vehicle_diameter_m + margin_m [m].
   float required_width_m() const { return vehicle_diameter_m + margin_m; }
-  /// Ok, or the offending field ("nd.<name>") and why.
+  /// Ok, or the offending field ("nd.<name>") and why: kNdParams' check.
   ConfigCheck validate() const;
 };
+
+/// The description of NdConfig (core/nav/nav_params.cpp).
+extern const ParamTable kNdParams;
 
 /// How a gap's direction was obtained.
 enum class NdRule : uint8_t {

@@ -86,47 +86,7 @@ void accumulate3(float* __restrict u, float* __restrict gx, float* __restrict gy
 }  // namespace
 
 ConfigCheck PotentialFieldConfig::validate() const {
-  if (!in_range(amplitude, 0.0f, 1000.0f) || amplitude <= 0.0f) {
-    return ConfigCheck::fail("potential.amplitude", "must be in (0, 1000]");
-  }
-  if (!in_range(sigma_x_m, 0.01f, 5.0f)) {
-    return ConfigCheck::fail("potential.sigma_x_m", "must be in [0.01, 5] m");
-  }
-  if (!in_range(sigma_y_m, 0.01f, 5.0f)) {
-    return ConfigCheck::fail("potential.sigma_y_m", "must be in [0.01, 5] m");
-  }
-  if (!in_range(cutoff_sigmas, 2.0f, 10.0f)) {
-    return ConfigCheck::fail("potential.cutoff_sigmas", "must be in [2, 10] sigma");
-  }
-  if (normalisation != DensityNormalisation::kNone &&
-      normalisation != DensityNormalisation::kArcLength) {
-    return ConfigCheck::fail("potential.normalisation", "must be none or arc_length");
-  }
-  if (!in_range(max_range_m, 0.0f, 100.0f) || max_range_m <= 0.0f) {
-    return ConfigCheck::fail("potential.max_range_m", "must be in (0, 100] m");
-  }
-  if (!in_range(goal_distance_m, 0.0f, 20.0f) || goal_distance_m <= 0.0f) {
-    return ConfigCheck::fail("potential.goal_distance_m", "must be in (0, 20] m");
-  }
-  if (!in_range(attractive_gain, 0.0f, 100.0f) || attractive_gain <= 0.0f) {
-    return ConfigCheck::fail("potential.attractive_gain", "must be in (0, 100] 1/m");
-  }
-  if (!in_range(conic_radius_m, 0.0f, 20.0f) || conic_radius_m <= 0.0f) {
-    return ConfigCheck::fail("potential.conic_radius_m", "must be in (0, 20] m");
-  }
-  if (!in_range(min_gradient, 0.0f, 100.0f)) {
-    return ConfigCheck::fail("potential.min_gradient", "must be in [0, 100] 1/m");
-  }
-  if (descent_steps > kPotentialMaxDescentSteps) {
-    return ConfigCheck::fail("potential.descent_steps", "must be at most 64");
-  }
-  if (!in_range(descent_step_m, 0.0f, 2.0f) || descent_step_m <= 0.0f) {
-    return ConfigCheck::fail("potential.descent_step_m", "must be in (0, 2] m");
-  }
-  if (!in_range(goal_tolerance_m, descent_step_m, 20.0f)) {
-    return ConfigCheck::fail("potential.goal_tolerance_m", "must be in [descent_step_m, 20] m");
-  }
-  return ConfigCheck::ok();
+  return params_check(kPotentialFieldParams, this, "potential.");
 }
 
 ConfigCheck PotentialGridSpec::validate() const {

@@ -30,6 +30,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "core/common/params.hpp"
 #include "core/common/scan.hpp"
 #include "core/common/status.hpp"
 
@@ -47,25 +48,29 @@ enum class DensityNormalisation : uint8_t {
   kArcLength = 1,  ///< every point weighs A * r*|dtheta| / (sqrt(2 pi) sigma)
 };
 
-/// Potential field parameters. Field names are those of NavigatorConfig::potential.
+/// Potential field parameters (NavigatorConfig::potential). Ranges and docs:
+/// kPotentialFieldParams.
 struct PotentialFieldConfig {
-  float amplitude = 1.0f;      ///< A [-], (0, 1000]
-  float sigma_x_m = 0.4f;      ///< [m] Gaussian deviation along x, [0.01, 5]
-  float sigma_y_m = 0.4f;      ///< [m] Gaussian deviation along y, [0.01, 5]
-  float cutoff_sigmas = 4.0f;  ///< [sigma] Gaussians are dropped beyond, [2, 10]
+  float amplitude = 1.0f;      ///< A [-]
+  float sigma_x_m = 0.4f;      ///< [m] Gaussian deviation along x
+  float sigma_y_m = 0.4f;      ///< [m] Gaussian deviation along y
+  float cutoff_sigmas = 4.0f;  ///< [sigma] Gaussians are dropped beyond
   DensityNormalisation normalisation = DensityNormalisation::kArcLength;  ///< point weighting
-  float max_range_m = 4.0f;       ///< [m] farther readings are not sources, (0, 100]
-  float goal_distance_m = 2.0f;   ///< [m] goal distance along the goal angle, (0, 20]
-  float attractive_gain = 1.0f;   ///< k [1/m] slope of the attractive cone, (0, 100]
-  float conic_radius_m = 0.5f;    ///< d* [m] quadratic inside, conic outside, (0, 20]
-  float min_gradient = 0.05f;     ///< [1/m] flatter is a stall, [0, 100]
-  uint16_t descent_steps = 12;    ///< [steps] local-minimum descent, 0 (off) .. 64
-  float descent_step_m = 0.2f;    ///< [m] descent step length, (0, 2]
-  float goal_tolerance_m = 0.3f;  ///< [m] goal counts as reached, [descent_step_m, 20]
+  float max_range_m = 4.0f;       ///< [m] farther readings are not sources
+  float goal_distance_m = 2.0f;   ///< [m] goal distance along the goal angle
+  float attractive_gain = 1.0f;   ///< k [1/m] slope of the attractive cone
+  float conic_radius_m = 0.5f;    ///< d* [m] quadratic inside, conic outside
+  float min_gradient = 0.05f;     ///< [1/m] flatter is a stall
+  uint16_t descent_steps = 12;    ///< [steps] local-minimum descent (0: off)
+  float descent_step_m = 0.2f;    ///< [m] descent step length
+  float goal_tolerance_m = 0.3f;  ///< [m] goal counts as reached
 
-  /// Ok, or the offending field ("potential.<name>") and why.
+  /// Ok, or the offending field ("potential.<name>") and why: kPotentialFieldParams' check.
   ConfigCheck validate() const;
 };
+
+/// The description of PotentialFieldConfig (core/nav/nav_params.cpp).
+extern const ParamTable kPotentialFieldParams;
 
 /// One repulsive Gaussian.
 struct PotentialSource {

@@ -9,17 +9,7 @@ namespace pasillo {
 namespace core {
 
 ConfigCheck PrincipalAxisConfig::validate() const {
-  if (!is_finite(min_range_m) || min_range_m < 0.0f) {
-    return ConfigCheck::fail("axis.min_range_m", "must be finite and >= 0");
-  }
-  if (!is_finite(max_range_m) || max_range_m <= min_range_m || max_range_m > 100.0f) {
-    return ConfigCheck::fail("axis.max_range_m", "must be > min_range_m and <= 100 m");
-  }
-  if (origin != AxisOrigin::kSensor && origin != AxisOrigin::kCentroid) {
-    return ConfigCheck::fail("axis.origin", "must be sensor or centroid");
-  }
-  if (min_points < 2) return ConfigCheck::fail("axis.min_points", "must be at least 2");
-  return ConfigCheck::ok();
+  return params_check(kPrincipalAxisParams, this, "axis.");
 }
 
 void axis_from_tensor(float ixx, float iyy, float ixy, float reference_heading_rad,

@@ -15,6 +15,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "core/common/params.hpp"
 #include "core/common/scan.hpp"
 #include "core/common/status.hpp"
 
@@ -27,17 +28,20 @@ enum class AxisOrigin : uint8_t {
   kCentroid = 1,  ///< about the weighted centroid of the points (pure shape)
 };
 
-/// Principal axis parameters. Field names are those of NavigatorConfig::axis.
+/// Principal axis parameters (NavigatorConfig::axis). Ranges and docs: kPrincipalAxisParams.
 struct PrincipalAxisConfig {
-  float min_range_m = 0.02f;      ///< [m] readings nearer are excluded, [0, max_range_m)
-  float max_range_m = 10.0f;      ///< [m] readings farther are excluded, (min_range_m, 100]
-  bool density_weighting = true;  ///< weight each point by its arc r*|dtheta| [m] (false: thesis)
+  float min_range_m = 0.02f;                ///< [m] readings nearer are excluded
+  float max_range_m = 10.0f;                ///< [m] readings farther are excluded
+  bool density_weighting = true;            ///< weight each point by its arc r*|dtheta|
   AxisOrigin origin = AxisOrigin::kSensor;  ///< tensor about the sensor (thesis) or centroid
-  uint16_t min_points = 10;                 ///< [points] fewer usable points -> no axis, >= 2
+  uint16_t min_points = 10;                 ///< [points] fewer usable points -> no axis
 
-  /// Ok, or the offending field ("axis.<name>") and why.
+  /// Ok, or the offending field ("axis.<name>") and why: kPrincipalAxisParams' check.
   ConfigCheck validate() const;
 };
+
+/// The description of PrincipalAxisConfig (core/nav/nav_params.cpp).
+extern const ParamTable kPrincipalAxisParams;
 
 /// Principal axis of one scan, with what a viewer draws.
 struct AxisResult {

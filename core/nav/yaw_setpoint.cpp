@@ -7,13 +7,7 @@ namespace pasillo {
 namespace core {
 
 ConfigCheck YawSetpointConfig::validate() const {
-  if (!is_finite(max_yaw_rad) || max_yaw_rad <= 0.0f || max_yaw_rad > kPi) {
-    return ConfigCheck::fail("yaw.max_yaw_rad", "must be in (0, pi] rad");
-  }
-  if (!is_finite(max_rate_rad_s) || max_rate_rad_s < 0.0f || max_rate_rad_s > 100.0f) {
-    return ConfigCheck::fail("yaw.max_rate_rad_s", "must be in [0, 100] rad/s (0 = unlimited)");
-  }
-  return ConfigCheck::ok();
+  return params_check(kYawSetpointParams, this, "yaw.");
 }
 
 YawSetpoint::YawSetpoint(const YawSetpointConfig& config)

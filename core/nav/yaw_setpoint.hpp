@@ -3,19 +3,24 @@
 #ifndef PASILLO_CORE_NAV_YAW_SETPOINT_HPP
 #define PASILLO_CORE_NAV_YAW_SETPOINT_HPP
 
+#include "core/common/params.hpp"
 #include "core/common/status.hpp"
 
 namespace pasillo {
 namespace core {
 
-/// Clamp and rate limit of the yaw set-point. Field names are those of NavigatorConfig::yaw.
+/// Clamp and rate limit of the yaw set-point (NavigatorConfig::yaw). Ranges and docs:
+/// kYawSetpointParams.
 struct YawSetpointConfig {
-  float max_yaw_rad = 1.0f;     ///< [rad] |set-point| limit, (0, pi]
-  float max_rate_rad_s = 3.0f;  ///< [rad/s] set-point change per second, 0 = unlimited, [0, 100]
+  float max_yaw_rad = 1.0f;     ///< [rad] |set-point| limit
+  float max_rate_rad_s = 3.0f;  ///< [rad/s] set-point change per second (0: unlimited)
 
-  /// Ok, or the offending field ("yaw.<name>") and why.
+  /// Ok, or the offending field ("yaw.<name>") and why: kYawSetpointParams' check.
   ConfigCheck validate() const;
 };
+
+/// The description of YawSetpointConfig (core/nav/nav_params.cpp).
+extern const ParamTable kYawSetpointParams;
 
 /// Shapes successive yaw directions into set-points. The rate limit acts on
 /// the set-point sequence (a relative correction), not on the vehicle's yaw.

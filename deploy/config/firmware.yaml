@@ -32,11 +32,37 @@ laser:                          # standalone mode only
   power_on_baud: 19200          # [bit/s] URG rate after power-on: no QT reply at `baud` -> QT here, then SS<baud> (0: never)
 median:
   half_window: 2                # K of the 2K+1 median window (thesis 5.3.1.1)
-nav:                            # standalone mode only; method is always nd
-  safety_radius_m: 1.0          # [m] obstacles nearer trigger ND
+nav:                            # standalone mode only: the keys and values of navigator.yaml (a test keeps them equal)
+  method: nd              # axis | potential | nd
+  safety_radius_m: 2.5    # [m] R, (0, 20]
+  axis:
+    min_range_m: 0.02     # [m]
+    max_range_m: 10.0     # [m]
+    density_weighting: true
+    origin: sensor        # sensor | centroid
+    min_points: 10        # [points] >= 2
+  potential:
+    amplitude: 1.0        # A [-], (0, 1000]
+    sigma_x_m: 0.4        # [m] [0.01, 5]
+    sigma_y_m: 0.4        # [m] [0.01, 5]
+    cutoff_sigmas: 4.0    # [sigma] [2, 10]
+    normalisation: arc_length  # none | arc_length
+    max_range_m: 4.0      # [m]
+    goal_distance_m: 2.0  # [m]
+    attractive_gain: 1.0  # [1/m]
+    conic_radius_m: 0.5   # [m]
+    min_gradient: 0.05    # [1/m]
+    descent_steps: 12     # [steps] 0..64
+    descent_step_m: 0.2   # [m]
+    goal_tolerance_m: 0.3 # [m]
   nd:
-    vehicle_diameter_m: 0.7     # [m]
-    margin_m: 0.1               # [m]
+    vehicle_diameter_m: 0.7      # [m] (0, 5]
+    margin_m: 0.1                # [m] [0, 2]
+    width_gain_rad_per_m: 3.0    # [rad/m]
+    width_cap_m: 0.5             # [m]
+    hysteresis_margin_rad: 0.15  # [rad]
+    hysteresis_match_rad: 0.3    # [rad]
+    security_distance_m: 1.0     # [m] Ds: nearer points push the direction away (0 = off)
   yaw:
-    max_yaw_rad: 1.0            # [rad] set-point clamp
-    max_rate_rad_s: 3.0         # [rad/s] set-point rate limit
+    max_yaw_rad: 1.0      # [rad] (0, pi]
+    max_rate_rad_s: 3.0   # [rad/s] 0 = unlimited

@@ -1,6 +1,7 @@
 # pasillo navigator settings (core::NavigatorConfig); every key is optional and
-# unknown keys are rejected. Values here are the core defaults, except
-# safety_radius_m (core 1.0 m; 2.5 m measured in closed loop, docs/SIMULATION.md).
+# unknown keys are rejected. Values here are the core defaults (safety_radius_m
+# 2.5 m: measured in closed loop, docs/SIMULATION.md); firmware.yaml's nav: section
+# holds the same keys and values. Ranges and docs: docs/PARAMETERS.md.
 method: nd              # axis | potential | nd
 safety_radius_m: 2.5    # [m] R, (0, 20]
 axis:

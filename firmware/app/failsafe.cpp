@@ -6,11 +6,19 @@
 namespace pasillo {
 namespace firmware {
 
+namespace {
+
+const core::ParamEntry kFailsafeEntries[] = {
+    core::param(PASILLO_PARAM_SLOT(FailsafeConfig, timeout_ms), "ms", core::counts(20u, 10000u),
+                "no valid set-point for this long: neutral pulse"),
+};
+
+}  // namespace
+
+const core::ParamTable kFailsafeParams = {"FailsafeConfig", kFailsafeEntries, 1u, nullptr};
+
 core::ConfigCheck FailsafeConfig::validate() const {
-  if (timeout_ms < 20u || timeout_ms > 10000u) {
-    return core::ConfigCheck::fail("failsafe.timeout_ms", "must be in [20, 10000] ms");
-  }
-  return core::ConfigCheck::ok();
+  return core::params_check(kFailsafeParams, this, "failsafe.");
 }
 
 void Failsafe::on_valid_setpoint(uint32_t now_ms) {

@@ -6,18 +6,22 @@
 
 #include <stdint.h>
 
+#include "core/common/params.hpp"
 #include "core/common/status.hpp"
 
 namespace pasillo {
 namespace firmware {
 
-/// Failsafe parameters.
+/// Failsafe parameters. Ranges and docs: kFailsafeParams.
 struct FailsafeConfig {
-  uint32_t timeout_ms = 300u;  ///< [ms] set-point age that trips the failsafe, [20, 10000]
+  uint32_t timeout_ms = 300u;  ///< [ms] set-point age that trips the failsafe
 
-  /// Ok, or the offending field and why.
+  /// Ok, or the offending field and why: kFailsafeParams' check.
   core::ConfigCheck validate() const;
 };
+
+/// The description of FailsafeConfig (failsafe.cpp).
+extern const core::ParamTable kFailsafeParams;
 
 /// What the output does now.
 struct FailsafeDecision {

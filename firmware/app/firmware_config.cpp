@@ -1,32 +1,124 @@
-// FirmwareConfig::validate: each section in turn, then the cross-checks.
+// The firmware's parameter tables (link, signing, laser and the whole
+// FirmwareConfig nesting the core ones) and FirmwareConfig::validate: the
+// table check plus the cross-field rules.
 #include "firmware/app/firmware_config.hpp"
+
+#include <stddef.h>
 
 namespace pasillo {
 namespace firmware {
 
+namespace {
+
+using core::ParamChoice;
+using core::ParamEntry;
+
+const ParamChoice kApiModeChoices[] = {
+    {"1", static_cast<uint32_t>(core::link::ApiMode::kUnescaped)},
+    {"2", static_cast<uint32_t>(core::link::ApiMode::kEscaped)}};
+
+const ParamChoice kModeChoices[] = {
+    {"companion", static_cast<uint32_t>(core::link::FirmwareMode::kCompanion)},
+    {"standalone", static_cast<uint32_t>(core::link::FirmwareMode::kStandalone)}};
+
+const ParamEntry kLinkEntries[] = {
+    core::param_enum(PASILLO_PARAM_SLOT(LinkConfig, api_mode), kApiModeChoices, "",
+                     "XBee AP setting: 2 escaped, 1 unescaped"),
+    core::param(PASILLO_PARAM_SLOT(LinkConfig, ground_address64), "", core::unranged(),
+                "64-bit destination of every frame sent (0xFFFF: broadcast)", "", core::kParamHex),
+    core::param(PASILLO_PARAM_SLOT(LinkConfig, frame_timeout_ms), "ms", core::counts(5u, 5000u),
+                "inter-byte timeout of a partial frame"),
+    core::param(PASILLO_PARAM_SLOT(LinkConfig, telemetry_period_ms), "ms",
+                core::counts(20u, 10000u), "FirmwareTelemetry period"),
+};
+
+const ParamEntry kSigningEntries[] = {
+    core::param(PASILLO_PARAM_SLOT(core::link::SigningConfig, enabled), "", core::unranged(),
+                "sign what is sent; act only on authentic, fresh messages"),
+    core::param_text("key_file",
+                     "host: file of 64 hex digits (chmod 600), relative to the config file",
+                     "required when enabled (or --link-key)"),
+    core::param(PASILLO_PARAM_SLOT(core::link::SigningConfig, link_id), "", core::counts(0u, 255u),
+                "link id the firmware signs with"),
+    core::param(PASILLO_PARAM_SLOT(core::link::SigningConfig, peer_link_id), "",
+                core::counts(0u, 255u), "the only link id accepted (the gateway's)"),
+};
+
+const ParamEntry kLaserEntries[] = {
+    core::param(PASILLO_PARAM_SLOT(LaserConfig, start_step), "step", core::counts(0u, 768u),
+                "MS first step (URG-04LX AMIN 44)"),
+    core::param(PASILLO_PARAM_SLOT(LaserConfig, end_step), "step", core::counts(0u, 768u),
+                "MS last step (AMAX 725); at most 682 steps after start_step"),
+    core::param(PASILLO_PARAM_SLOT(LaserConfig, reply_timeout_ms), "ms", core::counts(10u, 10000u),
+                "wait for a command reply"),
+    core::param(PASILLO_PARAM_SLOT(LaserConfig, attempts), "", core::counts(1u, 10u),
+                "sends of a command before giving up"),
+    core::param(PASILLO_PARAM_SLOT(LaserConfig, scan_timeout_ms), "ms", core::counts(100u, 60000u),
+                "no scan while streaming: session lost"),
+    core::param(PASILLO_PARAM_SLOT(LaserConfig, autostart), "", core::unranged(),
+                "standalone: init and start at boot without a ground command"),
+    core::param(PASILLO_PARAM_SLOT(LaserConfig, baud), "bit/s", core::counts(1200u, 999999u),
+                "operating rate of the laser port"),
+    core::param(PASILLO_PARAM_SLOT(LaserConfig, power_on_baud), "bit/s",
+                core::counts(1200u, 999999u),
+                "URG rate after power-on: no QT reply at baud -> QT here, then SS to baud",
+                "0 = never switch", core::kParamZeroOff),
+};
+
+core::ConfigCheck firmware_rules(const void* object) {
+  using core::ConfigCheck;
+  const FirmwareConfig& c = *static_cast<const FirmwareConfig*>(object);
+  if (c.laser.start_step > c.laser.end_step) {
+    return ConfigCheck::fail("laser.start_step", "must be <= laser.end_step");
+  }
+  if (static_cast<size_t>(c.laser.end_step - c.laser.start_step) + 1u > kMaxReadings) {
+    return ConfigCheck::fail("laser.end_step", "more steps than the firmware holds (682)");
+  }
+  if (c.nav.method != core::Method::kNd) {
+    return ConfigCheck::fail("nav.method", "must be nd on the F28335 (thesis 4.2.2)");
+  }
+  return c.signing.validate();
+}
+
+}  // namespace
+
+const core::ParamTable kLinkParams = {"LinkConfig", kLinkEntries,
+                                      sizeof kLinkEntries / sizeof kLinkEntries[0], nullptr};
+const core::ParamTable kFirmwareSigningParams = {"SigningConfig (firmware)", kSigningEntries,
+                                                 sizeof kSigningEntries / sizeof kSigningEntries[0],
+                                                 nullptr};
+const core::ParamTable kFirmwareLaserParams = {
+    "LaserConfig", kLaserEntries, sizeof kLaserEntries / sizeof kLaserEntries[0], nullptr};
+
+namespace {
+
+const ParamEntry kFirmwareEntries[] = {
+    core::param_enum(PASILLO_PARAM_SLOT(FirmwareConfig, mode), kModeChoices, "",
+                     "companion: yaw set-points from the link; standalone: laser + ND on-chip"),
+    core::param(PASILLO_PARAM_SLOT(FirmwareConfig, companion_start_sending), "", core::unranged(),
+                "companion: boot in state sending (false: stopped until a LaserCommand start)"),
+    core::param_group("pwm", offsetof(FirmwareConfig, pwm), kPwmParams, "yaw PWM channel"),
+    core::param_group("failsafe", offsetof(FirmwareConfig, failsafe), kFailsafeParams,
+                      "set-point timeout"),
+    core::param_group("link", offsetof(FirmwareConfig, link), kLinkParams, "XBee link"),
+    core::param_group("signing", offsetof(FirmwareConfig, signing), kFirmwareSigningParams,
+                      "link signing (docs/LINK.md)"),
+    core::param_group("laser", offsetof(FirmwareConfig, laser), kFirmwareLaserParams,
+                      "standalone: URG-04LX session"),
+    core::param_group("median", offsetof(FirmwareConfig, median), core::kMedianFilterParams,
+                      "standalone: median filter"),
+    core::param_group("nav", offsetof(FirmwareConfig, nav), core::kNavigatorParams,
+                      "standalone: navigator (the host navigator's keys; method nd)"),
+};
+
+}  // namespace
+
+const core::ParamTable kFirmwareParams = {"FirmwareConfig", kFirmwareEntries,
+                                          sizeof kFirmwareEntries / sizeof kFirmwareEntries[0],
+                                          firmware_rules};
+
 core::ConfigCheck FirmwareConfig::validate() const {
-  if (mode != core::link::FirmwareMode::kCompanion &&
-      mode != core::link::FirmwareMode::kStandalone) {
-    return core::ConfigCheck::fail("mode", "must be companion or standalone");
-  }
-  core::ConfigCheck check = pwm.validate();
-  if (!check.is_ok()) return check;
-  check = failsafe.validate();
-  if (!check.is_ok()) return check;
-  check = link.validate();
-  if (!check.is_ok()) return check;
-  check = signing.validate();
-  if (!check.is_ok()) return check;
-  check = laser.validate();
-  if (!check.is_ok()) return check;
-  check = median.validate();
-  if (!check.is_ok()) return core::ConfigCheck::fail("median.half_window", check.reason);
-  check = nav.validate();
-  if (!check.is_ok()) return check;
-  if (nav.method != core::Method::kNd) {
-    return core::ConfigCheck::fail("nav.method", "must be nd on the F28335 (thesis 4.2.2)");
-  }
-  return core::ConfigCheck::ok();
+  return core::params_check(kFirmwareParams, this);
 }
 
 }  // namespace firmware

@@ -3,6 +3,7 @@
 #ifndef PASILLO_FIRMWARE_APP_FIRMWARE_CONFIG_HPP
 #define PASILLO_FIRMWARE_APP_FIRMWARE_CONFIG_HPP
 
+#include "core/common/params.hpp"
 #include "core/common/status.hpp"
 #include "core/filter/median_filter.hpp"
 #include "core/link/message_signing.hpp"
@@ -41,9 +42,17 @@ struct FirmwareConfig {
   core::MedianFilterConfig median;  ///< standalone: filter (thesis K = 2)
   core::NavigatorConfig nav;        ///< standalone: navigator; method must be nd
 
-  /// The first bad field ("pwm.neutral_us", "nav.method", ...) and why, or ok.
+  /// The first bad field ("pwm.neutral_us", "nav.method", ...) and why, or ok:
+  /// kFirmwareParams' check.
   core::ConfigCheck validate() const;
 };
+
+/// The description of FirmwareConfig (firmware_config.cpp); deploy/config/firmware.yaml.
+extern const core::ParamTable kFirmwareParams;
+/// Its `signing` section (the key file is the host's: a text entry).
+extern const core::ParamTable kFirmwareSigningParams;
+/// Its `laser` section (LaserConfig).
+extern const core::ParamTable kFirmwareLaserParams;
 
 }  // namespace firmware
 }  // namespace pasillo

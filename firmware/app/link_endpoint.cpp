@@ -7,16 +7,7 @@ namespace firmware {
 namespace link = core::link;
 
 core::ConfigCheck LinkConfig::validate() const {
-  if (api_mode != link::ApiMode::kEscaped && api_mode != link::ApiMode::kUnescaped) {
-    return core::ConfigCheck::fail("link.api_mode", "must be 1 or 2");
-  }
-  if (frame_timeout_ms < 5u || frame_timeout_ms > 5000u) {
-    return core::ConfigCheck::fail("link.frame_timeout_ms", "must be in [5, 5000] ms");
-  }
-  if (telemetry_period_ms < 20u || telemetry_period_ms > 10000u) {
-    return core::ConfigCheck::fail("link.telemetry_period_ms", "must be in [20, 10000] ms");
-  }
-  return core::ConfigCheck::ok();
+  return core::params_check(kLinkParams, this, "link.");
 }
 
 uint32_t LinkStats::bad() const {

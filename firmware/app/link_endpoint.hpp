@@ -10,6 +10,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "core/common/params.hpp"
 #include "core/common/status.hpp"
 #include "core/link/message_signing.hpp"
 #include "core/link/messages.hpp"
@@ -20,16 +21,19 @@
 namespace pasillo {
 namespace firmware {
 
-/// Link parameters.
+/// Link parameters. Ranges and docs: kLinkParams.
 struct LinkConfig {
   core::link::ApiMode api_mode = core::link::ApiMode::kEscaped;  ///< radio AP setting (1 or 2)
   uint64_t ground_address64 = core::link::kBroadcast64;  ///< destination of every frame sent
-  uint32_t frame_timeout_ms = 100u;     ///< [ms] inter-byte timeout of a partial frame, [5, 5000]
-  uint32_t telemetry_period_ms = 200u;  ///< [ms] FirmwareTelemetry period (5 Hz), [20, 10000]
+  uint32_t frame_timeout_ms = 100u;     ///< [ms] inter-byte timeout of a partial frame
+  uint32_t telemetry_period_ms = 200u;  ///< [ms] FirmwareTelemetry period (5 Hz)
 
-  /// Ok, or the offending field and why.
+  /// Ok, or the offending field and why: kLinkParams' check.
   core::ConfigCheck validate() const;
 };
+
+/// The description of LinkConfig (firmware_config.cpp).
+extern const core::ParamTable kLinkParams;
 
 /// Transmit queue capacity [bytes] (several encoded frames).
 constexpr size_t kLinkTxQueueBytes = 512u;

@@ -83,40 +83,52 @@ hal::EpwmSetup make_epwm_setup(const PwmTiming& timing, uint16_t initial_pulse_u
   return setup;
 }
 
-core::ConfigCheck PwmConfig::validate() const {
+namespace {
+
+core::ConfigCheck pwm_rules(const void* object) {
   using core::ConfigCheck;
-  if (sysclkout_hz < 1000000u || sysclkout_hz > 300000000u) {
-    return ConfigCheck::fail("pwm.sysclkout_hz", "must be in [1e6, 300e6] Hz");
-  }
-  if (!core::is_finite(frequency_hz) || frequency_hz < 40.0f || frequency_hz > 400.0f) {
-    return ConfigCheck::fail("pwm.frequency_hz", "must be in [40, 400] Hz");
-  }
-  if (pulse_min_us < kPulseHardMinUs) {
-    return ConfigCheck::fail("pwm.pulse_min_us", "must be >= 1000 us");
-  }
-  if (pulse_max_us > kPulseHardMaxUs) {
-    return ConfigCheck::fail("pwm.pulse_max_us", "must be <= 2000 us");
-  }
-  if (!(neutral_us > pulse_min_us && neutral_us < pulse_max_us)) {
-    return ConfigCheck::fail("pwm.neutral_us",
-                             "must lie strictly between pulse_min_us and "
-                             "pulse_max_us");
-  }
-  if (!core::is_finite(gain_us_per_rad) || core::abs_f(gain_us_per_rad) > 5000.0f) {
-    return ConfigCheck::fail("pwm.gain_us_per_rad", "must be finite with |gain| <= 5000 us/rad");
-  }
-  if (!core::is_finite(dead_band_rad) || dead_band_rad < 0.0f || dead_band_rad > 0.5f) {
-    return ConfigCheck::fail("pwm.dead_band_rad", "must be in [0, 0.5] rad");
+  const PwmConfig& c = *static_cast<const PwmConfig*>(object);
+  if (!(c.neutral_us > c.pulse_min_us && c.neutral_us < c.pulse_max_us)) {
+    return ConfigCheck::fail("neutral_us",
+                             "must lie strictly between pulse_min_us and pulse_max_us");
   }
   PwmTiming timing;
-  if (compute_pwm_timing(sysclkout_hz, frequency_hz, &timing) != core::Status::kOk) {
-    return ConfigCheck::fail("pwm.frequency_hz", "no ePWM prescaler gives a 16-bit TBPRD");
+  if (compute_pwm_timing(c.sysclkout_hz, c.frequency_hz, &timing) != core::Status::kOk) {
+    return ConfigCheck::fail("frequency_hz", "no ePWM prescaler gives a 16-bit TBPRD");
   }
   const double period_us = 1.0e6 / timing.actual_frequency_hz;
-  if (static_cast<double>(pulse_max_us) >= period_us) {
-    return ConfigCheck::fail("pwm.frequency_hz", "period shorter than pulse_max_us");
+  if (static_cast<double>(c.pulse_max_us) >= period_us) {
+    return ConfigCheck::fail("frequency_hz", "period shorter than pulse_max_us");
   }
   return ConfigCheck::ok();
+}
+
+const core::ParamEntry kPwmEntries[] = {
+    core::param(PASILLO_PARAM_SLOT(PwmConfig, sysclkout_hz), "Hz",
+                core::counts(1000000u, 300000000u), "SYSCLKOUT of the F28335 (150 MHz)"),
+    core::param(PASILLO_PARAM_SLOT(PwmConfig, frequency_hz), "Hz", core::closed(50.0f, 450.0f),
+                "frame rate of the yaw pulse train; the thesis (5.3.3) allows 50-450 Hz, flies 73"),
+    core::param(PASILLO_PARAM_SLOT(PwmConfig, pulse_min_us), "us",
+                core::counts(kPulseHardMinUs, kPulseHardMaxUs), "pulse clamp low"),
+    core::param(PASILLO_PARAM_SLOT(PwmConfig, pulse_max_us), "us",
+                core::counts(kPulseHardMinUs, kPulseHardMaxUs), "pulse clamp high"),
+    core::param(PASILLO_PARAM_SLOT(PwmConfig, neutral_us), "us",
+                core::counts(kPulseHardMinUs, kPulseHardMaxUs),
+                "no yaw, also the failsafe pulse; strictly between the clamps"),
+    core::param(PASILLO_PARAM_SLOT(PwmConfig, gain_us_per_rad), "us/rad",
+                core::closed(-5000.0f, 5000.0f),
+                "CCW-positive (left) yaw -> longer pulse; negative for a reversed channel"),
+    core::param(PASILLO_PARAM_SLOT(PwmConfig, dead_band_rad), "rad", core::closed(0.0f, 0.5f),
+                "|yaw| at or below gives the neutral pulse"),
+};
+
+}  // namespace
+
+const core::ParamTable kPwmParams = {"PwmConfig", kPwmEntries,
+                                     sizeof kPwmEntries / sizeof kPwmEntries[0], pwm_rules};
+
+core::ConfigCheck PwmConfig::validate() const {
+  return core::params_check(kPwmParams, this, "pwm.");
 }
 
 }  // namespace firmware

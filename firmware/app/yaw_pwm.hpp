@@ -7,6 +7,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "core/common/params.hpp"
 #include "core/common/status.hpp"
 #include "firmware/hal/hal.hpp"
 
@@ -17,25 +18,27 @@ namespace firmware {
 constexpr uint16_t kPulseHardMinUs = 1000u;
 constexpr uint16_t kPulseHardMaxUs = 2000u;
 
-/// Yaw channel parameters.
+/// Yaw channel parameters. Ranges and docs: kPwmParams.
 ///
 /// pulse = neutral + gain * (yaw - sign(yaw) * dead_band) for |yaw| > dead_band,
 /// neutral inside the dead band (continuous at its edges), then clamped to
 /// [pulse_min_us, pulse_max_us] and rounded to whole microseconds.
 struct PwmConfig {
-  uint32_t sysclkout_hz = 150000000u;  ///< [Hz] SYSCLKOUT, [1e6, 300e6]
-  float frequency_hz = 73.0f;          ///< [Hz] frame rate of the pulse train, [40, 400]
-  uint16_t pulse_min_us = 1000u;       ///< [us] clamp low, >= 1000
-  uint16_t pulse_max_us = 2000u;       ///< [us] clamp high, <= 2000
+  uint32_t sysclkout_hz = 150000000u;  ///< [Hz] SYSCLKOUT
+  float frequency_hz = 73.0f;          ///< [Hz] frame rate of the pulse train (thesis: 50-450)
+  uint16_t pulse_min_us = 1000u;       ///< [us] clamp low
+  uint16_t pulse_max_us = 2000u;       ///< [us] clamp high
   uint16_t neutral_us = 1500u;         ///< [us] no yaw, inside (min, max)
   float gain_us_per_rad = 500.0f;      ///< [us/rad] CCW-positive (left) yaw -> longer pulse, as
-                                       ///< sim/pulse_mapping.hpp; negative for a reversed channel;
-                                       ///< |gain| <= 5000
-  float dead_band_rad = 0.01f;         ///< [rad] |yaw| at or below gives neutral, [0, 0.5]
+                                       ///< sim/pulse_mapping.hpp; negative for a reversed channel
+  float dead_band_rad = 0.01f;         ///< [rad] |yaw| at or below gives neutral
 
-  /// Ok, or the offending field and why (also checks that a prescaler fits).
+  /// Ok, or the offending field and why (also checks that a prescaler fits): kPwmParams' check.
   core::ConfigCheck validate() const;
 };
+
+/// The description of PwmConfig (yaw_pwm.cpp).
+extern const core::ParamTable kPwmParams;
 
 /// Divisor of each TBCTL.HSPCLKDIV code 0..7.
 extern const uint16_t kHspClkDivValues[8];

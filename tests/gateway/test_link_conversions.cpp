@@ -9,7 +9,7 @@
 #include <limits>
 #include <string>
 
-#include "components/common/dds/config.hpp"
+#include "components/common/config/config.hpp"
 #include "components/common/dds/link_conversions.hpp"
 #include "gateway/gateway_config.hpp"
 
@@ -168,7 +168,7 @@ std::string load_error(const std::string& text) {
   gateway::GatewayConfig c;
   try {
     gateway::load_gateway_config(path, &c);
-  } catch (const dds::ConfigError& e) {
+  } catch (const config::ConfigError& e) {
     std::remove(path.c_str());
     return e.what();
   }

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "components/common/dds/config.hpp"
+#include "components/common/config/config.hpp"
 #include "sim/batch_runner.hpp"
 
 namespace pasillo {
@@ -25,8 +25,8 @@ LoopConfig loop(core::Method m) {
   static const LoopConfig deployed = [] {
     LoopConfig c;
     const std::string dir = PASILLO_SIM_DEPLOY_CONFIG_DIR;
-    c.navigator = dds::load_navigator_config(dir + "/navigator.yaml");
-    c.filter = dds::load_filter_config(dir + "/filter.yaml");
+    c.navigator = config::load_navigator_config(dir + "/navigator.yaml");
+    c.filter = config::load_filter_config(dir + "/filter.yaml");
     return c;
   }();
   LoopConfig c = deployed;

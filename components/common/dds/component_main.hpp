@@ -13,7 +13,7 @@
 #include <optional>
 #include <string>
 
-#include "components/common/dds/config.hpp"
+#include "components/common/config/config.hpp"
 #include "components/common/dds/node.hpp"
 #include "components/common/dds/shutdown_signal.hpp"
 
@@ -71,7 +71,7 @@ int run_until_signal(const char* name, const std::shared_ptr<spdlog::logger>& lo
     return 0;
   } catch (const DdsError& e) {
     return usage_error(name, e.what(), false);
-  } catch (const ConfigError& e) {
+  } catch (const config::ConfigError& e) {
     return usage_error(name, e.what(), false);
   } catch (const std::exception& e) {
     log->error("failed error=\"{}\"", e.what());

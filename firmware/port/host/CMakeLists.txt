@@ -5,7 +5,7 @@ add_library(pasillo_firmware_host_port STATIC host_hal.cpp firmware_config_loade
   host_options.cpp)
 target_include_directories(pasillo_firmware_host_port PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pasillo_firmware_host_port PUBLIC pasillo_firmware_app pasillo_serial pasillo_link_key_file
-  pasillo_yaml_section
+  pasillo_yaml_section pasillo_config
   PRIVATE yaml-cpp)
 pasillo_target_warnings(pasillo_firmware_host_port)
 

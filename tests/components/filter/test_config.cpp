@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-#include "components/common/dds/config.hpp"
+#include "components/common/config/config.hpp"
 
 namespace pasillo {
 namespace {
@@ -35,8 +35,8 @@ std::string filter_error(const std::string& text, std::string* path) {
   TempYaml file(text);
   *path = file.path();
   try {
-    dds::load_filter_config(file.path());
-  } catch (const dds::ConfigError& e) {
+    config::load_filter_config(file.path());
+  } catch (const config::ConfigError& e) {
     return e.what();
   }
   return "";
@@ -46,8 +46,8 @@ std::string navigator_error(const std::string& text, std::string* path) {
   TempYaml file(text);
   *path = file.path();
   try {
-    dds::load_navigator_config(file.path());
-  } catch (const dds::ConfigError& e) {
+    config::load_navigator_config(file.path());
+  } catch (const config::ConfigError& e) {
     return e.what();
   }
   return "";
@@ -62,8 +62,8 @@ void expect_one_line_naming(const std::string& message, const std::string& path,
 
 TEST(Config, DeployFilesLoad) {
   const std::string dir = std::string(PASILLO_SOURCE_DIR) + "/deploy/config/";
-  EXPECT_EQ(dds::load_filter_config(dir + "filter.yaml").half_window, 2);
-  const core::NavigatorConfig nav = dds::load_navigator_config(dir + "navigator.yaml");
+  EXPECT_EQ(config::load_filter_config(dir + "filter.yaml").half_window, 2);
+  const core::NavigatorConfig nav = config::load_navigator_config(dir + "navigator.yaml");
   EXPECT_EQ(nav.method, core::Method::kNd);
   EXPECT_FLOAT_EQ(nav.nd.vehicle_diameter_m, 0.7f);
   EXPECT_TRUE(nav.validate().is_ok());
@@ -71,11 +71,11 @@ TEST(Config, DeployFilesLoad) {
 
 TEST(Config, ReadsValues) {
   TempYaml filter("median:\n  half_window: 7\n");
-  EXPECT_EQ(dds::load_filter_config(filter.path()).half_window, 7);
+  EXPECT_EQ(config::load_filter_config(filter.path()).half_window, 7);
   TempYaml nav(
       "method: potential\nsafety_radius_m: 1.5\naxis: {origin: centroid, density_weighting: "
       "false}\npotential: {normalisation: none, descent_steps: 20}\nnd: {margin_m: 0.2}\n");
-  const core::NavigatorConfig c = dds::load_navigator_config(nav.path());
+  const core::NavigatorConfig c = config::load_navigator_config(nav.path());
   EXPECT_EQ(c.method, core::Method::kPotential);
   EXPECT_FLOAT_EQ(c.safety_radius_m, 1.5f);
   EXPECT_EQ(c.axis.origin, core::AxisOrigin::kCentroid);
@@ -87,14 +87,14 @@ TEST(Config, ReadsValues) {
 
 TEST(Config, EmptyFileKeepsDefaults) {
   TempYaml empty("");
-  EXPECT_EQ(dds::load_filter_config(empty.path()).half_window, 2);
+  EXPECT_EQ(config::load_filter_config(empty.path()).half_window, 2);
 }
 
 TEST(Config, MissingFile) {
   try {
-    dds::load_filter_config("/nonexistent/filter.yaml");
+    config::load_filter_config("/nonexistent/filter.yaml");
     FAIL() << "no error";
-  } catch (const dds::ConfigError& e) {
+  } catch (const config::ConfigError& e) {
     EXPECT_STREQ(e.what(), "/nonexistent/filter.yaml: cannot read the file");
   }
 }
@@ -169,22 +169,22 @@ namespace {
 std::string laser_error(const std::string& text) {
   TempYaml file(text);
   try {
-    dds::load_laser_config(file.path());
-  } catch (const dds::ConfigError& e) {
+    config::load_laser_config(file.path());
+  } catch (const config::ConfigError& e) {
     return e.what();
   }
   return "";
 }
 
 TEST(Config, LaserSettings) {
-  const dds::LaserSettings deployed =
-      dds::load_laser_config(std::string(PASILLO_SOURCE_DIR) + "/deploy/config/laser.yaml");
+  const config::LaserSettings deployed =
+      config::load_laser_config(std::string(PASILLO_SOURCE_DIR) + "/deploy/config/laser.yaml");
   EXPECT_EQ(deployed.baud, 115200u);
   EXPECT_EQ(deployed.start_step, 44);
   EXPECT_EQ(deployed.end_step, 725);
   TempYaml file(
       "serial:\n  baud: 500000\nscan:\n  three_char: true\n  cluster: 3\nframe_id: urg\n");
-  const dds::LaserSettings s = dds::load_laser_config(file.path());
+  const config::LaserSettings s = config::load_laser_config(file.path());
   EXPECT_EQ(s.baud, 500000u);
   EXPECT_TRUE(s.three_char);
   EXPECT_EQ(s.cluster, 3);

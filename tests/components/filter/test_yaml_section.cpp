@@ -15,7 +15,7 @@ std::string error_of(const std::string& yaml, void (*read)(YamlSection&)) {
     YamlSection top(YAML::Load(yaml), "f.yaml");
     read(top);
     top.finish();
-  } catch (const YamlError& e) {
+  } catch (const ConfigError& e) {
     return e.what();
   }
   return "";
@@ -102,14 +102,14 @@ TEST(YamlSection, AFileThatIsNotAMappingOrNotYamlIsOneLine) {
   try {
     YamlSection top(YAML::Load("- 1\n- 2\n"), "f.yaml");
     FAIL() << "a list accepted as a mapping";
-  } catch (const YamlError& e) {
+  } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()),
               "f.yaml:1: key '(top level)': expected a mapping of keys to values");
   }
   try {
     load_yaml_file("/nonexistent/x.yaml");
     FAIL();
-  } catch (const YamlError& e) {
+  } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()), "/nonexistent/x.yaml: cannot read the file");
   }
 }

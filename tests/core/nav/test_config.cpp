@@ -16,7 +16,7 @@ std::string field_of(Mutate mutate) {
   mutate(c);
   const core::ConfigCheck check = c.validate();
   if (check.is_ok()) return "ok";
-  EXPECT_NE(check.reason, nullptr);
+  EXPECT_STRNE(check.reason, "");
   return check.field;
 }
 

@@ -1,0 +1,81 @@
+// The component configs' file tables and loaders over the table-driven reader.
+#include "components/common/config/config.hpp"
+
+#include <stddef.h>
+
+#include "components/common/config/param_reader.hpp"
+
+namespace pasillo {
+namespace config {
+
+const core::ParamChoice kSerialBaudChoices[8] = {
+    {"19200", 19200u},   {"38400", 38400u},   {"57600", 57600u},   {"115200", 115200u},
+    {"230400", 230400u}, {"250000", 250000u}, {"500000", 500000u}, {"750000", 750000u}};
+
+namespace {
+
+core::ConfigCheck laser_rules(const void* object) {
+  const LaserSettings& s = *static_cast<const LaserSettings*>(object);
+  if (s.end_step < s.start_step) {
+    return core::ConfigCheck::fail("scan.end_step", "must not be below scan.start_step");
+  }
+  if (s.frame_id.empty()) return core::ConfigCheck::fail("frame_id", "must not be empty");
+  return core::ConfigCheck::ok();
+}
+
+const core::ParamEntry kLaserSerialEntries[] = {
+    core::param_enum(PASILLO_PARAM_SLOT(LaserSettings, baud), kSerialBaudChoices, "bit/s",
+                     "operating rate, set with SS after detection"),
+};
+const core::ParamTable kLaserSerialParams = {"LaserSettings serial", kLaserSerialEntries, 1u,
+                                             nullptr};
+
+const core::ParamEntry kLaserScanEntries[] = {
+    core::param(PASILLO_PARAM_SLOT(LaserSettings, start_step), "step", core::counts(0u, 768u),
+                "first step (URG-04LX: AMIN 44)"),
+    core::param(PASILLO_PARAM_SLOT(LaserSettings, end_step), "step", core::counts(0u, 768u),
+                "last step (AMAX 725), not below start_step"),
+    core::param(PASILLO_PARAM_SLOT(LaserSettings, cluster), "steps", core::counts(0u, 99u),
+                "steps merged per reading", "0 = 1"),
+    core::param(PASILLO_PARAM_SLOT(LaserSettings, three_char), "", core::unranged(),
+                "MD (3-character, to 5.6 m) instead of MS (to 4.095 m)"),
+};
+const core::ParamTable kLaserScanParams = {"LaserSettings scan", kLaserScanEntries,
+                                           sizeof kLaserScanEntries / sizeof kLaserScanEntries[0],
+                                           nullptr};
+
+const core::ParamEntry kLaserEntries[] = {
+    core::param_group("serial", 0u, kLaserSerialParams, "the sensor's serial port"),
+    core::param_group("scan", 0u, kLaserScanParams, "the MS/MD scan request"),
+    core::param_text("frame_id", "LaserScan.header.frame_id (default laser), not empty"),
+};
+
+const core::ParamEntry kFilterFileEntries[] = {
+    core::param_group("median", 0u, core::kMedianFilterParams, "median filter"),
+};
+
+}  // namespace
+
+const core::ParamTable kLaserSettingsParams = {
+    "LaserSettings", kLaserEntries, sizeof kLaserEntries / sizeof kLaserEntries[0], laser_rules};
+const core::ParamTable kFilterFileParams = {"filter.yaml", kFilterFileEntries, 1u, nullptr};
+
+core::MedianFilterConfig load_filter_config(const std::string& path) {
+  return load_params(path, kFilterFileParams, core::MedianFilterConfig{});
+}
+
+LaserSettings load_laser_config(const std::string& path) {
+  LaserSettings settings;
+  const YAML::Node root = read_params_file(path, kLaserSettingsParams, &settings,
+                                           [&](const std::string&, const std::string& text,
+                                               const YAML::Node&) { settings.frame_id = text; });
+  check_params(path, root, kLaserSettingsParams, &settings);
+  return settings;
+}
+
+core::NavigatorConfig load_navigator_config(const std::string& path) {
+  return load_params(path, core::kNavigatorParams, core::NavigatorConfig{});
+}
+
+}  // namespace config
+}  // namespace pasillo

@@ -1,0 +1,48 @@
+// The components' configuration files (deploy/config/{laser,filter,navigator}.yaml)
+// read through their parameter tables (param_reader.hpp): unknown keys are
+// rejected, every value is type- and range-checked, the struct is checked
+// against its table, and every error is one line naming the file, line and key.
+#ifndef PASILLO_COMPONENTS_COMMON_CONFIG_CONFIG_HPP
+#define PASILLO_COMPONENTS_COMMON_CONFIG_CONFIG_HPP
+
+#include <cstdint>
+#include <string>
+
+#include "components/common/yaml_section.hpp"
+#include "core/common/params.hpp"
+#include "core/filter/median_filter.hpp"
+#include "core/nav/navigator.hpp"
+
+namespace pasillo {
+namespace config {
+
+/// The serial rates of the URG-04LX and the XBee ports [bit/s], as choices.
+extern const core::ParamChoice kSerialBaudChoices[8];
+
+/// Laser driver settings (deploy/config/laser.yaml); the driver maps them onto its session.
+/// Ranges and docs: kLaserSettingsParams.
+struct LaserSettings {
+  uint32_t baud = 115200;          ///< [bit/s] operating baud rate, one of the URG rates
+  uint16_t start_step = 44;        ///< [step] first step
+  uint16_t end_step = 725;         ///< [step] last step
+  uint16_t cluster = 0;            ///< steps merged per reading (0 = 1)
+  bool three_char = false;         ///< MD (3-character encoding) instead of MS
+  std::string frame_id = "laser";  ///< LaserScan frame id, not empty
+};
+/// The description of LaserSettings, as laser.yaml lays it out (serial.baud, scan.*, frame_id).
+extern const core::ParamTable kLaserSettingsParams;
+/// filter.yaml: `median:` holding MedianFilterConfig.
+extern const core::ParamTable kFilterFileParams;
+
+/// Filter settings: `median: {half_window: K}` (missing keys keep their defaults).
+core::MedianFilterConfig load_filter_config(const std::string& path);
+/// Reads a laser settings file; throws ConfigError naming file, line and key.
+LaserSettings load_laser_config(const std::string& path);
+/// Navigator settings: kNavigatorParams' keys (method, safety_radius_m, axis, potential,
+/// nd, yaw).
+core::NavigatorConfig load_navigator_config(const std::string& path);
+
+}  // namespace config
+}  // namespace pasillo
+
+#endif  // PASILLO_COMPONENTS_COMMON_CONFIG_CONFIG_HPP

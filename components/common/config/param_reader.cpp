@@ -1,0 +1,169 @@
+// Table-driven YAML reading (see the header).
+#include "components/common/config/param_reader.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+
+namespace pasillo {
+namespace config {
+
+namespace {
+
+uint64_t storage_max(const core::ParamEntry& e) {
+  return e.size >= 8 ? UINT64_MAX : ((uint64_t{1} << (8u * e.size)) - 1u);
+}
+
+// "must be in (0, 20] m", "must be one of axis, potential, nd" (as core's checks say it).
+std::string range_reason(const core::ParamEntry& e) {
+  if (e.type == core::ParamType::kEnum) {
+    std::string s = "must be one of ";
+    for (uint8_t i = 0; i < e.choice_count; ++i)
+      s += (i > 0 ? ", " : "") + std::string(e.choices[i].name);
+    return s;
+  }
+  char range[160];
+  core::param_format_range(e, range, sizeof range);
+  std::string s = std::string("must be in ") + range;
+  if (e.unit[0] != '\0') s += std::string(" ") + e.unit;
+  return s;
+}
+
+void store(uint8_t* member, uint8_t size, uint64_t value) {
+  switch (size) {
+    case 1: {
+      const uint8_t x = static_cast<uint8_t>(value);
+      std::memcpy(member, &x, 1);
+      break;
+    }
+    case 2: {
+      const uint16_t x = static_cast<uint16_t>(value);
+      std::memcpy(member, &x, 2);
+      break;
+    }
+    case 4: {
+      const uint32_t x = static_cast<uint32_t>(value);
+      std::memcpy(member, &x, 4);
+      break;
+    }
+    default: std::memcpy(member, &value, 8); break;
+  }
+}
+
+// Checks the member just written; fails with the table's reason and the file's text.
+void check_entry(const YamlSection& section, const core::ParamEntry& e, const void* member,
+                 const YAML::Node& node, const std::string& text) {
+  char reason[core::kConfigReasonCapacity];
+  if (!core::param_entry_ok(e, member, reason, sizeof reason)) {
+    section.fail(node, e.key, std::string(reason) + ", got '" + text + "'");
+  }
+}
+
+void read_entry(YamlSection& section, const core::ParamEntry& e, uint8_t* base,
+                const TextHandler& text) {
+  uint8_t* member = base + e.offset;
+  if (e.type == core::ParamType::kGroup) {
+    YamlSection child = section.child(e.key);
+    read_params(child, *e.group, member, text);
+    return;
+  }
+  if (e.type == core::ParamType::kBool) {
+    bool value = false;
+    std::memcpy(&value, member, sizeof value);
+    section.read(e.key, &value);
+    std::memcpy(member, &value, sizeof value);
+    return;
+  }
+  std::string s;
+  YAML::Node node;
+  if (!section.read_text(e.key, &s, &node)) return;
+  switch (e.type) {
+    case core::ParamType::kText:
+      if (text) {
+        text(section.prefix() + e.key, s, node);
+      } else {
+        section.fail(node, e.key, "not read by this program");
+      }
+      return;
+    case core::ParamType::kEnum:
+      for (uint8_t i = 0; i < e.choice_count; ++i) {
+        if (s == e.choices[i].name) {
+          store(member, e.size, e.choices[i].value);
+          return;
+        }
+      }
+      section.fail(node, e.key, range_reason(e) + ", got '" + s + "'");
+    case core::ParamType::kFloat: {
+      double value = 0.0;
+      try {
+        value = node.as<double>();
+      } catch (const YAML::Exception&) {
+        section.fail(node, e.key, "expected a number, " + range_reason(e) + ", got '" + s + "'");
+      }
+      const float f = static_cast<float>(value);
+      std::memcpy(member, &f, sizeof f);
+      check_entry(section, e, member, node, s);
+      return;
+    }
+    default: {
+      // Unsigned integers: decimal or 0x hex, within the storage, then the table's range.
+      errno = 0;
+      char* end = nullptr;
+      const unsigned long long value = std::strtoull(s.c_str(), &end, 0);
+      if (s.empty() || s[0] == '-' || s[0] == '+' || s[0] == ' ' || errno != 0 || *end != '\0' ||
+          value > storage_max(e)) {
+        section.fail(node, e.key, "expected an integer, " + range_reason(e) + ", got '" + s + "'");
+      }
+      store(member, e.size, value);
+      check_entry(section, e, member, node, s);
+      return;
+    }
+  }
+}
+
+}  // namespace
+
+void read_params(YamlSection& section, const core::ParamTable& table, void* object,
+                 const TextHandler& text) {
+  uint8_t* base = static_cast<uint8_t*>(object);
+  for (size_t i = 0; i < table.count; ++i) read_entry(section, table.entries[i], base, text);
+  section.finish();
+}
+
+YAML::Node node_at(const YAML::Node& root, const std::string& path) {
+  YAML::Node node = root;
+  std::size_t start = 0;
+  while (true) {
+    if (!node.IsDefined() || !node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    const std::size_t dot = path.find('.', start);
+    const std::string key = path.substr(start, dot == std::string::npos ? dot : dot - start);
+    const YAML::Node& map = node;
+    const YAML::Node next = map[key];
+    node.reset(next);
+    if (dot == std::string::npos) return node;
+    start = dot + 1;
+  }
+}
+
+void check_params(const std::string& file, const YAML::Node& root, const core::ParamTable& table,
+                  const void* object, const KeyOf& key_of) {
+  const core::ConfigCheck check = core::params_check(table, object);
+  if (check.is_ok()) return;
+  const std::string key = key_of ? key_of(check.field) : std::string(check.field);
+  const YAML::Node node = node_at(root, key);
+  yaml_fail(file, node.IsDefined() ? node : YAML::Node(YAML::NodeType::Undefined), key,
+            check.reason);
+}
+
+YAML::Node read_params_file(const std::string& file, const core::ParamTable& table, void* object,
+                            const TextHandler& text) {
+  const YAML::Node root = load_yaml_file(file);
+  YamlSection top(root, file, "");
+  read_params(top, table, object, text);
+  return root;
+}
+
+}  // namespace config
+}  // namespace pasillo

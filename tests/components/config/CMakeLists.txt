@@ -1,0 +1,14 @@
+# Parameter tables of every component, the table-driven YAML reader, the
+# deployed files against the tables, and docs/PARAMETERS.md against
+# `pasillo config describe --format markdown`.
+pasillo_add_test(test_config_params
+  SOURCES
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_tables.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_param_reader.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_deployed_files.cpp
+  LIBS pasillo_config pasillo_gateway_link pasillo_firmware_host_port)
+target_compile_definitions(test_config_params PRIVATE PASILLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_test(NAME parameters_doc
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/parameters_doc.sh $<TARGET_FILE:pasillo>
+          ${PROJECT_SOURCE_DIR}/docs/PARAMETERS.md)
