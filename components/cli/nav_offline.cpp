@@ -86,7 +86,7 @@ int run_nav_offline(const NavOfflineOptions& options) {
   }
   core::MedianFilterConfig filter_config;
   filter_config.half_window = static_cast<uint16_t>(options.median_half_window);
-  for (const core::ConfigCheck check : {config.validate(), filter_config.validate()}) {
+  for (const core::ConfigCheck& check : {config.validate(), filter_config.validate()}) {
     if (!check.is_ok()) {
       std::fprintf(stderr, "pasillo: error: navigator config: %s: %s\n", check.field, check.reason);
       return kExitBadInput;

@@ -57,6 +57,20 @@ TEST(FirmwareConfigFile, DeployedFileHoldsTheDefaults) {
   EXPECT_EQ(c.median.half_window, d.median.half_window);
   EXPECT_FLOAT_EQ(c.nav.safety_radius_m, d.nav.safety_radius_m);
   EXPECT_FLOAT_EQ(c.nav.nd.vehicle_diameter_m, d.nav.nd.vehicle_diameter_m);
+  // The tuned radius (docs/SIMULATION.md), as the host navigator flies it.
+  EXPECT_FLOAT_EQ(c.nav.safety_radius_m, 2.5f);
+}
+
+TEST(FirmwareConfigFile, StandaloneTakesEveryNavigatorKey) {
+  const std::string path = write_yaml(
+      "nav:\n  method: nd\n  axis:\n    origin: centroid\n  nd:\n    security_distance_m: 0\n"
+      "    hysteresis_margin_rad: 0.3\n  potential:\n    amplitude: 2\n");
+  const FirmwareConfig c = host::load_firmware_config(path);
+  std::remove(path.c_str());
+  EXPECT_EQ(c.nav.axis.origin, core::AxisOrigin::kCentroid);
+  EXPECT_FLOAT_EQ(c.nav.nd.security_distance_m, 0.0f);
+  EXPECT_FLOAT_EQ(c.nav.nd.hysteresis_margin_rad, 0.3f);
+  EXPECT_FLOAT_EQ(c.nav.potential.amplitude, 2.0f);
 }
 
 TEST(FirmwareConfigFile, ReadsValues) {
@@ -78,11 +92,15 @@ TEST(FirmwareConfigFile, ErrorsNameTheFileLineAndKey) {
   std::string e = load_error("pwm:\n  neutral_us: 1500\n  nuetral_us: 1400\n");
   EXPECT_NE(e.find(":3: key 'pwm.nuetral_us': unknown key"), std::string::npos) << e;
   e = load_error("mode: hover\n");
-  EXPECT_NE(e.find("key 'mode': expected companion or standalone"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'mode': must be one of companion, standalone, got 'hover'"),
+            std::string::npos)
+      << e;
   e = load_error("failsafe:\n  timeout_ms: soon\n");
   EXPECT_NE(e.find("key 'failsafe.timeout_ms': expected an integer"), std::string::npos) << e;
   e = load_error("failsafe:\n  timeout_ms: 5\n");
-  EXPECT_NE(e.find("key 'failsafe.timeout_ms': must be in [20, 10000] ms"), std::string::npos) << e;
+  EXPECT_NE(e.find(":2: key 'failsafe.timeout_ms': must be in 20..10000 ms, got '5'"),
+            std::string::npos)
+      << e;
   e = load_error("link:\n  api_mode: 3\n");
   EXPECT_NE(e.find("key 'link.api_mode'"), std::string::npos) << e;
   e = load_error("link:\n  ground_address64: broadcast\n");
@@ -90,7 +108,12 @@ TEST(FirmwareConfigFile, ErrorsNameTheFileLineAndKey) {
   e = load_error("pwm: 3\n");
   EXPECT_NE(e.find("key 'pwm': expected a mapping"), std::string::npos) << e;
   e = load_error("nav:\n  safety_radius_m: 0.2\n");
-  EXPECT_NE(e.find("key 'safety_radius_m'"), std::string::npos) << e;
+  EXPECT_NE(e.find(":2: key 'nav.safety_radius_m': must exceed half"), std::string::npos) << e;
+  e = load_error("nav:\n  nd:\n    security_distance_m: 9\n");
+  EXPECT_NE(e.find(":3: key 'nav.nd.security_distance_m': must be in [0, 5] m"), std::string::npos)
+      << e;
+  e = load_error("pwm:\n  frequency_hz: 40\n");
+  EXPECT_NE(e.find(":2: key 'pwm.frequency_hz': must be in [50, 450] Hz"), std::string::npos) << e;
   e = load_error("pwm: [1, 2\n");
   EXPECT_NE(e.find("not valid YAML"), std::string::npos) << e;
   e = load_error("laser:\n  baud: 2000000\n");

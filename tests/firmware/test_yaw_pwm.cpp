@@ -94,9 +94,10 @@ Reference reference_timing(uint32_t sysclk, double f) {
   return best;
 }
 
-TEST(YawPwmTiming, MatchesBruteForceReferenceFrom40To400Hz) {
+TEST(YawPwmTiming, MatchesBruteForceReferenceFrom40To450Hz) {
+  // PwmConfig accepts the thesis's 50-450 Hz (5.3.3); the time base is checked wider.
   int checked = 0;
-  for (int tenth = 400; tenth <= 4000; tenth += 7) {
+  for (int tenth = 400; tenth <= 4500; tenth += 7) {
     const float f = static_cast<float>(tenth) / 10.0f;
     PwmTiming t;
     ASSERT_EQ(compute_pwm_timing(150000000u, f, &t), core::Status::kOk) << f;
@@ -183,6 +184,16 @@ TEST(PwmConfigValidate, NamesTheField) {
   c = PwmConfig();
   c.frequency_hz = 20.0f;
   EXPECT_STREQ(c.validate().field, "pwm.frequency_hz");
+  // The thesis's range (5.3.3): 50-450 Hz, both ends included.
+  for (const float f : {50.0f, 73.0f, 450.0f}) {
+    c.frequency_hz = f;
+    EXPECT_TRUE(c.validate().is_ok()) << f;
+  }
+  for (const float f : {49.9f, 450.1f, 40.0f}) {
+    c.frequency_hz = f;
+    EXPECT_STREQ(c.validate().field, "pwm.frequency_hz") << f;
+    EXPECT_STREQ(c.validate().reason, "must be in [50, 450] Hz") << f;
+  }
   c = PwmConfig();
   c.dead_band_rad = -0.1f;
   EXPECT_STREQ(c.validate().field, "pwm.dead_band_rad");

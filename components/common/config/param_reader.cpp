@@ -141,6 +141,7 @@ YAML::Node node_at(const YAML::Node& root, const std::string& path) {
     const std::string key = path.substr(start, dot == std::string::npos ? dot : dot - start);
     const YAML::Node& map = node;
     const YAML::Node next = map[key];
+    if (!next.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
     node.reset(next);
     if (dot == std::string::npos) return node;
     start = dot + 1;

@@ -54,7 +54,9 @@ void expect_file_lists_the_table(const std::string& name, const core::ParamTable
   const Keys described = table_keys(table);
   for (const std::string& key : in_file) EXPECT_EQ(described.all.count(key), 1u) << key;
   for (const std::string& key : described.all) {
-    if (described.text.count(key) == 0) EXPECT_EQ(in_file.count(key), 1u) << "missing " << key;
+    if (described.text.count(key) == 0) {
+      EXPECT_EQ(in_file.count(key), 1u) << "missing " << key;
+    }
   }
 }
 

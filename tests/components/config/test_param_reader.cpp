@@ -93,7 +93,7 @@ TEST(ParamReader, EveryBadValueIsOneLineWithFileLineAndKey) {
   e = nav_error("potential:\n  descent_step_m: 0.5\n", &path);
   EXPECT_EQ(e, path + ": key 'potential.goal_tolerance_m': must be >= descent_step_m");
   e = nav_error("nd: [1, 2\n", &path);
-  EXPECT_NE(e.find(path + ":1: not valid YAML"), std::string::npos) << e;
+  EXPECT_NE(e.find(path + ":2: not valid YAML"), std::string::npos) << e;
 }
 
 TEST(ParamReader, LaserFileTextAndChoices) {

@@ -49,7 +49,9 @@ void expect_sound(const core::ParamTable& table) {
     EXPECT_EQ(core::param_find(table, l.path.c_str(), &offset), l.entry) << l.path;
     EXPECT_EQ(offset, l.offset) << l.path;
     EXPECT_LE(offset + l.entry->size, sizeof(T)) << l.path;
-    if (l.entry->type == core::ParamType::kEnum) EXPECT_GT(l.entry->choice_count, 0u) << l.path;
+    if (l.entry->type == core::ParamType::kEnum) {
+      EXPECT_GT(l.entry->choice_count, 0u) << l.path;
+    }
     char reason[core::kConfigReasonCapacity];
     EXPECT_TRUE(core::param_entry_ok(
         *l.entry, reinterpret_cast<const uint8_t*>(&defaults) + l.offset, reason, sizeof reason))

@@ -138,7 +138,7 @@ TEST(Config, BadValues) {
 
   m = navigator_error("method: bug\n", &path);
   expect_one_line_naming(m, path, "method");
-  EXPECT_NE(m.find("axis, potential or nd"), std::string::npos) << m;
+  EXPECT_NE(m.find("must be one of axis, potential, nd"), std::string::npos) << m;
 
   m = navigator_error("nd:\n  margin_m: .nan\n", &path);
   expect_one_line_naming(m, path, "nd.margin_m");
@@ -151,7 +151,7 @@ TEST(Config, ValidateRejectsOutOfRange) {
   std::string path;
   std::string m = filter_error("median:\n  half_window: 16\n", &path);
   expect_one_line_naming(m, path, "median.half_window");
-  EXPECT_NE(m.find("at most 15"), std::string::npos) << m;
+  EXPECT_NE(m.find("must be in 0..15 readings"), std::string::npos) << m;
 
   m = navigator_error("safety_radius_m: 0\n", &path);
   expect_one_line_naming(m, path, "safety_radius_m");
