@@ -186,10 +186,14 @@ bool check_table(const ParamTable& table, const uint8_t* base, char* path, size_
       continue;
     }
     if (e.type == ParamType::kText) continue;
-    char reason[kConfigReasonCapacity];
-    if (!param_entry_ok(e, base + e.offset, reason, sizeof reason)) {
+    // The reason goes straight into the result (no buffer per nesting level).
+    if (!param_entry_ok(e, base + e.offset, out->reason, kConfigReasonCapacity)) {
       append_key(path, n, e.key, false);
-      *out = ConfigCheck::fail(path, reason);
+      for (size_t k = 0; k < kConfigFieldCapacity; ++k) {
+        out->field[k] = path[k];
+        if (path[k] == '\0') break;
+      }
+      out->field[kConfigFieldCapacity - 1] = '\0';
       path[n] = '\0';
       return false;
     }
