@@ -32,15 +32,15 @@ struct GatewayConfig {
   uint32_t baud = 115200;                                        ///< serial rate [bit/s]
   core::link::ApiMode api_mode = core::link::ApiMode::kEscaped;  ///< AP of the radio (1 or 2)
   uint64_t destination64 = 0x0013A20040000002ull;  ///< the firmware radio's 64-bit address
-  uint8_t max_retries = 2;             ///< XBee: re-sends after a failed or missing status, 0..10
-  uint32_t status_timeout_ms = 200;    ///< XBee: wait for a Transmit Status [ms], 10..5000
-  uint32_t setpoint_period_ms = 100;   ///< re-send of the last set-point, 10..100 (>= 10 Hz) [ms]
-  uint32_t heartbeat_period_ms = 200;  ///< heartbeat period [ms], 20..10000
-  uint32_t deadline_ms = 300;          ///< no valid command for this long: neutral [ms], 50..10000
-  uint32_t status_period_ms = 200;     ///< rt/link_status period [ms], 20..10000
-  uint32_t frame_timeout_ms = 100;     ///< inter-byte timeout of a partial frame [ms], 5..10000
-  uint32_t backoff_min_ms = 200;       ///< first reconnect delay [ms], 10..60000
-  uint32_t backoff_max_ms = 5000;      ///< longest reconnect delay [ms], backoff_min_ms..60000
+  uint8_t max_retries = 2;             ///< XBee: re-sends after a failed or missing status
+  uint32_t status_timeout_ms = 200;    ///< XBee: wait for a Transmit Status [ms]
+  uint32_t setpoint_period_ms = 100;   ///< re-send of the last set-point (>= 10 Hz) [ms]
+  uint32_t heartbeat_period_ms = 200;  ///< heartbeat period [ms]
+  uint32_t deadline_ms = 300;          ///< no valid command for this long: neutral [ms]
+  uint32_t status_period_ms = 200;     ///< rt/link_status period [ms]
+  uint32_t frame_timeout_ms = 100;     ///< inter-byte timeout of a partial frame [ms]
+  uint32_t backoff_min_ms = 200;       ///< first reconnect delay [ms]
+  uint32_t backoff_max_ms = 5000;      ///< longest reconnect delay [ms], >= backoff_min_ms
   /// Link signing: off by default; link_id 0 (the gateway), peer_link_id 1 (the firmware).
   core::link::SigningConfig signing;
   std::string signing_key_file;    ///< where signing.key came from (signing.key_file / --link-key)
