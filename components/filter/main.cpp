@@ -23,8 +23,8 @@ int main(int argc, char** argv) {
 
   pasillo::core::MedianFilterConfig config;
   try {
-    if (!config_path.empty()) config = config::load_filter_config(config_path);
-  } catch (const config::ConfigError& e) {
+    if (!config_path.empty()) config = pasillo::config::load_filter_config(config_path);
+  } catch (const pasillo::config::ConfigError& e) {
     return dds::usage_error(kName, e.what(), false);
   }
   auto log = dds::make_logger("filter");
