@@ -47,11 +47,6 @@ bool same_key(const char* key, const char* path, size_t n) {
   return key[i] == '\0';
 }
 
-bool is_integer(ParamType t) {
-  return t == ParamType::kU8 || t == ParamType::kU16 || t == ParamType::kU32 ||
-         t == ParamType::kU64;
-}
-
 uint64_t max_of_size(uint8_t size) {
   return size >= 8 ? ~0ull : ((1ull << (8u * size)) - 1ull);
 }
@@ -173,6 +168,45 @@ size_t append_key(char* path, size_t n, const char* key, bool dot) {
   if (dot) path[n++] = '.';
   path[n] = '\0';
   return n;
+}
+
+// The lean pass: no texts, no paths (validate() runs on every scan in some kernels).
+bool entry_in_range(const ParamEntry& e, const uint8_t* member) {
+  const bool zero_off = (e.flags & kParamZeroOff) != 0;
+  switch (e.type) {
+    case ParamType::kFloat: {
+      float v;
+      __builtin_memcpy(&v, member, sizeof v);
+      return is_finite(v) && ((zero_off && v == 0.0f) || float_in_range(e.range, v));
+    }
+    case ParamType::kU8:
+    case ParamType::kU16:
+    case ParamType::kU32:
+    case ParamType::kU64: {
+      const uint64_t v = load_unsigned(member, e.size);
+      return (zero_off && v == 0u) || integer_in_range(e.range, v);
+    }
+    case ParamType::kEnum: {
+      const uint64_t v = load_unsigned(member, e.size);
+      return v <= 0xFFFFFFFFull && param_choice_name(e, static_cast<uint32_t>(v)) != nullptr;
+    }
+    case ParamType::kBool:
+    case ParamType::kText:
+    case ParamType::kGroup: return true;
+  }
+  return true;
+}
+
+bool table_ok(const ParamTable& table, const uint8_t* base) {
+  for (size_t i = 0; i < table.count; ++i) {
+    const ParamEntry& e = table.entries[i];
+    if (e.type == ParamType::kGroup) {
+      if (!table_ok(*e.group, base + e.offset)) return false;
+    } else if (!entry_in_range(e, base + e.offset)) {
+      return false;
+    }
+  }
+  return table.rules == nullptr || table.rules(base).is_ok();
 }
 
 bool check_table(const ParamTable& table, const uint8_t* base, char* path, size_t n,
@@ -331,26 +365,14 @@ const char* param_choice_name(const ParamEntry& entry, uint32_t value) {
 
 bool param_entry_ok(const ParamEntry& e, const void* member, char* reason, size_t capacity) {
   Writer w(reason, capacity);
-  const bool zero_off = (e.flags & kParamZeroOff) != 0;
-  ParamValue v;
-  param_load(e, member, &v);
-  bool ok = true;
-  if (e.type == ParamType::kFloat) {
-    ok = is_finite(v.real) && ((zero_off && v.real == 0.0f) || float_in_range(e.range, v.real));
-  } else if (is_integer(e.type)) {
-    ok = (zero_off && v.integer == 0u) || integer_in_range(e.range, v.integer);
-  } else if (e.type == ParamType::kEnum) {
-    ok = v.integer <= 0xFFFFFFFFull &&
-         param_choice_name(e, static_cast<uint32_t>(v.integer)) != nullptr;
-    if (!ok) {
-      w.text("must be one of ");
-      write_choices(e, &w, ", ");
-    }
-    return ok;
+  if (entry_in_range(e, static_cast<const uint8_t*>(member))) return true;
+  if (e.type == ParamType::kEnum) {
+    w.text("must be one of ");
+    write_choices(e, &w, ", ");
+    return false;
   }
-  if (ok) return true;
   w.text("must be ");
-  if (zero_off) w.text("0 or ");
+  if ((e.flags & kParamZeroOff) != 0) w.text("0 or ");
   write_bounds(e, &w, true);
   if (e.unit[0] != '\0') {
     w.put(' ');
@@ -360,6 +382,7 @@ bool param_entry_ok(const ParamEntry& e, const void* member, char* reason, size_
 }
 
 ConfigCheck params_check(const ParamTable& table, const void* object, const char* prefix) {
+  if (table_ok(table, static_cast<const uint8_t*>(object))) return ConfigCheck::ok();
   char path[kParamPathCapacity];
   const size_t n = append_key(path, 0, prefix == nullptr ? "" : prefix, false);
   ConfigCheck out = ConfigCheck::ok();
