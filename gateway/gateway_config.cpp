@@ -12,21 +12,6 @@
 namespace pasillo {
 namespace gateway {
 
-const char* transport_name(Transport transport) {
-  return transport == Transport::kXbee ? "xbee" : "uart";
-}
-
-bool parse_transport(const std::string& text, Transport* out) {
-  if (text == "xbee") {
-    *out = Transport::kXbee;
-  } else if (text == "uart") {
-    *out = Transport::kUart;
-  } else {
-    return false;
-  }
-  return true;
-}
-
 namespace {
 
 using core::ParamEntry;
@@ -122,6 +107,23 @@ const ParamEntry kGatewayEntries[] = {
 const core::ParamTable kGatewayParams = {"GatewayConfig", kGatewayEntries,
                                          sizeof kGatewayEntries / sizeof kGatewayEntries[0],
                                          gateway_rules};
+
+const char* transport_name(Transport transport) {
+  const core::ParamEntry* e = core::param_find(kGatewayParams, "transport", nullptr);
+  const char* name = core::param_choice_name(*e, static_cast<uint32_t>(transport));
+  return name != nullptr ? name : "unknown";
+}
+
+bool parse_transport(const std::string& text, Transport* out) {
+  const core::ParamEntry* e = core::param_find(kGatewayParams, "transport", nullptr);
+  for (uint8_t i = 0; i < e->choice_count; ++i) {
+    if (text == e->choices[i].name) {
+      *out = static_cast<Transport>(e->choices[i].value);
+      return true;
+    }
+  }
+  return false;
+}
 
 core::ConfigCheck GatewayConfig::validate() const {
   return core::params_check(kGatewayParams, this);

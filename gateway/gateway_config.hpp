@@ -20,7 +20,7 @@ enum class Transport : uint8_t {
   kXbee,  ///< through a local XBee radio: Transmit Request with frame ids, Transmit Status, retries
   kUart,  ///< a direct UART to the firmware: the same frames, frame id 0, no status
 };
-/// "xbee" or "uart".
+/// "xbee" or "uart" (the choices of kGatewayParams' transport).
 const char* transport_name(Transport transport);
 /// Parses "xbee" or "uart"; false leaves *out unchanged.
 bool parse_transport(const std::string& text, Transport* out);
