@@ -35,21 +35,19 @@ const char* situation_name(Situation situation) {
   return "unknown";
 }
 
+// The names are the choices of kNavigatorParams' method (nav_params.cpp), written once.
 const char* method_name(Method method) {
-  switch (method) {
-    case Method::kAxis: return "axis";
-    case Method::kPotential: return "potential";
-    case Method::kNd: return "nd";
-  }
-  return "unknown";
+  const ParamEntry* e = param_find(kNavigatorParams, "method", nullptr);
+  const char* name = e != nullptr ? param_choice_name(*e, static_cast<uint32_t>(method)) : nullptr;
+  return name != nullptr ? name : "unknown";
 }
 
 bool parse_method(const char* text, Method* method) {
   if (text == nullptr || method == nullptr) return false;
-  const Method all[] = {Method::kAxis, Method::kPotential, Method::kNd};
-  for (const Method m : all) {
-    if (equals(text, method_name(m))) {
-      *method = m;
+  const ParamEntry* e = param_find(kNavigatorParams, "method", nullptr);
+  for (uint8_t i = 0; e != nullptr && i < e->choice_count; ++i) {
+    if (equals(text, e->choices[i].name)) {
+      *method = static_cast<Method>(e->choices[i].value);
       return true;
     }
   }
