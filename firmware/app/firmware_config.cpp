@@ -65,15 +65,19 @@ const ParamEntry kLaserEntries[] = {
                 "0 = never switch", core::kParamZeroOff),
 };
 
+core::ConfigCheck laser_rules(const void* object) {
+  using core::ConfigCheck;
+  const LaserConfig& c = *static_cast<const LaserConfig*>(object);
+  if (c.start_step > c.end_step) return ConfigCheck::fail("start_step", "must be <= end_step");
+  if (static_cast<size_t>(c.end_step - c.start_step) + 1u > kMaxReadings) {
+    return ConfigCheck::fail("end_step", "more steps than the firmware holds (682)");
+  }
+  return ConfigCheck::ok();
+}
+
 core::ConfigCheck firmware_rules(const void* object) {
   using core::ConfigCheck;
   const FirmwareConfig& c = *static_cast<const FirmwareConfig*>(object);
-  if (c.laser.start_step > c.laser.end_step) {
-    return ConfigCheck::fail("laser.start_step", "must be <= laser.end_step");
-  }
-  if (static_cast<size_t>(c.laser.end_step - c.laser.start_step) + 1u > kMaxReadings) {
-    return ConfigCheck::fail("laser.end_step", "more steps than the firmware holds (682)");
-  }
   if (c.nav.method != core::Method::kNd) {
     return ConfigCheck::fail("nav.method", "must be nd on the F28335 (thesis 4.2.2)");
   }
@@ -88,7 +92,7 @@ const core::ParamTable kFirmwareSigningParams = {"SigningConfig (firmware)", kSi
                                                  sizeof kSigningEntries / sizeof kSigningEntries[0],
                                                  nullptr};
 const core::ParamTable kFirmwareLaserParams = {
-    "LaserConfig", kLaserEntries, sizeof kLaserEntries / sizeof kLaserEntries[0], nullptr};
+    "LaserConfig", kLaserEntries, sizeof kLaserEntries / sizeof kLaserEntries[0], laser_rules};
 
 namespace {
 

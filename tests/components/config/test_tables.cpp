@@ -117,6 +117,10 @@ TEST(ParamTables, FirmwareChecksNameFullPaths) {
   c.laser.power_on_baud = 600u;
   EXPECT_STREQ(c.validate().reason, "must be 0 or in 1200..999999 bit/s");
   c = firmware::FirmwareConfig{};
+  c.laser.start_step = 700;  // a cross-field rule of the laser section
+  c.laser.end_step = 600;
+  EXPECT_STREQ(c.validate().field, "laser.start_step");
+  c = firmware::FirmwareConfig{};
   c.median.half_window = 16;
   EXPECT_STREQ(c.validate().field, "median.half_window");
 }
