@@ -32,6 +32,7 @@ inline pasillo::msg::NavTelemetry navigate(const sensor_msgs::msg::LaserScan& sc
                                            core::Method method, bool with_grid = false) {
   core::NavigatorConfig config;
   config.method = method;
+  config.safety_radius_m = 1.0f;  // the scenes below are drawn for R = 1 m (default 2.5 m)
   auto workspace = std::make_unique<core::NavigatorWorkspace>();
   core::Navigator navigator(config, *workspace);
   auto result = std::make_unique<core::NavResult>();
