@@ -44,14 +44,17 @@ int main(int argc, char** argv) {
   if (auto status = pasillo::dds::parse_options(app, argc, argv, kName)) return *status;
   if (!config_path.empty()) {
     try {
-      const pasillo::dds::LaserSettings file = pasillo::dds::load_laser_config(config_path);
-      if (app.count("--baud") == 0) session.baud = file.scip.baud;
-      if (app.count("--start-step") == 0) session.start_step = file.scip.start_step;
-      if (app.count("--end-step") == 0) session.end_step = file.scip.end_step;
-      if (app.count("--cluster") == 0) session.cluster = file.scip.cluster;
-      if (app.count("--three-char") == 0) session.three_char = file.scip.three_char;
+      const pasillo::config::LaserSettings file = pasillo::config::load_laser_config(config_path);
+      // The file gives the whole session; options given on the command line win.
+      const pasillo::core::scip::SessionConfig cli = session;
+      session = file.session;
+      if (app.count("--baud") != 0) session.baud = cli.baud;
+      if (app.count("--start-step") != 0) session.start_step = cli.start_step;
+      if (app.count("--end-step") != 0) session.end_step = cli.end_step;
+      if (app.count("--cluster") != 0) session.cluster = cli.cluster;
+      if (app.count("--three-char") != 0) session.three_char = cli.three_char;
       if (app.count("--frame-id") == 0) options.frame_id = file.frame_id;
-    } catch (const pasillo::dds::ConfigError& e) {
+    } catch (const pasillo::config::ConfigError& e) {
       return usage_error(e.what(), false);
     }
   }

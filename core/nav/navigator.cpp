@@ -35,21 +35,19 @@ const char* situation_name(Situation situation) {
   return "unknown";
 }
 
+// The names are the choices of kNavigatorParams' method (nav_params.cpp), written once.
 const char* method_name(Method method) {
-  switch (method) {
-    case Method::kAxis: return "axis";
-    case Method::kPotential: return "potential";
-    case Method::kNd: return "nd";
-  }
-  return "unknown";
+  const ParamEntry* e = param_find(kNavigatorParams, "method", nullptr);
+  const char* name = e != nullptr ? param_choice_name(*e, static_cast<uint32_t>(method)) : nullptr;
+  return name != nullptr ? name : "unknown";
 }
 
 bool parse_method(const char* text, Method* method) {
   if (text == nullptr || method == nullptr) return false;
-  const Method all[] = {Method::kAxis, Method::kPotential, Method::kNd};
-  for (const Method m : all) {
-    if (equals(text, method_name(m))) {
-      *method = m;
+  const ParamEntry* e = param_find(kNavigatorParams, "method", nullptr);
+  for (uint8_t i = 0; e != nullptr && i < e->choice_count; ++i) {
+    if (equals(text, e->choices[i].name)) {
+      *method = static_cast<Method>(e->choices[i].value);
       return true;
     }
   }
@@ -57,23 +55,7 @@ bool parse_method(const char* text, Method* method) {
 }
 
 ConfigCheck NavigatorConfig::validate() const {
-  if (!method_known(method)) return ConfigCheck::fail("method", "must be axis, potential or nd");
-  if (!is_finite(safety_radius_m) || safety_radius_m <= 0.0f || safety_radius_m > 20.0f) {
-    return ConfigCheck::fail("safety_radius_m", "must be in (0, 20] m");
-  }
-  ConfigCheck check = axis.validate();
-  if (!check.is_ok()) return check;
-  check = potential.validate();
-  if (!check.is_ok()) return check;
-  check = nd.validate();
-  if (!check.is_ok()) return check;
-  check = yaw.validate();
-  if (!check.is_ok()) return check;
-  if (safety_radius_m <= 0.5f * nd.required_width_m()) {
-    return ConfigCheck::fail("safety_radius_m",
-                             "must exceed half of nd.vehicle_diameter_m + nd.margin_m");
-  }
-  return ConfigCheck::ok();
+  return params_check(kNavigatorParams, this);
 }
 
 Navigator::Navigator(const NavigatorConfig& config, NavigatorWorkspace& workspace)

@@ -1,4 +1,4 @@
-// SessionConfig::validate and the URG rate table.
+// SessionConfig's parameter table, its validate() and the URG rate table.
 #include "core/scip/session_config.hpp"
 
 namespace pasillo {
@@ -18,29 +18,57 @@ size_t SessionConfig::readings() const {
   return (static_cast<size_t>(end_step - start_step) + per) / per;
 }
 
-ConfigCheck SessionConfig::validate() const {
-  if (end_step > 768u) return ConfigCheck::fail("end_step", "must be <= 768");
-  if (start_step > end_step) return ConfigCheck::fail("start_step", "must be <= end_step");
-  if (cluster > 99u) return ConfigCheck::fail("cluster", "must be <= 99");
-  if (!is_urg_rate(baud)) {
-    return ConfigCheck::fail("baud",
-                             "must be a URG rate (19200, 38400, 57600, 115200, 230400, 250000, "
-                             "500000, 750000)");
-  }
-  if (power_on_baud != 0u && !is_urg_rate(power_on_baud)) {
+const ParamChoice kUrgRateChoices[8] = {
+    {"19200", 19200u},   {"38400", 38400u},   {"57600", 57600u},   {"115200", 115200u},
+    {"230400", 230400u}, {"250000", 250000u}, {"500000", 500000u}, {"750000", 750000u}};
+
+namespace {
+
+ConfigCheck session_rules(const void* object) {
+  const SessionConfig& c = *static_cast<const SessionConfig*>(object);
+  if (c.start_step > c.end_step) return ConfigCheck::fail("start_step", "must be <= end_step");
+  if (c.power_on_baud != 0u && !is_urg_rate(c.power_on_baud)) {
     return ConfigCheck::fail("power_on_baud", "must be 0 or a URG rate");
   }
-  if (reply_timeout_ms < 10u || reply_timeout_ms > 10000u) {
-    return ConfigCheck::fail("reply_timeout_ms", "must be in [10, 10000] ms");
-  }
-  if (attempts < 1u || attempts > 10u) return ConfigCheck::fail("attempts", "must be in [1, 10]");
-  if (scan_timeout_ms < 100u || scan_timeout_ms > 60000u) {
-    return ConfigCheck::fail("scan_timeout_ms", "must be in [100, 60000] ms");
-  }
-  if (max_consecutive_errors < 1u || max_consecutive_errors > 1000u) {
-    return ConfigCheck::fail("max_consecutive_errors", "must be in [1, 1000]");
-  }
   return ConfigCheck::ok();
+}
+
+const ParamEntry kSessionEntries[] = {
+    param(PASILLO_PARAM_SLOT(SessionConfig, start_step), "step", counts(0u, 768u),
+          "first step of MS/MD (URG-04LX: AMIN 44)"),
+    param(PASILLO_PARAM_SLOT(SessionConfig, end_step), "step", counts(0u, 768u),
+          "last step of MS/MD (AMAX 725), not below start_step"),
+    param(PASILLO_PARAM_SLOT(SessionConfig, cluster), "steps", counts(0u, 99u),
+          "steps merged per reading", "0 = 1"),
+    param(PASILLO_PARAM_SLOT(SessionConfig, three_char), "", unranged(),
+          "MD (3-character, to 5.6 m) instead of MS (to 4.095 m)"),
+    param_enum(PASILLO_PARAM_SLOT(SessionConfig, baud), kUrgRateChoices, "bit/s",
+               "operating rate: probed first, set with SS after detection"),
+    param(PASILLO_PARAM_SLOT(SessionConfig, power_on_baud), "bit/s", counts(19200u, 750000u),
+          "the sensor's rate after power-on, probed second (a URG rate)", "0 = none",
+          kParamZeroOff),
+    param(PASILLO_PARAM_SLOT(SessionConfig, probe_all_rates), "", unranged(),
+          "then probe every other URG rate"),
+    param(PASILLO_PARAM_SLOT(SessionConfig, reply_timeout_ms), "ms", counts(10u, 10000u),
+          "wait for a command reply"),
+    param(PASILLO_PARAM_SLOT(SessionConfig, attempts), "", counts(1u, 10u),
+          "sends of a command (probing: rounds over the rates)"),
+    param(PASILLO_PARAM_SLOT(SessionConfig, scan_timeout_ms), "ms", counts(100u, 60000u),
+          "no scan for this long while sending: session lost"),
+    param(PASILLO_PARAM_SLOT(SessionConfig, max_consecutive_errors), "frames", counts(1u, 1000u),
+          "rejected frames in a row while sending: session lost"),
+    param(PASILLO_PARAM_SLOT(SessionConfig, autostart), "", unranged(),
+          "the owner sends init and start at boot, without a ground command"),
+};
+
+}  // namespace
+
+const ParamTable kSessionParams = {"SessionConfig", kSessionEntries,
+                                   sizeof kSessionEntries / sizeof kSessionEntries[0],
+                                   session_rules};
+
+ConfigCheck SessionConfig::validate() const {
+  return params_check(kSessionParams, this);
 }
 
 }  // namespace scip

@@ -7,6 +7,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "core/common/params.hpp"
 #include "core/common/status.hpp"
 
 namespace pasillo {
@@ -22,6 +23,9 @@ constexpr size_t kUrgRateCount = sizeof(kUrgRates) / sizeof(kUrgRates[0]);
 
 /// True when `baud` is one of kUrgRates.
 bool is_urg_rate(uint32_t baud);
+
+/// The URG rates as named choices, in increasing order (a `baud` is one of them) [bit/s].
+extern const ParamChoice kUrgRateChoices[8];
 
 /// How a session talks to the sensor.
 struct SessionConfig {
@@ -43,6 +47,10 @@ struct SessionConfig {
   /// Readings of one scan: ceil((end - start + 1) / max(cluster, 1)) [readings].
   size_t readings() const;
 };
+
+/// The description of SessionConfig (every key, unit, range and doc), used by the laser
+/// process's laser.yaml (`session:`) and the firmware's `laser:` section alike.
+extern const ParamTable kSessionParams;
 
 }  // namespace scip
 }  // namespace core
