@@ -26,6 +26,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(PasilloCompileOptions)
+include(PasilloDependencyCheck)
 
 # Test and demo data lives beside the checkout, read-only.
 set(PASILLO_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "Path to the shared data folder")

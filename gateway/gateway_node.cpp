@@ -7,12 +7,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "components/common/dds/config.hpp"
 #include "components/common/dds/conversions.hpp"
 #include "components/common/dds/link_conversions.hpp"
+#include "components/common/dds/topics.hpp"
 
 namespace pasillo {
 namespace gateway {
@@ -37,7 +37,7 @@ bool worth_logging(uint32_t before, uint32_t now) {
 
 void YawWriterStrengths::on_publisher_discovery(fdds::DomainParticipant* /*participant*/,
                                                 rtps::WriterDiscoveryInfo&& info) {
-  if (info.info.topicName().to_string() != kYawTopic) return;
+  if (info.info.topicName().to_string() != dds::YawCmdTopic::name) return;
   std::lock_guard<std::mutex> lock(mutex_);
   switch (info.status) {
     case rtps::WriterDiscoveryInfo::DISCOVERED_WRITER:
@@ -126,19 +126,14 @@ GatewayNode::GatewayNode(const GatewayConfig& config, const dds::NodeOptions& op
 }
 
 void GatewayNode::make_entities() {
-  telemetry_writer_ = node_->make_writer<pasillo::msg::FirmwareTelemetryPubSubType>(
-      kFirmwareTelemetryTopic, "telemetry");
-  nav_writer_ =
-      node_->make_writer<pasillo::msg::NavTelemetryPubSubType>(kNavTelemetryTopic, "telemetry");
-  status_writer_ =
-      node_->make_writer<pasillo::msg::LinkStatusPubSubType>(kLinkStatusTopic, "telemetry");
-  laser_reader_ = node_->make_reader<pasillo::msg::LaserCommandPubSubType>(
-      kLaserCommandTopic, "command",
+  telemetry_writer_ = node_->make_writer<dds::FirmwareTelemetryTopic>();
+  nav_writer_ = node_->make_writer<dds::NavTelemetryTopic>();
+  status_writer_ = node_->make_writer<dds::LinkStatusTopic>();
+  laser_reader_ = node_->make_reader<dds::LaserCmdTopic>(
       [this](const pasillo::msg::LaserCommand& msg, const fdds::SampleInfo&) {
         on_laser_command(msg);
       });
-  yaw_reader_ = node_->make_reader<pasillo::msg::YawCommandPubSubType>(
-      kYawTopic, "yaw_cmd",
+  yaw_reader_ = node_->make_reader<dds::YawCmdTopic>(
       [this](const pasillo::msg::YawCommand& msg, const fdds::SampleInfo& info) {
         on_yaw_command(msg, info);
       });
@@ -310,71 +305,23 @@ void GatewayNode::keep_signing_state() {
 }
 
 void GatewayNode::publish_status(uint32_t now_ms) {
-  const LinkCounters& c = session_->counters();
-  const link::FrameStats& f = session_->frame_stats();
-  const DeliveryCounters& d = session_->delivery();
-  const RoundTrip& rtt = session_->round_trip();
-  const SetpointScheduler& s = session_->scheduler();
-  pasillo::msg::LinkStatus& m = status_msg_;
-  m.stamp(dds::now_time());
-  m.transport(transport_name(config_.transport));
-  m.device(config_.device);
-  m.connected(port_.is_open());
-  m.reconnects(reconnects_);
-  m.frames_sent(c.frames_sent);
-  m.frames_good(f.good);
-  m.frames_bad(f.total_rejected());
-  using FR = link::FrameReject;
-  auto fr = [&](FR r) { return f.rejected[static_cast<size_t>(r)]; };
-  m.frames_rejected_checksum(fr(FR::kChecksum));
-  m.frames_rejected_length(fr(FR::kLength));
-  m.frames_rejected_interrupted(fr(FR::kInterrupted));
-  m.frames_rejected_timeout(fr(FR::kTimeout));
-  m.frames_rejected_bad_escape(fr(FR::kBadEscape));
-  m.frames_rejected_garbage(fr(FR::kGarbage));
-  m.frames_ignored(c.frames_ignored);
-  m.messages_good(c.messages_good);
-  m.messages_bad(c.messages_bad());
-  using MR = link::MessageReject;
-  auto mr = [&](MR r) { return c.messages_rejected[static_cast<size_t>(r)]; };
-  m.messages_rejected_too_short(mr(MR::kTooShort));
-  m.messages_rejected_version(mr(MR::kVersion));
-  m.messages_rejected_crc(mr(MR::kCrc));
-  m.messages_rejected_type(mr(MR::kUnknownType));
-  m.messages_rejected_length(mr(MR::kLength));
-  m.messages_rejected_value(mr(MR::kValue));
-  m.messages_rejected_unsigned(mr(MR::kUnsigned));
-  m.messages_rejected_unknown_link(mr(MR::kUnknownLink));
-  m.messages_rejected_bad_tag(mr(MR::kBadTag));
-  m.messages_rejected_replay(mr(MR::kReplay));
-  m.setpoints_sent(c.setpoints_sent);
-  m.neutral_sent(c.neutral_sent);
-  m.heartbeats_sent(c.heartbeats_sent);
-  m.laser_commands_sent(c.laser_commands_sent);
-  m.commands_received(commands_received_.load());
-  m.commands_rejected(commands_rejected_.load());
-  m.laser_commands_rejected(laser_rejected_.load());
-  m.retries(d.retries);
-  m.tx_failures(d.given_up);
-  m.tx_status_timeouts(d.timeouts);
-  m.tx_delivered(d.delivered);
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  m.rtt_last_ms(rtt.samples() > 0 ? static_cast<float>(rtt.last_ms()) : nan);
-  m.rtt_mean_ms(rtt.samples() > 0 ? static_cast<float>(rtt.mean_ms()) : nan);
-  m.rtt_samples(rtt.samples());
-  m.yaw_owner_source(owner_source_);
-  m.yaw_owner_strength(owner_strength_);
-  m.deadline_alarm(s.alarm());
-  m.deadline_alarms(s.alarms());
+  dds::LinkNodeStatus node;
+  node.transport = transport_name(config_.transport);
+  node.device = config_.device;
+  node.connected = port_.is_open();
+  node.reconnects = reconnects_;
+  node.commands_received = commands_received_.load();
+  node.commands_rejected = commands_rejected_.load();
+  node.laser_commands_rejected = laser_rejected_.load();
+  node.owner_source = owner_source_;
+  node.owner_strength = owner_strength_;
   fdds::RequestedDeadlineMissedStatus missed;
   if (yaw_reader_ != nullptr && yaw_reader_->get()->get_requested_deadline_missed_status(missed) ==
                                     ReturnCode_t::RETCODE_OK) {
-    m.deadline_missed_dds(static_cast<uint32_t>(missed.total_count));
+    node.deadline_missed_dds = static_cast<uint32_t>(missed.total_count);
   }
-  m.last_command_age_ms(s.has_command()
-                            ? static_cast<float>(elapsed_ms(s.last_command_ms(), now_ms))
-                            : std::numeric_limits<float>::infinity());
-  status_writer_->write(m);
+  dds::to_link_status(*session_, node, now_ms, dds::now_time(), &status_msg_);
+  status_writer_->write(status_msg_);
 }
 
 void GatewayNode::run() {

@@ -34,12 +34,6 @@
 namespace pasillo {
 namespace gateway {
 
-constexpr const char* kYawTopic = "rt/yaw_cmd";
-constexpr const char* kLaserCommandTopic = "rt/laser_cmd";
-constexpr const char* kFirmwareTelemetryTopic = "rt/firmware_telemetry";
-constexpr const char* kLinkStatusTopic = "rt/link_status";
-constexpr const char* kNavTelemetryTopic = "rt/nav_telemetry";
-
 /// Ownership strengths of the rt/yaw_cmd writers, from discovery (participant listener).
 class YawWriterStrengths : public eprosima::fastdds::dds::DomainParticipantListener {
  public:

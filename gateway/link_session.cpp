@@ -5,7 +5,7 @@
 #include <chrono>
 #include <utility>
 
-#include "components/common/dds/link_conversions.hpp"
+#include "core/link/neutral_setpoint.hpp"
 #include "core/link/xbee_api.hpp"
 
 namespace pasillo {
@@ -146,7 +146,7 @@ bool LinkSession::send_neutral(uint32_t now_ms, uint32_t wall_ms) {
   if (!connected_) return false;
   link::Message msg{};
   msg.type = link::MessageType::kYawSetpoint;
-  msg.yaw_setpoint = dds::neutral_setpoint(wall_ms);
+  msg.yaw_setpoint = link::neutral_setpoint(wall_ms);
   if (!send_message(&msg, now_ms)) return false;
   ++counters_.setpoints_sent;
   ++counters_.neutral_sent;

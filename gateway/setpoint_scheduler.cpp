@@ -3,14 +3,14 @@
 
 #include <algorithm>
 
-#include "components/common/dds/link_conversions.hpp"
+#include "core/link/neutral_setpoint.hpp"
 
 namespace pasillo {
 namespace gateway {
 
 SetpointScheduler::SetpointScheduler(uint32_t period_ms, uint32_t deadline_ms, uint32_t now_ms)
     : period_ms_(period_ms), deadline_ms_(deadline_ms), last_sent_ms_(now_ms) {
-  current_ = dds::neutral_setpoint(0);
+  current_ = core::link::neutral_setpoint(0);
 }
 
 void SetpointScheduler::on_command(const core::link::YawSetpoint& setpoint, uint32_t now_ms) {
@@ -32,7 +32,7 @@ SetpointDecision SetpointScheduler::poll(uint32_t now_ms, uint32_t neutral_stamp
   if (pending_ || elapsed_ms(last_sent_ms_, now_ms) >= period_ms_) {
     d.send = true;
     d.neutral = alarm_;
-    d.setpoint = alarm_ ? dds::neutral_setpoint(neutral_stamp_ms) : current_;
+    d.setpoint = alarm_ ? core::link::neutral_setpoint(neutral_stamp_ms) : current_;
     pending_ = false;
     last_sent_ms_ = now_ms;
   }

@@ -10,10 +10,10 @@
 
 #include "components/cli/commands.hpp"
 #include "components/cli/live_dds.hpp"
-#include "components/cli/topic_table.hpp"
 #include "components/common/dds/conversions.hpp"
 #include "components/common/dds/node.hpp"
 #include "components/common/dds/shutdown_signal.hpp"
+#include "components/common/dds/topics.hpp"
 
 namespace pasillo {
 namespace cli {
@@ -30,22 +30,22 @@ int method_code(const std::string& name) {
   return -1;
 }
 
-// Writes msg once on topic: waits for a matched reader, writes, waits for the
+// Writes msg once on Topic: waits for a matched reader, writes, waits for the
 // acknowledgments, keeps the writer linger_s [s] more (a transient-local sample reaches
 // late readers meanwhile), then checks the acknowledgments again.
-template <class PubSub>
-int send_once(const DdsOptions& dds_options, const char* node_name, const TopicInfo& topic,
-              const typename PubSub::type& msg, double timeout_s, double linger_s,
-              const std::string& what) {
+template <class Topic>
+int send_once(const DdsOptions& dds_options, const char* node_name, const typename Topic::Type& msg,
+              double timeout_s, double linger_s, const std::string& what) {
+  const char* topic = Topic::name;
   return run_guarded([&] {
     dds::ShutdownSignal shutdown;
     route_fastdds_log_to_stderr();
     dds::Node node(node_options(dds_options, node_name));
-    dds::Writer<PubSub>* writer = node.make_writer<PubSub>(topic.name, topic.qos_profile);
+    auto* writer = node.make_writer<Topic>();
     const bool matched = wait_matched([&] { return writer->matched(); }, timeout_s, shutdown);
     const int readers_at_write = writer->matched();
     if (!writer->write(msg)) {
-      return fail("writing " + std::string(topic.name) + " failed", kExitNotDone);
+      return fail("writing " + std::string(topic) + " failed", kExitNotDone);
     }
     bool acknowledged = wait_acknowledged(writer->get(), timeout_s);
     if (linger_s > 0.0 && !shutdown.requested()) {
@@ -54,16 +54,16 @@ int send_once(const DdsOptions& dds_options, const char* node_name, const TopicI
     }
     const int readers = std::max(readers_at_write, writer->matched());
     if (!matched || readers == 0) {
-      return fail("no reader matched " + std::string(topic.name) + " within " +
-                      seconds_text(timeout_s) + " s: " + what + " not delivered",
+      return fail("no reader matched " + std::string(topic) + " within " + seconds_text(timeout_s) +
+                      " s: " + what + " not delivered",
                   kExitNotDone);
     }
     if (!acknowledged) {
       return fail(
-          what + " on " + topic.name + " not acknowledged within " + seconds_text(timeout_s) + " s",
+          what + " on " + topic + " not acknowledged within " + seconds_text(timeout_s) + " s",
           kExitNotDone);
     }
-    std::printf("sent %s on %s: acknowledged by %d reader%s\n", what.c_str(), topic.name, readers,
+    std::printf("sent %s on %s: acknowledged by %d reader%s\n", what.c_str(), topic, readers,
                 readers == 1 ? "" : "s");
     std::fflush(stdout);
     return 0;
@@ -88,11 +88,10 @@ int run_laser_command(const LaserCommandOptions& options) {
   pasillo::msg::LaserCommand msg;
   msg.stamp(dds::now_time());
   msg.command(code);
-  const TopicInfo* topic = find_topic("rt/laser_cmd");
   std::string what = options.command;
   for (char& c : what) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return send_once<pasillo::msg::LaserCommandPubSubType>(options.dds, "pasillo-laser-cmd", *topic,
-                                                         msg, options.timeout_s, 0.0, what);
+  return send_once<dds::LaserCmdTopic>(options.dds, "pasillo-laser-cmd", msg, options.timeout_s,
+                                       0.0, what);
 }
 
 int run_nav_select(const NavSelectOptions& options) {
@@ -129,10 +128,8 @@ int run_nav_select(const NavSelectOptions& options) {
     what = std::string(options.inactive ? "inactive " : "active ") + options.name +
            (options.method.empty() ? "" : " with method " + options.method);
   }
-  const TopicInfo* topic = find_topic("rt/nav_select");
-  return send_once<pasillo::msg::NavigatorSelectPubSubType>(options.dds, "pasillo-nav-select",
-                                                            *topic, msg, options.timeout_s,
-                                                            options.linger_s, "selection " + what);
+  return send_once<dds::NavSelectTopic>(options.dds, "pasillo-nav-select", msg, options.timeout_s,
+                                        options.linger_s, "selection " + what);
 }
 
 }  // namespace cli

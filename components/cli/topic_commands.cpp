@@ -1,5 +1,5 @@
 // `pasillo topic list|echo|hz|pub`: what `ros2 topic` gives, over our DDS participant
-// profiles and the fixed topic table (topic_table.hpp).
+// profiles and the topic table (components/common/dds/topics.hpp).
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
@@ -19,9 +19,9 @@
 #include "components/cli/commands.hpp"
 #include "components/cli/live_dds.hpp"
 #include "components/cli/topic_json.hpp"
-#include "components/cli/topic_table.hpp"
 #include "components/common/dds/node.hpp"
 #include "components/common/dds/shutdown_signal.hpp"
+#include "components/common/dds/topics.hpp"
 
 namespace pasillo {
 namespace cli {
@@ -32,7 +32,8 @@ namespace rtps = eprosima::fastrtps::rtps;
 using Clock = std::chrono::steady_clock;
 
 int unknown_topic(const std::string& name) {
-  return fail("unknown topic '" + name + "' (known: " + known_topic_names() + ")", kExitBadInput);
+  return fail("unknown topic '" + name + "' (known: " + dds::known_topic_names() + ")",
+              kExitBadInput);
 }
 
 // One JSON object on one line of stdout, flushed (invalid UTF-8 replaced, never thrown).
@@ -201,7 +202,7 @@ int run_topic_list(const TopicListOptions& options) {
 }
 
 int run_topic_echo(const TopicEchoOptions& options) {
-  const TopicInfo* topic = find_topic(options.topic);
+  const dds::TopicInfo* topic = dds::find_topic(options.topic);
   if (topic == nullptr) return unknown_topic(options.topic);
   const NonFinite non_finite = options.non_finite_strings ? NonFinite::kString : NonFinite::kNull;
   return run_guarded([&] {
@@ -209,19 +210,17 @@ int run_topic_echo(const TopicEchoOptions& options) {
     route_fastdds_log_to_stderr();
     std::mutex mutex;
     std::size_t printed = 0;
-    const int status = with_topic_type(topic->type, [&](auto tag) {
-      using PubSub = typename decltype(tag)::Type;
-      using Message = typename PubSub::type;
+    const int status = dds::with_topic(*topic, [&](auto descriptor) {
+      using Topic = decltype(descriptor);
+      using Message = typename Topic::Type;
       dds::Node node(node_options(options.dds, "pasillo-topic-echo"));
-      node.make_reader<PubSub>(topic->name, topic->qos_profile,
-                               [&](const Message& msg, const fdds::SampleInfo&) {
-                                 std::lock_guard<std::mutex> lock(mutex);
-                                 if (options.count != 0 && printed >= options.count) return;
-                                 print_line(to_json(msg, non_finite));
-                                 ++printed;
-                                 if (options.count != 0 && printed >= options.count)
-                                   shutdown.request();
-                               });
+      node.make_reader<Topic>([&](const Message& msg, const fdds::SampleInfo&) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (options.count != 0 && printed >= options.count) return;
+        print_line(to_json(msg, non_finite));
+        ++printed;
+        if (options.count != 0 && printed >= options.count) shutdown.request();
+      });
       const auto start = Clock::now();
       while (!shutdown.wait_for(std::chrono::milliseconds(50))) {
         if (options.timeout_s > 0.0 && seconds_since(start) >= options.timeout_s) {
@@ -240,18 +239,17 @@ int run_topic_echo(const TopicEchoOptions& options) {
 }
 
 int run_topic_hz(const TopicHzOptions& options) {
-  const TopicInfo* topic = find_topic(options.topic);
+  const dds::TopicInfo* topic = dds::find_topic(options.topic);
   if (topic == nullptr) return unknown_topic(options.topic);
   return run_guarded([&] {
     dds::ShutdownSignal shutdown;
     route_fastdds_log_to_stderr();
     ArrivalLog log(options.window);
-    return with_topic_type(topic->type, [&](auto tag) {
-      using PubSub = typename decltype(tag)::Type;
-      using Message = typename PubSub::type;
+    return dds::with_topic(*topic, [&](auto descriptor) {
+      using Topic = decltype(descriptor);
+      using Message = typename Topic::Type;
       dds::Node node(node_options(options.dds, "pasillo-topic-hz"));
-      node.make_reader<PubSub>(
-          topic->name, topic->qos_profile,
+      node.make_reader<Topic>(
           [&](const Message& /*msg*/, const fdds::SampleInfo& /*info*/) { log.add(Clock::now()); });
       const auto start = Clock::now();
       auto next_print = start + std::chrono::seconds(1);
@@ -277,7 +275,7 @@ int run_topic_hz(const TopicHzOptions& options) {
 }
 
 int run_topic_pub(const TopicPubOptions& options) {
-  const TopicInfo* topic = find_topic(options.topic);
+  const dds::TopicInfo* topic = dds::find_topic(options.topic);
   if (topic == nullptr) return unknown_topic(options.topic);
   nlohmann::json json;
   try {
@@ -285,21 +283,21 @@ int run_topic_pub(const TopicPubOptions& options) {
   } catch (const nlohmann::json::parse_error& e) {
     return fail("invalid JSON for " + options.topic + ": " + e.what(), kExitBadInput);
   }
-  return with_topic_type(topic->type, [&](auto tag) {
-    using PubSub = typename decltype(tag)::Type;
-    using Message = typename PubSub::type;
+  return dds::with_topic(*topic, [&](auto descriptor) {
+    using Topic = decltype(descriptor);
+    using Message = typename Topic::Type;
     Message msg;
     try {
       from_json(json, &msg);
     } catch (const JsonFieldError& e) {
-      return fail(std::string(topic->name) + " (" + topic->type_label + "): " + e.what(),
+      return fail(std::string(topic->name) + " (" + topic->type_name + "): " + e.what(),
                   kExitBadInput);
     }
     return run_guarded([&] {
       dds::ShutdownSignal shutdown;
       route_fastdds_log_to_stderr();
       dds::Node node(node_options(options.dds, "pasillo-topic-pub"));
-      dds::Writer<PubSub>* writer = node.make_writer<PubSub>(topic->name, topic->qos_profile);
+      auto* writer = node.make_writer<Topic>();
       if (wait_matched([&] { return writer->matched(); }, options.timeout_s, shutdown)) {
         // The reader may not have matched this writer yet (discovery is not symmetric):
         // give it a moment, so that a best-effort first sample is not dropped.

@@ -236,6 +236,61 @@ struct Fields<pasillo::msg::LinkStatus> {
   }
 };
 
+template <>
+struct Fields<pasillo::msg::SimState> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("stamp", m.stamp());
+    v("sim_time_s", m.sim_time_s());
+    v("scenario", m.scenario());
+    v("seed", m.seed());
+    v("x_m", m.x_m());
+    v("y_m", m.y_m());
+    v("yaw_rad", m.yaw_rad());
+    v("yaw_rate_rad_s", m.yaw_rate_rad_s());
+    v("speed_m_s", m.speed_m_s());
+    v("pulse_us", m.pulse_us());
+    v("clearance_m", m.clearance_m());
+    v("min_clearance_m", m.min_clearance_m());
+    v("collision", m.collision());
+    v("progress", m.progress());
+    v("goal_reached", m.goal_reached());
+    v("finished", m.finished());
+  }
+};
+
+template <>
+struct Fields<pasillo::msg::SimSegment> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("a", m.a());
+    v("b", m.b());
+  }
+};
+
+template <>
+struct Fields<pasillo::msg::SimCircle> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("centre", m.centre());
+    v("radius_m", m.radius_m());
+  }
+};
+
+template <>
+struct Fields<pasillo::msg::SimWorld> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("scenario", m.scenario());
+    v("seed", m.seed());
+    v("walls", m.walls());
+    v("circles", m.circles());
+    v("goal", m.goal());
+    v("centre_line", m.centre_line());
+    v("footprint_radius_m", m.footprint_radius_m());
+  }
+};
+
 template <class T>
 struct IsVector : std::false_type {};
 template <class E>
@@ -272,7 +327,10 @@ ordered_json write_value(const T& value, NonFinite non_finite) {
   if constexpr (std::is_same_v<T, bool>) {
     return ordered_json(value);
   } else if constexpr (std::is_floating_point_v<T>) {
-    if (std::isfinite(value)) return ordered_json(float_as_double(static_cast<float>(value)));
+    if (std::isfinite(value)) {
+      if constexpr (std::is_same_v<T, float>) return ordered_json(float_as_double(value));
+      return ordered_json(static_cast<double>(value));
+    }
     if (non_finite == NonFinite::kNull) return ordered_json(nullptr);
     if (std::isnan(value)) return ordered_json("nan");
     return ordered_json(value > 0 ? "inf" : "-inf");
@@ -366,7 +424,7 @@ void read_float(const json& j, const std::string& path, T* out) {
   } else if (j.is_number()) {
     const double v = j.get<double>();
     if (std::fabs(v) > static_cast<double>(std::numeric_limits<T>::max())) {
-      fail(path, "out of range of a 32-bit float", j);
+      fail(path, std::is_same_v<T, float> ? "out of range of a 32-bit float" : "out of range", j);
     }
     *out = static_cast<T>(v);
   } else if (j.is_string()) {
@@ -444,6 +502,12 @@ ordered_json to_json(const pasillo::msg::FirmwareTelemetry& msg, NonFinite non_f
 ordered_json to_json(const pasillo::msg::LinkStatus& msg, NonFinite non_finite) {
   return write_value(msg, non_finite);
 }
+ordered_json to_json(const pasillo::msg::SimState& msg, NonFinite non_finite) {
+  return write_value(msg, non_finite);
+}
+ordered_json to_json(const pasillo::msg::SimWorld& msg, NonFinite non_finite) {
+  return write_value(msg, non_finite);
+}
 
 void from_json(const json& value, sensor_msgs::msg::LaserScan* msg) {
   read_value(value, "", msg);
@@ -467,6 +531,12 @@ void from_json(const json& value, pasillo::msg::FirmwareTelemetry* msg) {
   read_value(value, "", msg);
 }
 void from_json(const json& value, pasillo::msg::LinkStatus* msg) {
+  read_value(value, "", msg);
+}
+void from_json(const json& value, pasillo::msg::SimState* msg) {
+  read_value(value, "", msg);
+}
+void from_json(const json& value, pasillo::msg::SimWorld* msg) {
   read_value(value, "", msg);
 }
 

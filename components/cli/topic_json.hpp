@@ -15,6 +15,8 @@
 #include "pasillo/msg/LinkStatus.h"
 #include "pasillo/msg/NavTelemetry.h"
 #include "pasillo/msg/NavigatorSelect.h"
+#include "pasillo/msg/SimState.h"
+#include "pasillo/msg/SimWorld.h"
 #include "pasillo/msg/YawCommand.h"
 #include "sensor_msgs/msg/LaserScan.h"
 
@@ -50,6 +52,10 @@ nlohmann::ordered_json to_json(const pasillo::msg::LaserState& msg, NonFinite no
 nlohmann::ordered_json to_json(const pasillo::msg::FirmwareTelemetry& msg, NonFinite non_finite);
 /// pasillo/msg/LinkStatus as a JSON object.
 nlohmann::ordered_json to_json(const pasillo::msg::LinkStatus& msg, NonFinite non_finite);
+/// pasillo/msg/SimState as a JSON object.
+nlohmann::ordered_json to_json(const pasillo::msg::SimState& msg, NonFinite non_finite);
+/// pasillo/msg/SimWorld as a JSON object.
+nlohmann::ordered_json to_json(const pasillo::msg::SimWorld& msg, NonFinite non_finite);
 
 /// Sets the fields of msg present in json (others keep their values); throws
 /// JsonFieldError on an unknown field, a wrong type or an out-of-range number.
@@ -68,6 +74,10 @@ void from_json(const nlohmann::json& json, pasillo::msg::LaserState* msg);
 void from_json(const nlohmann::json& json, pasillo::msg::FirmwareTelemetry* msg);
 /// As above, for pasillo/msg/LinkStatus.
 void from_json(const nlohmann::json& json, pasillo::msg::LinkStatus* msg);
+/// As above, for pasillo/msg/SimState.
+void from_json(const nlohmann::json& json, pasillo::msg::SimState* msg);
+/// As above, for pasillo/msg/SimWorld.
+void from_json(const nlohmann::json& json, pasillo::msg::SimWorld* msg);
 
 }  // namespace cli
 }  // namespace pasillo

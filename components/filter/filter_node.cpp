@@ -2,6 +2,7 @@
 #include "components/filter/filter_node.hpp"
 
 #include "components/common/dds/conversions.hpp"
+#include "components/common/dds/topics.hpp"
 
 namespace pasillo {
 namespace filter {
@@ -11,15 +12,13 @@ FilterNode::FilterNode(const core::MedianFilterConfig& config, const dds::NodeOp
     : config_(config), log_(std::move(logger)) {
   ranges_.resize(core::kMaxScanReadings);
   node_ = std::make_unique<dds::Node>(options);
-  writer_ = node_->make_writer<sensor_msgs::msg::LaserScanPubSubType>(kScanFilteredTopic,
-                                                                      kSensorDataProfile);
-  reader_ = node_->make_reader<sensor_msgs::msg::LaserScanPubSubType>(
-      kScanTopic, kSensorDataProfile,
+  writer_ = node_->make_writer<dds::ScanFilteredTopic>();
+  reader_ = node_->make_reader<dds::ScanTopic>(
       [this](const sensor_msgs::msg::LaserScan& msg, const eprosima::fastdds::dds::SampleInfo&) {
         on_scan(msg);
       });
   log_->info("started domain={} half_window={} in={} out={}", node_->domain_id(),
-             config_.half_window, kScanTopic, kScanFilteredTopic);
+             config_.half_window, dds::ScanTopic::name, dds::ScanFilteredTopic::name);
 }
 
 FilterNode::~FilterNode() {
@@ -69,7 +68,7 @@ void FilterNode::on_scan(const sensor_msgs::msg::LaserScan& msg) {
   } else {
     const uint64_t n = ++write_failed_;
     if (n <= 10 || n % 100 == 0)
-      log_->warn("write_failed topic={} total={}", kScanFilteredTopic, n);
+      log_->warn("write_failed topic={} total={}", dds::ScanFilteredTopic::name, n);
   }
 }
 

@@ -18,13 +18,6 @@
 namespace pasillo {
 namespace filter {
 
-/// Input topic (ROS 2 mapping of /scan).
-constexpr const char* kScanTopic = "rt/scan";
-/// Output topic (ROS 2 mapping of /scan_filtered).
-constexpr const char* kScanFilteredTopic = "rt/scan_filtered";
-/// QoS profile of both topics (deploy/profiles/qos.xml).
-constexpr const char* kSensorDataProfile = "sensor_data";
-
 /// What the node has done since it started [scans].
 struct FilterCounters {
   uint64_t received;      ///< scans taken from rt/scan

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "components/common/dds/conversions.hpp"
+#include "components/common/dds/topics.hpp"
 
 namespace pasillo {
 namespace laser {
@@ -13,14 +14,6 @@ namespace {
 
 namespace cmd = pasillo::msg::LaserCommand_Constants;
 constexpr int kPollMs = 50;  // driver thread wake-up while streaming [ms]
-
-builtin_interfaces::msg::Time time_of(double seconds) {
-  builtin_interfaces::msg::Time t;
-  const double whole = std::floor(seconds);
-  t.sec(static_cast<int32_t>(whole));
-  t.nanosec(static_cast<uint32_t>(std::lround((seconds - whole) * 1e9)) % 1000000000u);
-  return t;
-}
 
 const char* state_name(LaserStateKind s) {
   switch (s) {
@@ -37,11 +30,9 @@ LaserNode::LaserNode(const LaserOptions& options, const SessionConfig& session,
                      const dds::NodeOptions& node_options, std::shared_ptr<spdlog::logger> logger)
     : options_(options), session_config_(session), log_(std::move(logger)) {
   node_ = std::make_unique<dds::Node>(node_options);
-  scan_writer_ =
-      node_->make_writer<sensor_msgs::msg::LaserScanPubSubType>(kScanTopic, "sensor_data");
-  state_writer_ = node_->make_writer<pasillo::msg::LaserStatePubSubType>(kStateTopic, "state");
-  command_reader_ = node_->make_reader<pasillo::msg::LaserCommandPubSubType>(
-      kCommandTopic, "command",
+  scan_writer_ = node_->make_writer<dds::ScanTopic>();
+  state_writer_ = node_->make_writer<dds::LaserStateTopic>();
+  command_reader_ = node_->make_reader<dds::LaserCmdTopic>(
       [this](const pasillo::msg::LaserCommand& msg, const eprosima::fastdds::dds::SampleInfo&) {
         on_command(msg);
       });
@@ -132,7 +123,7 @@ void LaserNode::publish_scan(const ScanSample& sample) {
                             sample.geometry.range_min_m,
                             sample.geometry.range_max_m};
   dds::to_laser_scan(view, &scan_msg_);
-  scan_msg_.header().stamp(time_of(sample.stamp_s));
+  scan_msg_.header().stamp(dds::time_from_seconds(sample.stamp_s));
   scan_msg_.header().frame_id(options_.frame_id);
   scan_msg_.time_increment(sample.geometry.time_increment_s);
   scan_msg_.scan_time(sample.geometry.scan_time_s);

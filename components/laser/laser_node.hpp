@@ -27,10 +27,6 @@
 namespace pasillo {
 namespace laser {
 
-constexpr const char* kScanTopic = "rt/scan";
-constexpr const char* kCommandTopic = "rt/laser_cmd";
-constexpr const char* kStateTopic = "rt/laser_state";
-
 /// Driver settings beyond the SCIP session's.
 struct LaserOptions {
   std::string device;              ///< serial device (or the emulator's pty link)

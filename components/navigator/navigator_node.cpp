@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "components/common/dds/conversions.hpp"
+#include "components/common/dds/topics.hpp"
 
 namespace pasillo {
 namespace navigator {
@@ -16,10 +17,6 @@ constexpr auto kWorkerTick = std::chrono::milliseconds(10);  // hold and writer-
 
 double monotonic_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-double stamp_seconds(const builtin_interfaces::msg::Time& t) {
-  return static_cast<double>(t.sec()) + 1e-9 * static_cast<double>(t.nanosec());
 }
 
 }  // namespace
@@ -44,17 +41,14 @@ NavigatorNode::NavigatorNode(const core::NavigatorConfig& config, const Navigato
   yaw_msg_.source() = identity_.id;
   telemetry_msg_.source() = identity_.id;
   node_ = std::make_unique<dds::Node>(options);
-  yaw_writer_ = node_->make_writer<pasillo::msg::YawCommandPubSubType>(kYawTopic, "yaw_cmd");
+  yaw_writer_ = node_->make_writer<dds::YawCmdTopic>();
   set_strength(policy_.role().strength);  // at start: set_qos counts on every profile
-  telemetry_writer_ =
-      node_->make_writer<pasillo::msg::NavTelemetryPubSubType>(kTelemetryTopic, "telemetry");
-  select_reader_ = node_->make_reader<pasillo::msg::NavigatorSelectPubSubType>(
-      kSelectTopic, "select",
+  telemetry_writer_ = node_->make_writer<dds::NavTelemetryTopic>();
+  select_reader_ = node_->make_reader<dds::NavSelectTopic>(
       [this](const pasillo::msg::NavigatorSelect& msg, const eprosima::fastdds::dds::SampleInfo&) {
         on_select(msg);
       });
-  scan_reader_ = node_->make_reader<sensor_msgs::msg::LaserScanPubSubType>(
-      kScanFilteredTopic, "sensor_data",
+  scan_reader_ = node_->make_reader<dds::ScanFilteredTopic>(
       [this](const sensor_msgs::msg::LaserScan& msg, const eprosima::fastdds::dds::SampleInfo&) {
         on_scan(msg);
       });
@@ -170,7 +164,7 @@ void NavigatorNode::on_scan(const sensor_msgs::msg::LaserScan& msg) {
   ++scans_;
   core::ScanView view{};
   const dds::ScanCheck check = dds::to_scan_view(msg, &view);
-  const double stamp_s = stamp_seconds(msg.header().stamp());
+  const double stamp_s = dds::to_seconds(msg.header().stamp());
   double dt = last_stamp_s_ < 0.0 ? kDefaultPeriodS : stamp_s - last_stamp_s_;
   if (!(dt > 0.0) || dt > kMaxPeriodS) dt = kDefaultPeriodS;
   core::Status status = core::Status::kInvalidArgument;

@@ -28,11 +28,6 @@
 namespace pasillo {
 namespace navigator {
 
-constexpr const char* kScanFilteredTopic = "rt/scan_filtered";
-constexpr const char* kYawTopic = "rt/yaw_cmd";
-constexpr const char* kTelemetryTopic = "rt/nav_telemetry";
-constexpr const char* kSelectTopic = "rt/nav_select";
-
 /// Who this navigator is.
 struct NavigatorIdentity {
   std::string id = "nav";          ///< written as YawCommand.source; target of rt/nav_select

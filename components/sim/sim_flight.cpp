@@ -11,6 +11,7 @@
 #include <cmath>
 #include <utility>
 
+#include "components/common/dds/topics.hpp"
 #include "components/sim/sim_messages.hpp"
 #include "components/sim/sim_scan_source.hpp"
 #include "core/link/messages.hpp"
@@ -76,11 +77,10 @@ void SimFlight::open() {
   }
 
   node_ = std::make_unique<dds::Node>(node_options_);
-  state_writer_ = node_->make_writer<pasillo::msg::SimStatePubSubType>("rt/sim_state", "telemetry");
-  world_writer_ = node_->make_writer<pasillo::msg::SimWorldPubSubType>("rt/sim_world", "state");
+  state_writer_ = node_->make_writer<dds::SimStateTopic>();
+  world_writer_ = node_->make_writer<dds::SimWorldTopic>();
   world_writer_->write(make_world_message(scenario_, options_.label));
-  node_->make_reader<pasillo::msg::NavTelemetryPubSubType>(
-      "rt/nav_telemetry", "telemetry",
+  node_->make_reader<dds::NavTelemetryTopic>(
       [this](const pasillo::msg::NavTelemetry& m, const eprosima::fastdds::dds::SampleInfo&) {
         navigator_seen_.store(true);
         if (m.situation() != static_cast<uint8_t>(core::Situation::kBlocked)) return;

@@ -2,9 +2,10 @@
 #include "components/sim/sim_messages.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
+
+#include "components/common/dds/conversions.hpp"
 
 namespace pasillo {
 namespace simproc {
@@ -56,10 +57,7 @@ pasillo::msg::SimWorld make_world_message(const sim::Scenario& scenario, const s
 void fill_state_message(const std::string& name, uint64_t seed, const sim::VehicleState& vehicle,
                         double speed_m_s, double pulse_us, const FlightStatus& status,
                         pasillo::msg::SimState* out) {
-  const auto now = std::chrono::system_clock::now().time_since_epoch();
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now).count();
-  out->stamp().sec(static_cast<int32_t>(ns / 1000000000));
-  out->stamp().nanosec(static_cast<uint32_t>(ns % 1000000000));
+  out->stamp(dds::now_time());
   out->sim_time_s(status.time_s);
   if (out->scenario() != name) out->scenario(name);
   out->seed(static_cast<uint32_t>(seed));

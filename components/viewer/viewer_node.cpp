@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "components/common/dds/topics.hpp"
 #include "components/viewer/keys.hpp"
 #include "components/viewer/labels.hpp"
 
@@ -26,12 +27,9 @@ double age_s(Clock::time_point at, Clock::time_point now) {
 ViewerNode::ViewerNode(const dds::NodeOptions& options, std::shared_ptr<spdlog::logger> logger)
     : log_(std::move(logger)) {
   node_ = std::make_unique<dds::Node>(options);
-  select_writer_ =
-      node_->make_writer<pasillo::msg::NavigatorSelectPubSubType>("rt/nav_select", "select");
-  laser_writer_ =
-      node_->make_writer<pasillo::msg::LaserCommandPubSubType>("rt/laser_cmd", "command");
-  node_->make_reader<sensor_msgs::msg::LaserScanPubSubType>(
-      "rt/scan_filtered", "sensor_data",
+  select_writer_ = node_->make_writer<dds::NavSelectTopic>();
+  laser_writer_ = node_->make_writer<dds::LaserCmdTopic>();
+  node_->make_reader<dds::ScanFilteredTopic>(
       [this](const sensor_msgs::msg::LaserScan& m, const SampleInfo&) {
         {
           std::lock_guard<std::mutex> lock(mutex_);
@@ -42,8 +40,7 @@ ViewerNode::ViewerNode(const dds::NodeOptions& options, std::shared_ptr<spdlog::
         }
         data_cv_.notify_all();
       });
-  node_->make_reader<pasillo::msg::NavTelemetryPubSubType>(
-      "rt/nav_telemetry", "telemetry",
+  node_->make_reader<dds::NavTelemetryTopic>(
       [this](const pasillo::msg::NavTelemetry& m, const SampleInfo&) {
         {
           std::lock_guard<std::mutex> lock(mutex_);
@@ -55,36 +52,35 @@ ViewerNode::ViewerNode(const dds::NodeOptions& options, std::shared_ptr<spdlog::
         }
         data_cv_.notify_all();
       });
-  node_->make_reader<pasillo::msg::YawCommandPubSubType>(
-      "rt/yaw_cmd", "yaw_cmd", [this](const pasillo::msg::YawCommand& m, const SampleInfo&) {
+  node_->make_reader<dds::YawCmdTopic>(
+      [this](const pasillo::msg::YawCommand& m, const SampleInfo&) {
         std::lock_guard<std::mutex> lock(mutex_);
         yaw_ = m;
         yaw_at_ = Clock::now();
         ++counters_.yaw;
       });
-  node_->make_reader<pasillo::msg::LaserStatePubSubType>(
-      "rt/laser_state", "state", [this](const pasillo::msg::LaserState& m, const SampleInfo&) {
+  node_->make_reader<dds::LaserStateTopic>(
+      [this](const pasillo::msg::LaserState& m, const SampleInfo&) {
         std::lock_guard<std::mutex> lock(mutex_);
         laser_ = m;
         ++counters_.laser_state;
       });
-  node_->make_reader<pasillo::msg::FirmwareTelemetryPubSubType>(
-      "rt/firmware_telemetry", "telemetry",
+  node_->make_reader<dds::FirmwareTelemetryTopic>(
       [this](const pasillo::msg::FirmwareTelemetry& m, const SampleInfo&) {
         std::lock_guard<std::mutex> lock(mutex_);
         firmware_ = m;
         firmware_at_ = Clock::now();
         ++counters_.firmware;
       });
-  node_->make_reader<pasillo::msg::LinkStatusPubSubType>(
-      "rt/link_status", "telemetry", [this](const pasillo::msg::LinkStatus& m, const SampleInfo&) {
+  node_->make_reader<dds::LinkStatusTopic>(
+      [this](const pasillo::msg::LinkStatus& m, const SampleInfo&) {
         std::lock_guard<std::mutex> lock(mutex_);
         link_ = m;
         link_at_ = Clock::now();
         ++counters_.link;
       });
-  node_->make_reader<pasillo::msg::SimStatePubSubType>(
-      "rt/sim_state", "telemetry", [this](const pasillo::msg::SimState& m, const SampleInfo&) {
+  node_->make_reader<dds::SimStateTopic>(
+      [this](const pasillo::msg::SimState& m, const SampleInfo&) {
         std::lock_guard<std::mutex> lock(mutex_);
         sim_ = m;
         sim_at_ = Clock::now();
@@ -97,8 +93,8 @@ ViewerNode::ViewerNode(const dds::NodeOptions& options, std::shared_ptr<spdlog::
           trajectory_.push_back(WorldPoint{m.x_m(), m.y_m()});
         }
       });
-  node_->make_reader<pasillo::msg::SimWorldPubSubType>(
-      "rt/sim_world", "state", [this](const pasillo::msg::SimWorld& m, const SampleInfo&) {
+  node_->make_reader<dds::SimWorldTopic>(
+      [this](const pasillo::msg::SimWorld& m, const SampleInfo&) {
         std::lock_guard<std::mutex> lock(mutex_);
         if (world_ && (world_->scenario() != m.scenario() || world_->seed() != m.seed())) {
           trajectory_.clear();  // a new run
@@ -163,17 +159,18 @@ ViewerCounters ViewerNode::counters() const {
 
 void ViewerNode::send_method(uint8_t method) {
   const bool ok = select_writer_->write(method_selection(method));
-  log_->info("sent topic=rt/nav_select method={} target=all ok={}", method_label(method), ok);
+  log_->info("sent topic={} method={} target=all ok={}", dds::NavSelectTopic::name,
+             method_label(method), ok);
 }
 
 void ViewerNode::send_navigator(const std::string& id) {
   const bool ok = select_writer_->write(navigator_selection(id));
-  log_->info("sent topic=rt/nav_select target={} active=true ok={}", id, ok);
+  log_->info("sent topic={} target={} active=true ok={}", dds::NavSelectTopic::name, id, ok);
 }
 
 void ViewerNode::send_laser(uint8_t command) {
   const bool ok = laser_writer_->write(laser_command(command));
-  log_->info("sent topic=rt/laser_cmd command={} ok={}", command, ok);
+  log_->info("sent topic={} command={} ok={}", dds::LaserCmdTopic::name, command, ok);
 }
 
 }  // namespace viewer

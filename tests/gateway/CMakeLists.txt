@@ -1,10 +1,15 @@
 # The gateway and the XBee emulator: link logic on a fake clock, conversions and
 # settings, one virtual radio in process; then the real processes on ptys.
 pasillo_add_test(test_gateway_link
-  SOURCES test_setpoint_scheduler.cpp test_link_session.cpp test_link_conversions.cpp
-          test_link_session_signing.cpp
+  SOURCES test_setpoint_scheduler.cpp test_link_session.cpp test_link_session_signing.cpp
   LIBS pasillo_gateway_link)
-target_compile_definitions(test_gateway_link PRIVATE PASILLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The link library is free of DDS: its test binary needs no Fast DDS library.
+add_test(NAME gateway_link_without_dds
+  COMMAND sh -c "readelf -d \"$1\" | grep NEEDED; ! readelf -d \"$1\" | grep -E 'NEEDED.*(fastrtps|fastcdr)'"
+          sh $<TARGET_FILE:test_gateway_link>)
+pasillo_add_test(test_link_conversions SOURCES test_link_conversions.cpp
+  LIBS pasillo_link_conversions pasillo::dds)
+target_compile_definitions(test_link_conversions PRIVATE PASILLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 pasillo_add_test(test_xbee_radio SOURCES test_xbee_radio.cpp LIBS pasillo_xbee_emulator)
 
@@ -34,5 +39,4 @@ endif()
 find_package(nlohmann_json 3 REQUIRED)
 pasillo_add_test(test_gateway_topic_json
   SOURCES test_topic_json.cpp ${PROJECT_SOURCE_DIR}/components/cli/topic_json.cpp
-          ${PROJECT_SOURCE_DIR}/components/cli/topic_table.cpp
   LIBS pasillo::dds nlohmann_json::nlohmann_json)

@@ -8,9 +8,11 @@
 #include <fstream>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "components/common/dds/config.hpp"
 #include "components/common/dds/link_conversions.hpp"
+#include "core/link/neutral_setpoint.hpp"
 #include "gateway/gateway_config.hpp"
 
 namespace pasillo {
@@ -60,11 +62,78 @@ TEST(LinkConversions, NonFiniteOrUnknownCodesAreRejectedAndNothingWritten) {
 }
 
 TEST(LinkConversions, NeutralSetpoint) {
-  const core::link::YawSetpoint n = dds::neutral_setpoint(77);
+  const core::link::YawSetpoint n = core::link::neutral_setpoint(77);
   EXPECT_EQ(n.yaw_rad, 0.0f);
   EXPECT_EQ(n.yaw_rate_limit_rad_s, 0.0f);
   EXPECT_EQ(n.situation, pasillo::msg::YawCommand_Constants::SITUATION_NO_VALID_DATA);
   EXPECT_EQ(n.stamp_ms, 77u);
+  EXPECT_EQ(n.method, pasillo::msg::YawCommand_Constants::METHOD_AXIS);
+}
+
+TEST(LinkConversions, LinkStatusFromSessionAndNode) {
+  gateway::GatewayConfig config;
+  config.device = "/dev/fake";
+  std::vector<uint8_t> wire;
+  gateway::LinkSession session(
+      config, 1,
+      [&](const uint8_t* d, size_t n) {
+        wire.insert(wire.end(), d, d + n);
+        return true;
+      },
+      gateway::LinkHandlers{});
+  session.set_connected(true);
+  session.tick(1, 500);  // a neutral set-point and the first heartbeat
+  dds::LinkNodeStatus node;
+  node.transport = "xbee";
+  node.device = config.device;
+  node.connected = true;
+  node.reconnects = 3;
+  node.commands_received = 7;
+  node.commands_rejected = 2;
+  node.laser_commands_rejected = 1;
+  node.owner_source = "nav-a";
+  node.owner_strength = 1000;
+  node.deadline_missed_dds = 4;
+  builtin_interfaces::msg::Time stamp;
+  stamp.sec(12);
+  pasillo::msg::LinkStatus m;
+  dds::to_link_status(session, node, 5, stamp, &m);
+  EXPECT_EQ(m.stamp().sec(), 12);
+  EXPECT_EQ(m.transport(), "xbee");
+  EXPECT_EQ(m.device(), "/dev/fake");
+  EXPECT_TRUE(m.connected());
+  EXPECT_EQ(m.reconnects(), 3u);
+  EXPECT_EQ(m.frames_sent(), 2u);
+  EXPECT_EQ(m.setpoints_sent(), 1u);
+  EXPECT_EQ(m.neutral_sent(), 1u);
+  EXPECT_EQ(m.heartbeats_sent(), 1u);
+  EXPECT_EQ(m.frames_bad(), 0u);
+  EXPECT_EQ(m.messages_bad(), 0u);
+  EXPECT_EQ(m.commands_received(), 7u);
+  EXPECT_EQ(m.commands_rejected(), 2u);
+  EXPECT_EQ(m.laser_commands_rejected(), 1u);
+  EXPECT_EQ(m.yaw_owner_source(), "nav-a");
+  EXPECT_EQ(m.yaw_owner_strength(), 1000);
+  EXPECT_EQ(m.deadline_missed_dds(), 4u);
+  EXPECT_TRUE(m.deadline_alarm());  // a session starts in alarm
+  EXPECT_TRUE(std::isnan(m.rtt_last_ms()));
+  EXPECT_TRUE(std::isnan(m.rtt_mean_ms()));
+  EXPECT_EQ(m.rtt_samples(), 0u);
+  EXPECT_TRUE(std::isinf(m.last_command_age_ms()));
+
+  // A command clears the alarm and starts the age; garbage bytes are counted by reason.
+  session.on_yaw_command(core::link::YawSetpoint{0.5f, 1.0f, 9, 0, 2}, 10);
+  session.tick(10, 510);
+  const uint8_t garbage[] = {0x01, 0x02, 0x03};
+  session.on_bytes(garbage, sizeof(garbage), 20);
+  dds::to_link_status(session, node, 60, stamp, &m);
+  EXPECT_FALSE(m.deadline_alarm());
+  EXPECT_EQ(m.setpoints_sent(), 2u);
+  EXPECT_EQ(m.neutral_sent(), 1u);
+  EXPECT_FLOAT_EQ(m.last_command_age_ms(), 50.0f);
+  EXPECT_EQ(m.frames_bad(), session.frame_stats().total_rejected());
+  EXPECT_EQ(m.frames_rejected_garbage(),
+            session.frame_stats().rejected[static_cast<size_t>(core::link::FrameReject::kGarbage)]);
 }
 
 TEST(LinkConversions, LaserCommands) {

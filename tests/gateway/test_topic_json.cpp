@@ -1,13 +1,13 @@
 // `pasillo topic echo/pub` support of the gateway's topic types: rt/firmware_telemetry
-// and rt/link_status are registered (name, type, QoS profile) and every field of both
-// round-trips through JSON (components/cli/topic_json.cpp, compiled into this test).
+// and rt/link_status are in the topic table (name, type, QoS profile) and every field of
+// both round-trips through JSON (components/cli/topic_json.cpp, compiled into this test).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
 #include "components/cli/topic_json.hpp"
-#include "components/cli/topic_table.hpp"
+#include "components/common/dds/topics.hpp"
 
 namespace pasillo {
 namespace {
@@ -44,20 +44,18 @@ std::string round_trip(const char* text) {
 }
 
 TEST(GatewayTopics, AreRegisteredWithTheirTypesAndProfiles) {
-  const cli::TopicInfo* t = cli::find_topic("rt/firmware_telemetry");
+  const dds::TopicInfo* t = dds::find_topic("rt/firmware_telemetry");
   ASSERT_NE(t, nullptr);
-  EXPECT_EQ(t->type, cli::TopicType::kFirmwareTelemetry);
-  EXPECT_STREQ(t->type_label, "pasillo/msg/FirmwareTelemetry");
-  EXPECT_STREQ(t->qos_profile, "telemetry");
-  const cli::TopicInfo* s = cli::find_topic("rt/link_status");
+  EXPECT_STREQ(t->type_name, "pasillo/msg/FirmwareTelemetry");
+  EXPECT_STREQ(t->qos, "telemetry");
+  const dds::TopicInfo* s = dds::find_topic("rt/link_status");
   ASSERT_NE(s, nullptr);
-  EXPECT_EQ(s->type, cli::TopicType::kLinkStatus);
-  EXPECT_STREQ(s->type_label, "pasillo/msg/LinkStatus");
-  EXPECT_STREQ(s->qos_profile, "telemetry");
-  EXPECT_NE(cli::known_topic_names().find("rt/link_status"), std::string::npos);
+  EXPECT_STREQ(s->type_name, "pasillo/msg/LinkStatus");
+  EXPECT_STREQ(s->qos, "telemetry");
+  EXPECT_NE(dds::known_topic_names().find("rt/link_status"), std::string::npos);
   // The dispatch reaches the generated type.
-  const int size = cli::with_topic_type(s->type, [](auto tag) {
-    using PubSub = typename decltype(tag)::Type;
+  const int size = dds::with_topic(*s, [](auto descriptor) {
+    using PubSub = typename decltype(descriptor)::PubSubType;
     return PubSub().getName() == std::string("pasillo::msg::dds_::LinkStatus_") ? 1 : 0;
   });
   EXPECT_EQ(size, 1);

@@ -1,14 +1,14 @@
 # pasillo_dds: what every DDS component shares: the Node (participant from the
-# XML profiles in deploy/profiles, typed writers and readers), the IDL <-> core
+# XML profiles in deploy/profiles, typed writers and readers), the topic table, the IDL <-> core
 # conversions, YAML configuration, SIGINT/SIGTERM shutdown and logging.
 find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
 
 add_library(pasillo_dds STATIC
   node.cpp
+  topics.cpp
   participant_environment.cpp
   conversions.cpp
-  link_conversions.cpp
   config.cpp
   shutdown_signal.cpp
   logging.cpp)
@@ -18,3 +18,9 @@ target_link_libraries(pasillo_dds PUBLIC pasillo::core pasillo::idl spdlog::spdl
 target_compile_definitions(pasillo_dds PRIVATE
   PASILLO_PROFILES_DIR="${PROJECT_SOURCE_DIR}/deploy/profiles")
 pasillo_target_warnings(pasillo_dds)
+
+# The gateway's conversions between the topic types and the link session (core link
+# messages, rt/link_status counters): the DDS-free link library below, the IDL types above.
+add_library(pasillo_link_conversions STATIC link_conversions.cpp)
+target_link_libraries(pasillo_link_conversions PUBLIC pasillo::core pasillo::idl pasillo_gateway_link)
+pasillo_target_warnings(pasillo_link_conversions)

@@ -89,6 +89,23 @@ builtin_interfaces::msg::Time now_time() {
   return to_time(std::chrono::system_clock::now());
 }
 
+builtin_interfaces::msg::Time time_from_seconds(double seconds) {
+  double whole = std::floor(seconds);
+  long nsec = std::lround((seconds - whole) * 1e9);
+  if (nsec >= 1000000000L) {  // rounded up to the next second
+    nsec -= 1000000000L;
+    whole += 1.0;
+  }
+  builtin_interfaces::msg::Time t;
+  t.sec(static_cast<int32_t>(whole));
+  t.nanosec(static_cast<uint32_t>(nsec));
+  return t;
+}
+
+double to_seconds(const builtin_interfaces::msg::Time& t) {
+  return static_cast<double>(t.sec()) + 1e-9 * static_cast<double>(t.nanosec());
+}
+
 pasillo::msg::YawCommand to_yaw_command(const core::NavResult& result,
                                         const core::NavigatorConfig& config,
                                         const builtin_interfaces::msg::Time& stamp,

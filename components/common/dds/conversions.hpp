@@ -1,6 +1,7 @@
 // The one place that converts between the IDL topic types and the core types:
 // LaserScan <-> core::ScanView (REP-117 values kept as they are), NavResult ->
-// YawCommand / NavTelemetry, and clock time -> builtin_interfaces Time.
+// YawCommand / NavTelemetry, and time stamps: clock time or seconds <->
+// builtin_interfaces Time.
 #ifndef PASILLO_COMPONENTS_COMMON_DDS_CONVERSIONS_HPP
 #define PASILLO_COMPONENTS_COMMON_DDS_CONVERSIONS_HPP
 
@@ -43,6 +44,11 @@ void to_laser_scan(const core::ScanView& view, sensor_msgs::msg::LaserScan* msg)
 builtin_interfaces::msg::Time to_time(std::chrono::system_clock::time_point t);
 /// The current wall-clock time as a ROS 2 Time.
 builtin_interfaces::msg::Time now_time();
+/// A time in seconds since the epoch (a scan's stamp) as a ROS 2 Time, rounded to the
+/// nanosecond (nanosec always in 0..999999999) [s].
+builtin_interfaces::msg::Time time_from_seconds(double seconds);
+/// A ROS 2 Time as seconds since the epoch [s].
+double to_seconds(const builtin_interfaces::msg::Time& t);
 
 /// The yaw command of one navigator step; rate limit [rad/s] from config.yaw.
 pasillo::msg::YawCommand to_yaw_command(const core::NavResult& result,

@@ -48,16 +48,6 @@ YawCheck to_yaw_setpoint(const pasillo::msg::YawCommand& cmd, core::link::YawSet
   return YawCheck::kOk;
 }
 
-core::link::YawSetpoint neutral_setpoint(uint32_t stamp) {
-  core::link::YawSetpoint sp{};
-  sp.yaw_rad = 0.0f;
-  sp.yaw_rate_limit_rad_s = 0.0f;
-  sp.stamp_ms = stamp;
-  sp.situation = yawc::SITUATION_NO_VALID_DATA;
-  sp.method = yawc::METHOD_AXIS;
-  return sp;
-}
-
 bool to_link_laser_command(const pasillo::msg::LaserCommand& cmd, core::link::LaserCommand* out) {
   switch (cmd.command()) {
     case laserc::INIT: out->action = core::link::LaserAction::kInit; return true;
@@ -104,6 +94,71 @@ void to_nav_telemetry(const core::link::NavSummary& in, const builtin_interfaces
   out->compute_us(in.compute_us);
   out->grid(pasillo::msg::PotentialGrid{});
   out->sequence_number(sequence_number);
+}
+
+void to_link_status(const gateway::LinkSession& session, const LinkNodeStatus& node,
+                    uint32_t now_ms, const builtin_interfaces::msg::Time& stamp,
+                    pasillo::msg::LinkStatus* out) {
+  const gateway::LinkCounters& c = session.counters();
+  const core::link::FrameStats& f = session.frame_stats();
+  const gateway::DeliveryCounters& d = session.delivery();
+  const gateway::RoundTrip& rtt = session.round_trip();
+  const gateway::SetpointScheduler& s = session.scheduler();
+  pasillo::msg::LinkStatus& m = *out;
+  m.stamp(stamp);
+  m.transport().assign(node.transport);
+  m.device().assign(node.device);
+  m.connected(node.connected);
+  m.reconnects(node.reconnects);
+  m.frames_sent(c.frames_sent);
+  m.frames_good(f.good);
+  m.frames_bad(f.total_rejected());
+  using FR = core::link::FrameReject;
+  auto fr = [&](FR r) { return f.rejected[static_cast<size_t>(r)]; };
+  m.frames_rejected_checksum(fr(FR::kChecksum));
+  m.frames_rejected_length(fr(FR::kLength));
+  m.frames_rejected_interrupted(fr(FR::kInterrupted));
+  m.frames_rejected_timeout(fr(FR::kTimeout));
+  m.frames_rejected_bad_escape(fr(FR::kBadEscape));
+  m.frames_rejected_garbage(fr(FR::kGarbage));
+  m.frames_ignored(c.frames_ignored);
+  m.messages_good(c.messages_good);
+  m.messages_bad(c.messages_bad());
+  using MR = core::link::MessageReject;
+  auto mr = [&](MR r) { return c.messages_rejected[static_cast<size_t>(r)]; };
+  m.messages_rejected_too_short(mr(MR::kTooShort));
+  m.messages_rejected_version(mr(MR::kVersion));
+  m.messages_rejected_crc(mr(MR::kCrc));
+  m.messages_rejected_type(mr(MR::kUnknownType));
+  m.messages_rejected_length(mr(MR::kLength));
+  m.messages_rejected_value(mr(MR::kValue));
+  m.messages_rejected_unsigned(mr(MR::kUnsigned));
+  m.messages_rejected_unknown_link(mr(MR::kUnknownLink));
+  m.messages_rejected_bad_tag(mr(MR::kBadTag));
+  m.messages_rejected_replay(mr(MR::kReplay));
+  m.setpoints_sent(c.setpoints_sent);
+  m.neutral_sent(c.neutral_sent);
+  m.heartbeats_sent(c.heartbeats_sent);
+  m.laser_commands_sent(c.laser_commands_sent);
+  m.commands_received(node.commands_received);
+  m.commands_rejected(node.commands_rejected);
+  m.laser_commands_rejected(node.laser_commands_rejected);
+  m.retries(d.retries);
+  m.tx_failures(d.given_up);
+  m.tx_status_timeouts(d.timeouts);
+  m.tx_delivered(d.delivered);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  m.rtt_last_ms(rtt.samples() > 0 ? static_cast<float>(rtt.last_ms()) : nan);
+  m.rtt_mean_ms(rtt.samples() > 0 ? static_cast<float>(rtt.mean_ms()) : nan);
+  m.rtt_samples(rtt.samples());
+  m.yaw_owner_source().assign(node.owner_source);
+  m.yaw_owner_strength(node.owner_strength);
+  m.deadline_alarm(s.alarm());
+  m.deadline_alarms(s.alarms());
+  m.deadline_missed_dds(node.deadline_missed_dds);
+  m.last_command_age_ms(s.has_command()
+                            ? static_cast<float>(gateway::elapsed_ms(s.last_command_ms(), now_ms))
+                            : std::numeric_limits<float>::infinity());
 }
 
 }  // namespace dds

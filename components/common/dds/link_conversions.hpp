@@ -1,16 +1,21 @@
 // The one place that converts between the IDL topic types and the core link
 // messages (core/link/messages.hpp) for the gateway: YawCommand -> YawSetpoint
-// (non-finite values rejected), LaserCommand -> link LaserCommand, and the
-// firmware's FirmwareTelemetry / NavSummary -> their topics.
+// (non-finite values rejected), LaserCommand -> link LaserCommand, the
+// firmware's FirmwareTelemetry / NavSummary -> their topics, and the link
+// session's counters -> rt/link_status. Its own library (pasillo_link_conversions):
+// the link session below it stays free of DDS.
 #ifndef PASILLO_COMPONENTS_COMMON_DDS_LINK_CONVERSIONS_HPP
 #define PASILLO_COMPONENTS_COMMON_DDS_LINK_CONVERSIONS_HPP
 
 #include <cstdint>
+#include <string_view>
 
 #include "builtin_interfaces/msg/Time.h"
 #include "core/link/messages.hpp"
+#include "gateway/link_session.hpp"
 #include "pasillo/msg/FirmwareTelemetry.h"
 #include "pasillo/msg/LaserCommand.h"
+#include "pasillo/msg/LinkStatus.h"
 #include "pasillo/msg/NavTelemetry.h"
 #include "pasillo/msg/YawCommand.h"
 
@@ -37,10 +42,6 @@ const char* yaw_check_name(YawCheck check);
 /// The set-point of a command; *out is written only when the result is kOk.
 YawCheck to_yaw_setpoint(const pasillo::msg::YawCommand& cmd, core::link::YawSetpoint* out);
 
-/// The neutral set-point sent when no valid command arrived within the deadline: yaw 0,
-/// no rate limit, situation NO_VALID_DATA, method axis, stamp `stamp` [ms].
-core::link::YawSetpoint neutral_setpoint(uint32_t stamp);
-
 /// The link laser command of an rt/laser_cmd sample; false for an unknown command code.
 bool to_link_laser_command(const pasillo::msg::LaserCommand& cmd, core::link::LaserCommand* out);
 
@@ -55,6 +56,27 @@ void to_firmware_telemetry(const core::link::FirmwareTelemetry& in, uint16_t seq
 /// grid empty, chosen_gap -1, nearest_m NaN (not carried by the link).
 void to_nav_telemetry(const core::link::NavSummary& in, const builtin_interfaces::msg::Time& stamp,
                       uint32_t sequence_number, pasillo::msg::NavTelemetry* out);
+
+/// What the gateway node knows beside its link session, for rt/link_status.
+struct LinkNodeStatus {
+  std::string_view transport;            ///< "xbee" or "uart"
+  std::string_view device;               ///< serial device
+  bool connected = false;                ///< the device is open
+  uint32_t reconnects = 0;               ///< re-opens after a loss
+  uint32_t commands_received = 0;        ///< valid rt/yaw_cmd samples
+  uint32_t commands_rejected = 0;        ///< rt/yaw_cmd samples refused (YawCheck)
+  uint32_t laser_commands_rejected = 0;  ///< rt/laser_cmd samples with an unknown code
+  std::string_view owner_source;         ///< YawCommand.source of the rt/yaw_cmd owner
+  int32_t owner_strength = -1;           ///< its ownership strength, -1 unknown
+  uint32_t deadline_missed_dds = 0;      ///< the reader's requested-deadline-missed count
+};
+
+/// rt/link_status from the session's counters (frames, messages by reject reason,
+/// set-points, delivery, round trip [ms], NaN without samples, deadline alarm) and the
+/// node's; last_command_age_ms [ms] at now_ms (session clock), inf before any command.
+void to_link_status(const gateway::LinkSession& session, const LinkNodeStatus& node,
+                    uint32_t now_ms, const builtin_interfaces::msg::Time& stamp,
+                    pasillo::msg::LinkStatus* out);
 
 }  // namespace dds
 }  // namespace pasillo

@@ -1,6 +1,6 @@
 // A component's DDS participant, created from a Fast DDS XML profile, with
-// typed writers and readers made by topic name and QoS profile name (QoS lives
-// in deploy/profiles/qos.xml, never in code).
+// typed writers and readers made from a topic descriptor of topics.hpp (name, type
+// and QoS profile written once there; QoS lives in deploy/profiles/qos.xml).
 #ifndef PASILLO_COMPONENTS_COMMON_DDS_NODE_HPP
 #define PASILLO_COMPONENTS_COMMON_DDS_NODE_HPP
 
@@ -150,7 +150,22 @@ class Node {
   Node(const Node&) = delete;
   Node& operator=(const Node&) = delete;
 
-  /// A writer on topic with the data_writer QoS profile qos_profile; throws DdsError.
+  /// A writer on a topic of the table (topics.hpp: its name, type and QoS profile);
+  /// throws DdsError.
+  template <class Topic>
+  Writer<typename Topic::PubSubType>* make_writer() {
+    return make_writer<typename Topic::PubSubType>(Topic::name, Topic::qos);
+  }
+  /// A reader on a topic of the table; callback runs on a DDS thread; throws DdsError.
+  template <class Topic>
+  Reader<typename Topic::PubSubType>* make_reader(
+      typename Reader<typename Topic::PubSubType>::Callback callback) {
+    return make_reader<typename Topic::PubSubType>(Topic::name, Topic::qos, std::move(callback));
+  }
+
+  /// A writer on topic with the data_writer QoS profile qos_profile (a name known only at
+  /// run time, e.g. in tests of bad profiles; components use the descriptor form); throws
+  /// DdsError.
   template <class PubSubType>
   Writer<PubSubType>* make_writer(const std::string& topic, const std::string& qos_profile) {
     eprosima::fastdds::dds::Topic* t =
@@ -161,8 +176,8 @@ class Node {
     return raw;
   }
 
-  /// A reader on topic with the data_reader QoS profile qos_profile; callback runs on a
-  /// DDS thread; throws DdsError.
+  /// A reader on topic with the data_reader QoS profile qos_profile (see make_writer);
+  /// callback runs on a DDS thread; throws DdsError.
   template <class PubSubType>
   Reader<PubSubType>* make_reader(const std::string& topic, const std::string& qos_profile,
                                   typename Reader<PubSubType>::Callback callback) {

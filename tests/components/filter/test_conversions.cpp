@@ -168,6 +168,27 @@ TEST(Conversions, TimeFromClock) {
   EXPECT_EQ(stamp.nanosec(), 123456789u);
 }
 
+TEST(Conversions, TimeFromAndToSeconds) {
+  const builtin_interfaces::msg::Time t = dds::time_from_seconds(1700000000.25);
+  EXPECT_EQ(t.sec(), 1700000000);
+  EXPECT_EQ(t.nanosec(), 250000000u);
+  EXPECT_DOUBLE_EQ(dds::to_seconds(t), 1700000000.25);
+  // A fraction that rounds up to a whole second carries into sec (nanosec < 1e9).
+  const builtin_interfaces::msg::Time up = dds::time_from_seconds(41.9999999999);
+  EXPECT_EQ(up.sec(), 42);
+  EXPECT_EQ(up.nanosec(), 0u);
+  // Before the epoch: sec floors, nanosec stays positive.
+  const builtin_interfaces::msg::Time before = dds::time_from_seconds(-1.5);
+  EXPECT_EQ(before.sec(), -2);
+  EXPECT_EQ(before.nanosec(), 500000000u);
+  EXPECT_DOUBLE_EQ(dds::to_seconds(before), -1.5);
+  // A clock time and its seconds agree to the nanosecond's rounding.
+  const builtin_interfaces::msg::Time now = dds::now_time();
+  const builtin_interfaces::msg::Time back = dds::time_from_seconds(dds::to_seconds(now));
+  EXPECT_EQ(back.sec(), now.sec());
+  EXPECT_NEAR(static_cast<double>(back.nanosec()), static_cast<double>(now.nanosec()), 1000.0);
+}
+
 TEST(Conversions, NavResultToYawCommandAndTelemetry) {
   // A 2 m corridor with a box ahead: ND finds gaps.
   test::Scene scene = test::corridor(2.0);

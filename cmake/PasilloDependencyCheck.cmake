@@ -1,0 +1,66 @@
+# Layer checks on the CMake link graph: pasillo_forbid_dependency(TARGET LIB...) fails the
+# configure when TARGET links one of the LIBs, directly or through any target it links
+# (PUBLIC, PRIVATE or INTERFACE). The check runs once every target is defined (deferred to
+# the end of the top-level CMakeLists.txt).
+
+# Appends to out_var the link items of target, aliases resolved, $<LINK_ONLY:> unwrapped.
+function(_pasillo_link_items target out_var)
+  set(items)
+  foreach(property LINK_LIBRARIES INTERFACE_LINK_LIBRARIES)
+    get_target_property(value ${target} ${property})
+    if(value)
+      list(APPEND items ${value})
+    endif()
+  endforeach()
+  set(result)
+  foreach(item ${items})
+    string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" item "${item}")
+    if(item MATCHES "^::@" OR item MATCHES "\\$<")
+      continue()  # directory scope markers, other generator expressions
+    endif()
+    if(TARGET ${item})
+      get_target_property(aliased ${item} ALIASED_TARGET)
+      if(aliased)
+        set(item ${aliased})
+      endif()
+    endif()
+    list(APPEND result ${item})
+  endforeach()
+  set(${out_var} ${result} PARENT_SCOPE)
+endfunction()
+
+# The check itself: walks the graph breadth first from target.
+function(_pasillo_check_forbidden target)
+  set(forbidden ${ARGN})
+  set(seen ${target})
+  set(queue ${target})
+  set(path_${target} ${target})
+  while(queue)
+    list(POP_FRONT queue current)
+    if(NOT TARGET ${current})
+      continue()
+    endif()
+    _pasillo_link_items(${current} items)
+    foreach(item ${items})
+      if(item IN_LIST seen)
+        continue()
+      endif()
+      list(APPEND seen ${item})
+      set(path_${item} "${path_${current}} -> ${item}")
+      get_filename_component(leaf "${item}" NAME_WE)
+      foreach(bad ${forbidden})
+        if(item STREQUAL bad OR leaf STREQUAL "lib${bad}")
+          message(FATAL_ERROR "${target} must not depend on ${bad}: ${path_${item}}")
+        endif()
+      endforeach()
+      list(APPEND queue ${item})
+    endforeach()
+  endwhile()
+endfunction()
+
+# Registers the check of target against the forbidden libraries.
+function(pasillo_forbid_dependency target)
+  # A deferred call expands its arguments when it runs: spell them out now.
+  string(JOIN " " libs ${ARGN})
+  cmake_language(EVAL CODE "cmake_language(DEFER DIRECTORY \"${CMAKE_SOURCE_DIR}\" CALL _pasillo_check_forbidden ${target} ${libs})")
+endfunction()
