@@ -1,8 +1,11 @@
 // The topic table against what it names: every QoS profile is a data_writer and a
 // data_reader profile of deploy/profiles/qos.xml and makes a real writer and reader on a
 // fresh loopback domain (which then match), every type name is the generated type's, and
-// the "Topics" table of docs/COMPONENTS.md is the table, row for row.
+// the "Topics" table of docs/COMPONENTS.md is the table, row for row, and every other
+// table row in docs/ that names topics with a type and profile agrees with it.
 #include <gtest/gtest.h>
+
+#include <dirent.h>
 
 #include <fstream>
 #include <regex>
@@ -116,6 +119,41 @@ TEST(TopicTable, ComponentsMdListsExactlyTheTable) {
   }
   EXPECT_EQ(rows, expected_rows) << "the rows of docs/COMPONENTS.md '## Topics' should be:\n"
                                  << expected;
+}
+
+TEST(TopicTable, OtherDocTablesAgree) {
+  // "| `rt/a`, `rt/b` | `type` | `profile` (notes) |": each topic's type (when a full
+  // name) and profile as in the table.
+  const std::regex row(R"(^\| ((?:`rt/\w+`(?:, )?)+) \| `([\w/]+)`(?:, `\w+`)* \| `(\w+)`)");
+  const std::regex name("`(rt/\\w+)`");
+  DIR* dir = opendir(kit::source_path("docs").c_str());
+  ASSERT_NE(dir, nullptr);
+  int checked = 0;
+  while (dirent* e = readdir(dir)) {
+    const std::string file = e->d_name;
+    if (file.size() < 3 || file.compare(file.size() - 3, 3, ".md") != 0) continue;
+    std::istringstream text(read_text("docs/" + file));
+    int line_no = 0;
+    for (std::string line; std::getline(text, line);) {
+      ++line_no;
+      std::smatch m;
+      if (!std::regex_search(line, m, row)) continue;
+      const std::string names = m[1].str();
+      for (auto it = std::sregex_iterator(names.begin(), names.end(), name);
+           it != std::sregex_iterator(); ++it) {
+        const std::string where = "docs/" + file + ":" + std::to_string(line_no);
+        const dds::TopicInfo* t = dds::find_topic((*it)[1].str());
+        ASSERT_NE(t, nullptr) << where << ": unknown topic " << (*it)[1].str();
+        if (m[2].str().find('/') != std::string::npos) {
+          EXPECT_EQ(m[2].str(), t->type_name) << where;
+        }
+        EXPECT_EQ(m[3].str(), t->qos) << where;
+        ++checked;
+      }
+    }
+  }
+  closedir(dir);
+  EXPECT_GE(checked, 20);  // COMPONENTS.md's 11 rows and the gateway's and viewer's tables
 }
 
 }  // namespace
