@@ -1,10 +1,20 @@
-# `pasillo`: the host command line (offline SCIP decoding and navigation, and the live
-# DDS tools: topic list/echo/hz/pub, laser commands, navigator selection).
+# `pasillo`: the host command line. main.cpp parses and dispatches; each family of
+# subcommands is a library of its own with only what it needs (commands.hpp declares
+# their options and entry points):
+#   offline/  scip decode, nav offline, SVG scenes: the core and the log reader, no DDS
+#   rta/      response-time analysis: no DDS
+#   sim/      sim batch: the simulation library and the configuration loaders
+#   live/     topic list/echo/hz/pub, laser, nav select: DDS
+#   launch/   launch files, the process supervisor and `pasillo launch`: no DDS
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+add_subdirectory(offline)
+add_subdirectory(rta)
+add_subdirectory(sim)
+add_subdirectory(live)
 add_subdirectory(launch)
-file(GLOB PASILLO_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(pasillo ${PASILLO_CLI_SOURCES})
-target_link_libraries(pasillo PRIVATE pasillo::core pasillo::dds pasillo_scan_log CLI11::CLI11 pasillo_launch
-                                      nlohmann_json::nlohmann_json pasillo_sim)
+
+add_executable(pasillo main.cpp)
+target_link_libraries(pasillo PRIVATE pasillo_cli_offline pasillo_cli_rta pasillo_cli_sim
+                                      pasillo_cli_live pasillo_cli_launch CLI11::CLI11)
 pasillo_target_warnings(pasillo)

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "components/cli/commands.hpp"
-#include "components/cli/launch_command.hpp"
+#include "components/cli/launch/launch_command.hpp"
 
 namespace {
 

@@ -36,7 +36,4 @@ if(TARGET pasillo_testkit_dds AND TARGET pasillo-firmware-host)
 endif()
 
 # `pasillo topic echo/pub` of the two gateway topic types (the CLI's JSON code, compiled in).
-find_package(nlohmann_json 3 REQUIRED)
-pasillo_add_test(test_gateway_topic_json
-  SOURCES test_topic_json.cpp ${PROJECT_SOURCE_DIR}/components/cli/topic_json.cpp
-  LIBS pasillo::dds nlohmann_json::nlohmann_json)
+pasillo_add_test(test_gateway_topic_json SOURCES test_topic_json.cpp LIBS pasillo_cli_live)

@@ -1,12 +1,12 @@
 // `pasillo topic echo/pub` support of the gateway's topic types: rt/firmware_telemetry
 // and rt/link_status are in the topic table (name, type, QoS profile) and every field of
-// both round-trips through JSON (components/cli/topic_json.cpp, compiled into this test).
+// both round-trips through JSON (components/cli/live/topic_json.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
-#include "components/cli/topic_json.hpp"
+#include "components/cli/live/topic_json.hpp"
 #include "components/common/dds/topics.hpp"
 
 namespace pasillo {

@@ -11,7 +11,7 @@ pasillo_add_test(test_sim SOURCES
 pasillo_add_test(test_sim_closed_loop SOURCES test_closed_loop.cpp LIBS pasillo_sim pasillo_dds)
 
 # `pasillo sim batch` as a process (once the subcommand is part of the CLI).
-if(TARGET pasillo AND EXISTS ${PROJECT_SOURCE_DIR}/components/cli/sim_batch.cpp)
+if(TARGET pasillo AND EXISTS ${PROJECT_SOURCE_DIR}/components/cli/sim/sim_batch.cpp)
   find_package(nlohmann_json 3 REQUIRED)
   pasillo_add_test(test_sim_batch_cli SOURCES test_sim_batch_cli.cpp
     LIBS pasillo_sim pasillo_testkit nlohmann_json::nlohmann_json)

@@ -1,4 +1,4 @@
-// The response-time analysis library (components/cli/rta.hpp): the thesis's table 5.1 and its
+// The response-time analysis library (components/cli/rta/rta.hpp): the thesis's table 5.1 and its
 // figures (eq. 5.3-5.7), a textbook example by hand, a brute-force scheduler as reference for
 // the exact iteration, and the parser's rejections.
 #include <gtest/gtest.h>
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "components/cli/rta.hpp"
+#include "components/cli/rta/rta.hpp"
 
 namespace {
 

@@ -1,6 +1,6 @@
 // JSON conversion of the topic types: each struct lists its fields once (Fields<T>), and
 // two visitors walk that list, one writing JSON, one reading it with checks.
-#include "components/cli/topic_json.hpp"
+#include "components/cli/live/topic_json.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -17,8 +17,8 @@
 #include <utility>
 
 #include "components/cli/commands.hpp"
-#include "components/cli/live_dds.hpp"
-#include "components/cli/topic_json.hpp"
+#include "components/cli/live/live_dds.hpp"
+#include "components/cli/live/topic_json.hpp"
 #include "components/common/dds/node.hpp"
 #include "components/common/dds/shutdown_signal.hpp"
 #include "components/common/dds/topics.hpp"

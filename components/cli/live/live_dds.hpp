@@ -1,8 +1,8 @@
 // What the live `pasillo` commands share: the Node options from the command line, Fast
 // DDS log lines kept off stdout, one-line errors, and waits for matching and delivery
 // that a SIGINT ends.
-#ifndef PASILLO_COMPONENTS_CLI_LIVE_DDS_HPP
-#define PASILLO_COMPONENTS_CLI_LIVE_DDS_HPP
+#ifndef PASILLO_COMPONENTS_CLI_LIVE_LIVE_DDS_HPP
+#define PASILLO_COMPONENTS_CLI_LIVE_LIVE_DDS_HPP
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
 
@@ -41,4 +41,4 @@ bool wait_acknowledged(eprosima::fastdds::dds::DataWriter* writer, double timeou
 }  // namespace cli
 }  // namespace pasillo
 
-#endif  // PASILLO_COMPONENTS_CLI_LIVE_DDS_HPP
+#endif  // PASILLO_COMPONENTS_CLI_LIVE_LIVE_DDS_HPP

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "components/cli/commands.hpp"
-#include "components/cli/rta.hpp"
+#include "components/cli/rta/rta.hpp"
 
 namespace pasillo {
 namespace cli {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "components/cli/commands.hpp"
-#include "components/cli/svg_scene.hpp"
+#include "components/cli/offline/svg_scene.hpp"
 #include "components/common/scan_log.hpp"
 #include "core/filter/median_filter.hpp"
 #include "core/nav/navigator.hpp"

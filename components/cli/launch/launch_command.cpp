@@ -1,5 +1,5 @@
 // `pasillo launch`: loads the launch file, makes the run folder, supervises.
-#include "components/cli/launch_command.hpp"
+#include "components/cli/launch/launch_command.hpp"
 
 #include <limits.h>
 #include <unistd.h>

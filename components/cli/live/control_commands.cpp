@@ -9,7 +9,7 @@
 #include <string>
 
 #include "components/cli/commands.hpp"
-#include "components/cli/live_dds.hpp"
+#include "components/cli/live/live_dds.hpp"
 #include "components/common/dds/conversions.hpp"
 #include "components/common/dds/node.hpp"
 #include "components/common/dds/shutdown_signal.hpp"

@@ -1,6 +1,6 @@
 // `pasillo launch FILE`: runs the processes of a launch file under the supervisor.
-#ifndef PASILLO_COMPONENTS_CLI_LAUNCH_COMMAND_HPP
-#define PASILLO_COMPONENTS_CLI_LAUNCH_COMMAND_HPP
+#ifndef PASILLO_COMPONENTS_CLI_LAUNCH_LAUNCH_COMMAND_HPP
+#define PASILLO_COMPONENTS_CLI_LAUNCH_LAUNCH_COMMAND_HPP
 
 #include <string>
 #include <vector>
@@ -21,4 +21,4 @@ int run_launch(const LaunchOptions& options);
 }  // namespace cli
 }  // namespace pasillo
 
-#endif  // PASILLO_COMPONENTS_CLI_LAUNCH_COMMAND_HPP
+#endif  // PASILLO_COMPONENTS_CLI_LAUNCH_LAUNCH_COMMAND_HPP

@@ -1,6 +1,6 @@
 // Response-time analysis (thesis section 5.4.2): task-table parsing, eq. 5.2, eq. 5.7 and the
 // exact fixed-point response time, in exact integer nanoseconds.
-#include "components/cli/rta.hpp"
+#include "components/cli/rta/rta.hpp"
 
 #include <cctype>
 #include <cstdio>

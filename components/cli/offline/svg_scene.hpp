@@ -1,7 +1,7 @@
 // Renders one scan and what the navigator computed on it as an SVG picture:
 // points, safety radius, principal axis, ND gaps, chosen point, yaw set-point.
-#ifndef PASILLO_COMPONENTS_CLI_SVG_SCENE_HPP
-#define PASILLO_COMPONENTS_CLI_SVG_SCENE_HPP
+#ifndef PASILLO_COMPONENTS_CLI_OFFLINE_SVG_SCENE_HPP
+#define PASILLO_COMPONENTS_CLI_OFFLINE_SVG_SCENE_HPP
 
 #include <string>
 
@@ -26,4 +26,4 @@ std::string render_svg_scene(const core::ScanView& scan, const core::NavResult& 
 }  // namespace cli
 }  // namespace pasillo
 
-#endif  // PASILLO_COMPONENTS_CLI_SVG_SCENE_HPP
+#endif  // PASILLO_COMPONENTS_CLI_OFFLINE_SVG_SCENE_HPP

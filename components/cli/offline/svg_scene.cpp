@@ -1,6 +1,6 @@
 // SVG rendering of a scan and a navigator result; robot frame x forward is
 // drawn upwards, y left is drawn to the left (as seen from above).
-#include "components/cli/svg_scene.hpp"
+#include "components/cli/offline/svg_scene.hpp"
 
 #include <cmath>
 #include <cstdarg>

@@ -2,8 +2,8 @@
 // field names as in the IDL, nested structs as objects, sequences as arrays, numbers as
 // numbers; JSON has no NaN or infinity, so non-finite floats are written as null (or, on
 // request, as the strings "nan", "inf", "-inf") and read back from either form.
-#ifndef PASILLO_COMPONENTS_CLI_TOPIC_JSON_HPP
-#define PASILLO_COMPONENTS_CLI_TOPIC_JSON_HPP
+#ifndef PASILLO_COMPONENTS_CLI_LIVE_TOPIC_JSON_HPP
+#define PASILLO_COMPONENTS_CLI_LIVE_TOPIC_JSON_HPP
 
 #include <nlohmann/json.hpp>
 
@@ -82,4 +82,4 @@ void from_json(const nlohmann::json& json, pasillo::msg::SimWorld* msg);
 }  // namespace cli
 }  // namespace pasillo
 
-#endif  // PASILLO_COMPONENTS_CLI_TOPIC_JSON_HPP
+#endif  // PASILLO_COMPONENTS_CLI_LIVE_TOPIC_JSON_HPP

@@ -1,5 +1,5 @@
 // Helpers of the live `pasillo` commands (see live_dds.hpp).
-#include "components/cli/live_dds.hpp"
+#include "components/cli/live/live_dds.hpp"
 
 #include <fastdds/dds/log/Log.hpp>
 #include <fastdds/dds/log/StdoutErrConsumer.hpp>

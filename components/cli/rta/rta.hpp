@@ -1,8 +1,8 @@
 // Response-time analysis of a fixed-priority task set (thesis section 5.4.2):
 // the task-table parser, the worst-case work of eq. 5.2, the utilisation of
 // eq. 5.7 and the exact response time by fixed-point iteration. Pure: no I/O.
-#ifndef PASILLO_COMPONENTS_CLI_RTA_HPP
-#define PASILLO_COMPONENTS_CLI_RTA_HPP
+#ifndef PASILLO_COMPONENTS_CLI_RTA_RTA_HPP
+#define PASILLO_COMPONENTS_CLI_RTA_RTA_HPP
 
 #include <cstddef>
 #include <cstdint>
@@ -77,4 +77,4 @@ std::string format_ms(Nanos value);
 }  // namespace rta
 }  // namespace pasillo
 
-#endif  // PASILLO_COMPONENTS_CLI_RTA_HPP
+#endif  // PASILLO_COMPONENTS_CLI_RTA_RTA_HPP
