@@ -6,8 +6,8 @@
 #include <string>
 
 #include "components/cli/commands.hpp"
-#include "components/cli/config_command.hpp"
-#include "components/cli/launch_command.hpp"
+#include "components/cli/config/config_command.hpp"
+#include "components/cli/launch/launch_command.hpp"
 
 namespace {
 

@@ -1,5 +1,5 @@
 # pasillo_dds: what every DDS component shares: the Node (participant from the
-# XML profiles in deploy/profiles, typed writers and readers), the IDL <-> core
+# XML profiles in deploy/profiles, typed writers and readers), the topic table, the IDL <-> core
 # conversions, SIGINT/SIGTERM shutdown and logging. (Configuration files are
 # pasillo_config, components/common/config.)
 find_package(yaml-cpp REQUIRED)
@@ -7,9 +7,9 @@ find_package(spdlog REQUIRED)
 
 add_library(pasillo_dds STATIC
   node.cpp
+  topics.cpp
   participant_environment.cpp
   conversions.cpp
-  link_conversions.cpp
   shutdown_signal.cpp
   logging.cpp)
 add_library(pasillo::dds ALIAS pasillo_dds)
@@ -18,3 +18,9 @@ target_link_libraries(pasillo_dds PUBLIC pasillo::core pasillo::idl spdlog::spdl
 target_compile_definitions(pasillo_dds PRIVATE
   PASILLO_PROFILES_DIR="${PROJECT_SOURCE_DIR}/deploy/profiles")
 pasillo_target_warnings(pasillo_dds)
+
+# The gateway's conversions between the topic types and the link session (core link
+# messages, rt/link_status counters): the DDS-free link library below, the IDL types above.
+add_library(pasillo_link_conversions STATIC link_conversions.cpp)
+target_link_libraries(pasillo_link_conversions PUBLIC pasillo::core pasillo::idl pasillo_gateway_link)
+pasillo_target_warnings(pasillo_link_conversions)

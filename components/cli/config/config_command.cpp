@@ -1,6 +1,6 @@
 // `pasillo config describe`: walks a component's parameter table over a
 // default-constructed struct (the defaults are the member initialisers).
-#include "components/cli/config_command.hpp"
+#include "components/cli/config/config_command.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,8 +1,8 @@
 // `pasillo config describe [COMPONENT]`: every parameter of a component's
 // configuration from its table (core/common/params.hpp), as a text table or
 // Markdown (docs/PARAMETERS.md is generated with it).
-#ifndef PASILLO_COMPONENTS_CLI_CONFIG_COMMAND_HPP
-#define PASILLO_COMPONENTS_CLI_CONFIG_COMMAND_HPP
+#ifndef PASILLO_COMPONENTS_CLI_CONFIG_CONFIG_COMMAND_HPP
+#define PASILLO_COMPONENTS_CLI_CONFIG_CONFIG_COMMAND_HPP
 
 #include <string>
 
@@ -25,4 +25,4 @@ int run_config_describe(const ConfigDescribeOptions& options);
 }  // namespace cli
 }  // namespace pasillo
 
-#endif  // PASILLO_COMPONENTS_CLI_CONFIG_COMMAND_HPP
+#endif  // PASILLO_COMPONENTS_CLI_CONFIG_CONFIG_COMMAND_HPP
