@@ -39,6 +39,7 @@
 #include "pasillo/msg/LinkStatusPubSubTypes.h"
 #include "pasillo/msg/NavTelemetryPubSubTypes.h"
 #include "pasillo/msg/YawCommandPubSubTypes.h"
+#include "sensor_msgs/msg/LaserScanPubSubTypes.h"
 #include "tests/kit/child_process.hpp"
 #include "tests/kit/loopback_domain.hpp"
 
@@ -140,10 +141,16 @@ pid_t launched_pid(const std::string& launch_out, const std::string& name) {
 // One received rt/yaw_cmd sample: who sent it, when it arrived, how old it was.
 struct YawArrival {
   std::string source;
-  uint32_t sequence;
+  uint32_t sequence;  // the navigator's command number (a held re-send repeats it)
+  int64_t writes;     // the writer's RTPS sequence number: +1 per write, copies included
+  int64_t stamp_ns;   // the scan's stamp [ns]
   Clock::time_point at;
   double age_ms;  // arrival wall time - the command's stamp (the scan's time) [ms]
 };
+
+int64_t stamp_ns(const builtin_interfaces::msg::Time& t) {
+  return static_cast<int64_t>(t.sec()) * 1000000000 + static_cast<int64_t>(t.nanosec());
+}
 
 // Live processes whose command line holds both `program` and `argument`.
 int processes_matching(const std::string& program, const std::string& argument) {
@@ -171,6 +178,91 @@ double percentile(std::vector<double> v, double p) {
 
 double ms_between(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+// What the lossy link did to one navigator's commands at the reader beside the
+// gateway, between `from` and `to`: gaps between arrivals, and for the commands
+// that did not arrive, which way they were lost. Every write (fresh or held)
+// has its own RTPS sequence number; each fresh command its own command number
+// and its scan's stamp; the filter's scans are seen on this host without loss.
+struct LossReport {
+  std::vector<double> gaps_ms;         // between arrivals (the first from `from`) [ms]
+  std::vector<double> ages_ms;         // of the fresh commands [ms]
+  size_t held = 0;                     // arrivals repeating the previous command number
+  int64_t writes = 0;                  // writes spanned by the arrivals (RTPS sequence numbers)
+  int64_t copies_lost = 0;             // of them never received (lost, superseded unrepaired)
+  size_t scans = 0;                    // scans published between the first and last command
+  int64_t scans_lost_out = 0;          // of them, no command made (lost on the way out)
+  int64_t fresh_lost_back = 0;         // fresh commands made but not received
+  std::vector<std::string> long_gaps;  // one line per gap over 200 ms
+
+  void print() const {
+    std::printf(
+        "  writes %lld, copies lost %lld (%.1f %%); scans %zu, lost on the way to the ground "
+        "%lld (%.1f %%), fresh commands lost on the way back %lld\n",
+        static_cast<long long>(writes), static_cast<long long>(copies_lost),
+        writes > 0 ? 100.0 * static_cast<double>(copies_lost) / static_cast<double>(writes) : 0.0,
+        scans, static_cast<long long>(scans_lost_out),
+        scans > 0 ? 100.0 * static_cast<double>(scans_lost_out) / static_cast<double>(scans) : 0.0,
+        static_cast<long long>(fresh_lost_back));
+    for (const std::string& line : long_gaps) std::printf("  %s\n", line.c_str());
+  }
+};
+
+LossReport analyse_loss(const std::vector<YawArrival>& arrivals,
+                        std::vector<int64_t> scan_stamps_ns, const std::string& source,
+                        Clock::time_point from, Clock::time_point to) {
+  std::sort(scan_stamps_ns.begin(), scan_stamps_ns.end());
+  scan_stamps_ns.erase(std::unique(scan_stamps_ns.begin(), scan_stamps_ns.end()),
+                       scan_stamps_ns.end());
+  auto scans_between = [&](int64_t after_ns, int64_t before_ns) {  // exclusive
+    return std::lower_bound(scan_stamps_ns.begin(), scan_stamps_ns.end(), before_ns) -
+           std::upper_bound(scan_stamps_ns.begin(), scan_stamps_ns.end(), after_ns);
+  };
+  LossReport r;
+  const YawArrival* previous = nullptr;
+  for (const YawArrival& a : arrivals) {
+    if (a.source != source || a.at < from || a.at > to) continue;
+    const double gap = ms_between(previous != nullptr ? previous->at : from, a.at);
+    r.gaps_ms.push_back(gap);
+    const bool held = previous != nullptr && a.sequence == previous->sequence;
+    if (held) {
+      ++r.held;
+    } else {
+      r.ages_ms.push_back(a.age_ms);
+    }
+    if (previous == nullptr) {
+      r.writes = 1;
+      previous = &a;
+      continue;
+    }
+    int64_t copies_lost = 0, fresh_lost = 0, scans_lost = 0;
+    if (a.writes > previous->writes) {  // else a new writer (a swap): its own numbers
+      r.writes += a.writes - previous->writes;
+      copies_lost = a.writes - previous->writes - 1;
+    }
+    if (a.sequence > previous->sequence && a.stamp_ns > previous->stamp_ns) {
+      fresh_lost = static_cast<int64_t>(a.sequence - previous->sequence) - 1;
+      const int64_t missing = scans_between(previous->stamp_ns, a.stamp_ns);
+      scans_lost = std::max<int64_t>(0, missing - fresh_lost);
+      r.scans += static_cast<size_t>(missing) + 1;
+    }
+    r.copies_lost += copies_lost;
+    r.fresh_lost_back += fresh_lost;
+    r.scans_lost_out += scans_lost;
+    if (gap > 200.0) {
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "gap %.0f ms before command %u (%s, age %.0f ms): %lld writes lost on the way "
+                    "back (%lld of them fresh), %lld scans lost on the way to the ground",
+                    gap, a.sequence, held ? "held re-send" : "fresh", a.age_ms,
+                    static_cast<long long>(copies_lost), static_cast<long long>(fresh_lost),
+                    static_cast<long long>(scans_lost));
+      r.long_gaps.push_back(line);
+    }
+    previous = &a;
+  }
+  return r;
 }
 
 TEST(TwoHost, FlightFailoverToTheGroundAndLossyLink) {
@@ -201,20 +293,30 @@ TEST(TwoHost, FlightFailoverToTheGroundAndLossyLink) {
   std::vector<YawArrival> arrivals;
   std::vector<pasillo::msg::LinkStatus> statuses;
   std::atomic<int> ground_telemetry{0};
+  std::vector<int64_t> scan_stamps_ns;  // every rt/scan_filtered sample (same host: no loss)
+  std::vector<std::pair<Clock::time_point, pasillo::msg::LinkStatus>> timed_statuses;
   node.make_reader<pasillo::msg::YawCommandPubSubType>(
-      "rt/yaw_cmd", "yaw_cmd", [&](const pasillo::msg::YawCommand& m, const auto&) {
+      "rt/yaw_cmd", "yaw_cmd",
+      [&](const pasillo::msg::YawCommand& m, const eprosima::fastdds::dds::SampleInfo& info) {
         const double now_s =
             std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
                 .count();
         const double stamp_s = m.stamp().sec() + m.stamp().nanosec() * 1e-9;
         std::lock_guard<std::mutex> lock(mutex);
-        arrivals.push_back(
-            {m.source(), m.sequence_number(), Clock::now(), (now_s - stamp_s) * 1e3});
+        arrivals.push_back({m.source(), m.sequence_number(),
+                            static_cast<int64_t>(info.sample_identity.sequence_number().to64long()),
+                            stamp_ns(m.stamp()), Clock::now(), (now_s - stamp_s) * 1e3});
       });
   node.make_reader<pasillo::msg::LinkStatusPubSubType>(
       "rt/link_status", "telemetry", [&](const pasillo::msg::LinkStatus& s, const auto&) {
         std::lock_guard<std::mutex> lock(mutex);
         statuses.push_back(s);
+        timed_statuses.emplace_back(Clock::now(), s);
+      });
+  node.make_reader<sensor_msgs::msg::LaserScanPubSubType>(
+      "rt/scan_filtered", "sensor_data", [&](const sensor_msgs::msg::LaserScan& s, const auto&) {
+        std::lock_guard<std::mutex> lock(mutex);
+        scan_stamps_ns.push_back(stamp_ns(s.header().stamp()));
       });
   node.make_reader<pasillo::msg::NavTelemetryPubSubType>(
       "rt/nav_telemetry", "telemetry", [&](const pasillo::msg::NavTelemetry& t, const auto&) {
@@ -285,25 +387,18 @@ TEST(TwoHost, FlightFailoverToTheGroundAndLossyLink) {
       out, m, std::regex("summary outcome=goal success=true time_s=([0-9.]+) .*collisions=0")))
       << logs();
 
-  // Gaps between commands; ages of the fresh ones (a held re-send repeats the sequence).
-  std::vector<double> gaps_ms, ages_ms;
-  size_t held = 0;
+  LossReport report;
+  double gateway_age_max_ms = 0.0;  // the gateway's own age of its last command (5 Hz status)
   {
     std::lock_guard<std::mutex> lock(mutex);
-    Clock::time_point previous = loss_from;
-    int64_t previous_sequence = -1;
-    for (const auto& a : arrivals) {
-      if (a.source != "nav_ground" || a.at < loss_from || a.at > loss_to) continue;
-      gaps_ms.push_back(ms_between(previous, a.at));
-      if (static_cast<int64_t>(a.sequence) == previous_sequence) {
-        ++held;
-      } else {
-        ages_ms.push_back(a.age_ms);
-      }
-      previous = a.at;
-      previous_sequence = a.sequence;
+    report = analyse_loss(arrivals, scan_stamps_ns, "nav_ground", loss_from, loss_to);
+    for (const auto& ts : timed_statuses) {
+      if (ts.first < loss_from || ts.first > loss_to) continue;
+      gateway_age_max_ms =
+          std::max(gateway_age_max_ms, static_cast<double>(ts.second.last_command_age_ms()));
     }
   }
+  const std::vector<double>& gaps_ms = report.gaps_ms;
   const double loss_s = ms_between(loss_from, loss_to) / 1e3;
   const uint32_t alarms = after_loss.deadline_alarms() - before_loss.deadline_alarms();
   const uint32_t accepted = after_loss.commands_received() - before_loss.commands_received();
@@ -312,13 +407,24 @@ TEST(TwoHost, FlightFailoverToTheGroundAndLossyLink) {
       "gateway owner nav_ground %.0f ms\n"
       "10%% loss for %.1f s: %zu commands from nav_ground (%.1f Hz, %zu of them held "
       "re-sends), gaps p50 %.0f p99 %.0f max %.0f ms, age of the fresh ones p50 %.1f p99 %.1f "
-      "max %.1f ms; gateway accepted %u, deadline alarms %u\n"
+      "max %.1f ms; gateway accepted %u, deadline alarms %u, its last command's age up to "
+      "%.0f ms (5 Hz status)\n"
       "flight: %s s to the goal\n",
       g_profile.c_str(), handover_reader_ms, handover_gateway_ms, loss_s, gaps_ms.size(),
-      static_cast<double>(gaps_ms.size()) / loss_s, held, percentile(gaps_ms, 0.5),
-      percentile(gaps_ms, 0.99), percentile(gaps_ms, 1.0), percentile(ages_ms, 0.5),
-      percentile(ages_ms, 0.99), percentile(ages_ms, 1.0), accepted, alarms,
-      m.size() > 1 ? m[1].str().c_str() : "?");
+      static_cast<double>(gaps_ms.size()) / loss_s, report.held, percentile(gaps_ms, 0.5),
+      percentile(gaps_ms, 0.99), percentile(gaps_ms, 1.0), percentile(report.ages_ms, 0.5),
+      percentile(report.ages_ms, 0.99), percentile(report.ages_ms, 1.0), accepted, alarms,
+      gateway_age_max_ms, m.size() > 1 ? m[1].str().c_str() : "?");
+  report.print();
+  std::printf(
+      "two_host_result profile=%s max_gap_ms=%.0f p99_gap_ms=%.0f alarms=%u "
+      "gateway_age_max_ms=%.0f writes=%lld copies_lost=%lld scans=%zu scans_lost_out=%lld "
+      "fresh_lost_back=%lld\n",
+      g_profile.c_str(), percentile(gaps_ms, 1.0), percentile(gaps_ms, 0.99), alarms,
+      gateway_age_max_ms, static_cast<long long>(report.writes),
+      static_cast<long long>(report.copies_lost), report.scans,
+      static_cast<long long>(report.scans_lost_out),
+      static_cast<long long>(report.fresh_lost_back));
   EXPECT_LT(handover_reader_ms, 5000.0);
   EXPECT_GT(gaps_ms.size(), static_cast<size_t>(3.0 * loss_s)) << "commands stopped under loss";
   EXPECT_LT(percentile(gaps_ms, 1.0), 300.0) << "a gap longer than the gateway's deadline";
@@ -327,6 +433,12 @@ TEST(TwoHost, FlightFailoverToTheGroundAndLossyLink) {
   for (auto& p : ground_procs) {
     const auto code = p->terminate(10.0);
     EXPECT_TRUE(code.has_value() && *code == 0) << logs();
+  }
+  // The ground navigator's own counters (scans it got, fresh commands, held re-sends).
+  std::smatch stopped;
+  const std::string ground_out = logs();
+  if (std::regex_search(ground_out, stopped, std::regex("stopped id=nav_ground[^\n]*"))) {
+    std::printf("%s\n", stopped[0].str().c_str());
   }
   // The Discovery Server's child (fast-discovery-server) ended with its launch.
   EXPECT_EQ(processes_matching("fast-discovery-server", "10.77.0.2"), 0);

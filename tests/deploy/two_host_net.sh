@@ -7,7 +7,8 @@
 #   two_host_net.sh down            delete
 #   two_host_net.sh loss PERCENT    drop PERCENT % of the packets leaving each
 #                                   end of the veth (0 removes the loss)
-#   two_host_net.sh counters        packets dropped so far by the loss rules
+#   two_host_net.sh counters        packets dropped so far by the loss rules, per
+#                                   namespace (egress) for IP fragments and whole datagrams
 # Loss uses `tc qdisc netem loss` when the kernel has sch_netem, else an
 # nftables rule with a random number (`numgen random mod 100 < PERCENT drop`)
 # on the veth's egress in each namespace: the same independent per-packet loss.
@@ -56,12 +57,22 @@ loss() {
       ip netns exec "$ns" tc qdisc add dev "$dev" root netem loss "$percent%"
     else
       need nft
+      # The same rule for IP fragments (pieces of a large sample: a scan) and for
+      # whole datagrams (commands, heartbeats, ACKNACKs, discovery), counted apart.
       ip netns exec "$ns" nft -f - <<NFT
 table netdev pasillo_loss {
   chain egress {
     type filter hook egress device "$dev" priority 0; policy accept;
+    ip frag-off & 0x3fff != 0 goto fragments
+    goto datagrams
+  }
+  chain fragments {
     numgen random mod 100 < $percent counter drop
-    counter
+    counter accept
+  }
+  chain datagrams {
+    numgen random mod 100 < $percent counter drop
+    counter accept
   }
 }
 NFT
@@ -70,9 +81,18 @@ NFT
   if has_netem; then echo "loss $percent% (tc netem)"; else echo "loss $percent% (nftables numgen)"; fi
 }
 
+# "dropped D of N" for one chain of the loss table in namespace $1.
+chain_counts() {
+  local counts
+  counts=$(ip netns exec "$1" nft list chain netdev pasillo_loss "$2" 2>/dev/null |
+    grep -o 'counter packets [0-9]*' | grep -o '[0-9]*$' | tr '\n' ' ')
+  read -r dropped passed <<<"$counts"
+  echo "$2 dropped ${dropped:-0} of $((${dropped:-0} + ${passed:-0}))"
+}
+
 counters() {
   for ns in "$companion" "$ground"; do
-    echo "$ns: $(ip netns exec "$ns" nft list table netdev pasillo_loss 2>/dev/null | grep -o 'counter packets [0-9]*' | tr '\n' ' ')"
+    echo "$ns egress: $(chain_counts "$ns" fragments), $(chain_counts "$ns" datagrams)"
   done
 }
 
