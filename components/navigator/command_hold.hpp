@@ -1,21 +1,30 @@
-// Command hold: when the navigator's scans stop arriving (a lossy Wi-Fi link
-// between the laser on the vehicle and a navigator on the ground), re-send
-// the last yaw command every period, fading it linearly to neutral over
-// `hold_s` since the last fresh command, then fall silent so the gateway's
-// deadline takes over. A lost scan or two then neither jerks the yaw to
-// neutral nor keeps a stale turn for long: a command the gateway gets is at
-// most hold_s old, and its size shrinks with its age.
+// Command hold, for a navigator whose scans and commands cross a lossy link
+// (Wi-Fi between the vehicle and a navigator on the ground): the last command
+// is re-sent every period, whether scans arrive or not, so that a copy lost on
+// the way to the gateway is replaced by the next within a period (with
+// independent loss p per copy and n copies in the gateway's deadline, a miss
+// has probability p^n). Its yaw, by its age since the fresh command:
+//   - up to grace_s (a scan period: no scan is missing yet) the exact command;
+//   - then fading linearly to neutral at hold_s (a lost scan or two neither
+//     jerks the yaw to neutral nor keeps a stale turn for long);
+//   - then neutral (yaw 0) up to neutral_s, so that random scan loss does not
+//     silence a live navigator; then silence, and the gateway's deadline takes
+//     over from a navigator that has had no scan for neutral_s.
+// A command the gateway gets is therefore at most hold_s old, or neutral.
 #ifndef PASILLO_COMPONENTS_NAVIGATOR_COMMAND_HOLD_HPP
 #define PASILLO_COMPONENTS_NAVIGATOR_COMMAND_HOLD_HPP
 
+#include <algorithm>
 #include <optional>
 
 namespace pasillo {
 namespace navigator {
 
 struct HoldConfig {
-  double hold_s = 0.0;    ///< fade-out time after the last fresh command, 0 = no hold [s]
-  double period_s = 0.1;  ///< re-send period while holding [s]
+  double hold_s = 0.0;     ///< age at which the fade reaches neutral, 0 = no hold [s]
+  double period_s = 0.1;   ///< re-send period of the last command [s]
+  double grace_s = 0.1;    ///< copies younger than this are exact (one scan period) [s]
+  double neutral_s = 0.0;  ///< neutral copies after the fade up to this age (<= hold_s: none) [s]
 };
 
 class CommandHold {
@@ -29,22 +38,34 @@ class CommandHold {
     yaw_rad_ = yaw_rad;
     active_ = true;
   }
-  /// The yaw to re-send at `now_s`, if a re-send is due [rad].
+  /// The yaw to re-send at `now_s`, if a copy is due [rad].
   std::optional<float> due(double now_s) {
     if (!active_ || config_.hold_s <= 0.0) return std::nullopt;
     const double age = now_s - fresh_s_;
-    if (age >= config_.hold_s) {
+    if (age >= std::max(config_.hold_s, config_.neutral_s)) {
       active_ = false;
       return std::nullopt;
     }
     if (now_s - last_write_s_ < config_.period_s) return std::nullopt;
     last_write_s_ = now_s;
-    return static_cast<float>(static_cast<double>(yaw_rad_) * (1.0 - age / config_.hold_s));
+    return static_cast<float>(static_cast<double>(yaw_rad_) * fade(age));
+  }
+  /// Seconds from `now_s` to the next copy, if one may come [s].
+  std::optional<double> next_due_in(double now_s) const {
+    if (!active_ || config_.hold_s <= 0.0) return std::nullopt;
+    return std::max(0.0, last_write_s_ + config_.period_s - now_s);
   }
   /// Forget the last command (e.g. this navigator stopped writing rt/yaw_cmd).
   void clear() { active_ = false; }
 
  private:
+  // The share of the command kept at `age` [-].
+  double fade(double age) const {
+    if (age >= config_.hold_s) return 0.0;
+    if (age <= config_.grace_s) return 1.0;
+    return 1.0 - (age - config_.grace_s) / (config_.hold_s - config_.grace_s);
+  }
+
   HoldConfig config_;
   double fresh_s_ = 0.0;
   double last_write_s_ = 0.0;

@@ -36,15 +36,26 @@ int main(int argc, char** argv) {
   app.add_option("--grid-every", identity.grid_every,
                  "attach the potential grid to rt/nav_telemetry every N scans (0: never)");
   double hold_ms = 0.0;
+  double resend_ms = 100.0;
+  double neutral_ms = 0.0;
   app.add_option("--hold-ms", hold_ms,
-                 "while scans are missing, re-send the last command every 100 ms, fading it to "
-                 "neutral over this time (0: off; for a navigator across a lossy link)")
+                 "re-send the last command every --resend-ms, exact for a scan period, then "
+                 "fading it to neutral at this age (0: off; for a navigator across a lossy link)")
       ->check(CLI::Range(0.0, 2000.0));
+  app.add_option("--resend-ms", resend_ms,
+                 "with --hold-ms: re-send period of the last command (default 100)")
+      ->check(CLI::Range(10.0, 1000.0));
+  app.add_option("--neutral-ms", neutral_ms,
+                 "with --hold-ms: after the fade, re-send neutral up to this age, then fall "
+                 "silent (default 0: silent at --hold-ms)")
+      ->check(CLI::Range(0.0, 5000.0));
   app.add_option("--config", config_path, "YAML file with the navigator parameters");
   pasillo::dds::add_dds_options(app, options);
   if (auto status = pasillo::dds::parse_options(app, argc, argv, kName)) return *status;
   if (identity.id.empty()) return usage_error("--id: must not be empty", true);
   identity.hold.hold_s = hold_ms / 1e3;
+  identity.hold.period_s = resend_ms / 1e3;
+  identity.hold.neutral_s = neutral_ms / 1e3;
   if (identity.active_strength <= identity.standby_strength) {
     return usage_error("--active-strength must be greater than --strength", true);
   }

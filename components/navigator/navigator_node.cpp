@@ -12,7 +12,7 @@ namespace {
 constexpr double kDefaultPeriodS = 0.1;  // URG-04LX scan period, for the first scan [s]
 constexpr double kMaxPeriodS = 1.0;      // a longer gap restarts the rate limit's clock [s]
 
-constexpr auto kWorkerTick = std::chrono::milliseconds(10);  // hold and writer-swap resolution
+constexpr std::chrono::microseconds kWorkerTick{10000};  // writer-swap resolution, longest wait
 
 double monotonic_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -85,28 +85,36 @@ NavigatorCounters NavigatorNode::counters() const {
 
 void NavigatorNode::worker_loop() {
   std::unique_lock<std::mutex> stop_lock(stop_mutex_);
-  while (!stop_cv_.wait_for(stop_lock, kWorkerTick, [this] { return stopping_; })) {
+  std::chrono::microseconds wait = kWorkerTick;
+  while (!stop_cv_.wait_for(stop_lock, wait, [this] { return stopping_; })) {
     std::optional<int32_t> strength;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       strength = pending_strength_;
       pending_strength_.reset();
-      hold_step();
+      wait = hold_step();
     }
     if (strength) replace_yaw_writer(*strength);
   }
 }
 
-void NavigatorNode::hold_step() {
+std::chrono::microseconds NavigatorNode::hold_step() {
   if (!policy_.role().writes_yaw) {
     hold_.clear();
-    return;
+    return kWorkerTick;
   }
-  const std::optional<float> yaw = hold_.due(monotonic_s());
-  if (!yaw) return;
-  // The same command (stamp, sequence) with the faded yaw: its age stays visible.
-  yaw_msg_.yaw_rad(*yaw);
-  if (yaw_writer_->write(yaw_msg_)) ++held_;
+  const double now_s = monotonic_s();
+  const std::optional<float> yaw = hold_.due(now_s);
+  if (yaw) {
+    // The same command (stamp, sequence) with the faded yaw: its age stays visible.
+    yaw_msg_.yaw_rad(*yaw);
+    if (yaw_writer_->write(yaw_msg_)) ++held_;
+  }
+  // Wake for the next copy on time (copies keep their period), else at the tick.
+  const std::optional<double> next_s = hold_.next_due_in(monotonic_s());
+  if (!next_s) return kWorkerTick;
+  const auto next = std::chrono::microseconds(static_cast<int64_t>(*next_s * 1e6) + 100);
+  return std::min<std::chrono::microseconds>(next, kWorkerTick);
 }
 
 void NavigatorNode::replace_yaw_writer(int32_t strength) {

@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <memory>
@@ -72,7 +73,7 @@ class NavigatorNode {
   void apply_strength(int32_t strength);
   void set_strength(int32_t strength);
   void worker_loop();
-  void hold_step();
+  std::chrono::microseconds hold_step();  // one copy if due; the wait until the next
   void replace_yaw_writer(int32_t strength);
 
   core::NavigatorConfig config_;

@@ -188,7 +188,7 @@ double ms_between(Clock::time_point a, Clock::time_point b) {
 struct LossReport {
   std::vector<double> gaps_ms;         // between arrivals (the first from `from`) [ms]
   std::vector<double> ages_ms;         // of the fresh commands [ms]
-  size_t held = 0;                     // arrivals repeating the previous command number
+  size_t held = 0;                     // copies: arrivals repeating the previous command number
   int64_t writes = 0;                  // writes spanned by the arrivals (RTPS sequence numbers)
   int64_t copies_lost = 0;             // of them never received (lost, superseded unrepaired)
   size_t scans = 0;                    // scans published between the first and last command
@@ -255,7 +255,7 @@ LossReport analyse_loss(const std::vector<YawArrival>& arrivals,
       std::snprintf(line, sizeof line,
                     "gap %.0f ms before command %u (%s, age %.0f ms): %lld writes lost on the way "
                     "back (%lld of them fresh), %lld scans lost on the way to the ground",
-                    gap, a.sequence, held ? "held re-send" : "fresh", a.age_ms,
+                    gap, a.sequence, held ? "a copy" : "fresh", a.age_ms,
                     static_cast<long long>(copies_lost), static_cast<long long>(fresh_lost),
                     static_cast<long long>(scans_lost));
       r.long_gaps.push_back(line);
@@ -405,8 +405,9 @@ TEST(TwoHost, FlightFailoverToTheGroundAndLossyLink) {
   std::printf(
       "profile %s: handover after kill -9 of nav_main: first nav_ground command %.0f ms, "
       "gateway owner nav_ground %.0f ms\n"
-      "10%% loss for %.1f s: %zu commands from nav_ground (%.1f Hz, %zu of them held "
-      "re-sends), gaps p50 %.0f p99 %.0f max %.0f ms, age of the fresh ones p50 %.1f p99 %.1f "
+      "10%% loss for %.1f s: %zu commands from nav_ground (%.1f Hz, %zu of them copies "
+      "of the previous one), gaps p50 %.0f p99 %.0f max %.0f ms, age of the fresh ones p50 %.1f "
+      "p99 %.1f "
       "max %.1f ms; gateway accepted %u, deadline alarms %u, its last command's age up to "
       "%.0f ms (5 Hz status)\n"
       "flight: %s s to the goal\n",
