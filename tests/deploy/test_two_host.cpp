@@ -10,8 +10,11 @@
 //   2. kill -9 of that navigator hands rt/yaw_cmd to the ground navigator
 //      (time measured at a reader beside the gateway and at the gateway);
 //   3. with 10 % loss on both ends of the veth, the ground navigator's
-//      commands keep reaching the gateway (gaps, latency and the gateway's
-//      deadline alarms measured);
+//      commands keep reaching the gateway: no gap of 300 ms (the deadline) at
+//      a reader beside the gateway, no deadline alarm at the gateway; printed
+//      with it, for each long gap, which way the scans and commands were lost
+//      (every write has its RTPS sequence number, every fresh command its scan's
+//      stamp), and the loss rules' counters for IP fragments and datagrams;
 //   4. the flight reaches its goal.
 // The profile (lan, discovery, or secure: DDS Security on the veth, with
 // material made for the run by deploy/security/make_security.sh) is the
@@ -430,6 +433,7 @@ TEST(TwoHost, FlightFailoverToTheGroundAndLossyLink) {
   EXPECT_GT(gaps_ms.size(), static_cast<size_t>(3.0 * loss_s)) << "commands stopped under loss";
   EXPECT_LT(percentile(gaps_ms, 1.0), 300.0) << "a gap longer than the gateway's deadline";
   EXPECT_EQ(alarms, 0u) << "the gateway fell back to neutral under 10 % loss";
+  EXPECT_LT(gateway_age_max_ms, 300.0) << "the gateway's last command grew older than its deadline";
 
   for (auto& p : ground_procs) {
     const auto code = p->terminate(10.0);

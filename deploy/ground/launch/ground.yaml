@@ -3,7 +3,8 @@
 # ground navigator's scans and commands cross Wi-Fi: it re-sends its last
 # command every resend_ms (a lost copy is replaced within 40 ms, 7 copies in
 # the gateway's 300 ms deadline), exact for a scan period, fading to neutral
-# at hold_ms, neutral up to neutral_ms, then silent (docs/DEPLOYMENT.md).
+# at hold_ms, neutral up to neutral_ms (1.5 s without a scan: 17 lost in a
+# row), then silent (docs/DEPLOYMENT.md).
 #   set -a; . /etc/pasillo/pasillo.env; set +a
 #   pasillo launch /etc/pasillo/launch/ground.yaml
 # The viewer opens a window when $DISPLAY is set, else it runs headless and
@@ -16,7 +17,7 @@ args:
   navigator_identity: navigator_ground   # its certificate under the secure profile
   hold_ms: "400"
   resend_ms: "40"
-  neutral_ms: "1000"
+  neutral_ms: "1500"
   snapshot: ${run_dir}/ground.png
   shared_config_dir: ${PASILLO_CONFIG_DIR:-${launch_dir}/../../config}
 processes:
