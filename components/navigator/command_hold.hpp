@@ -3,7 +3,9 @@
 // is re-sent every period, whether scans arrive or not, so that a copy lost on
 // the way to the gateway is replaced by the next within a period (with
 // independent loss p per copy and n copies in the gateway's deadline, a miss
-// has probability p^n). Its yaw, by its age since the fresh command:
+// has probability p^n). The copies keep a fixed grid from the fresh command
+// (fresh + k periods): a late copy does not delay the next ones. Its yaw, by
+// its age since the fresh command:
 //   - up to grace_s (a scan period: no scan is missing yet) the exact command;
 //   - then fading linearly to neutral at hold_s (a lost scan or two neither
 //     jerks the yaw to neutral nor keeps a stale turn for long);
@@ -15,6 +17,7 @@
 #define PASILLO_COMPONENTS_NAVIGATOR_COMMAND_HOLD_HPP
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 
 namespace pasillo {
@@ -34,7 +37,7 @@ class CommandHold {
   /// A fresh command with yaw `yaw_rad` was written at `now_s` [s].
   void on_fresh(double now_s, float yaw_rad) {
     fresh_s_ = now_s;
-    last_write_s_ = now_s;
+    next_s_ = now_s + config_.period_s;
     yaw_rad_ = yaw_rad;
     active_ = true;
   }
@@ -46,14 +49,15 @@ class CommandHold {
       active_ = false;
       return std::nullopt;
     }
-    if (now_s - last_write_s_ < config_.period_s) return std::nullopt;
-    last_write_s_ = now_s;
+    if (now_s < next_s_) return std::nullopt;
+    // The next slot of the grid after now (slots missed by a late wake-up are skipped).
+    next_s_ += config_.period_s * (std::floor((now_s - next_s_) / config_.period_s) + 1.0);
     return static_cast<float>(static_cast<double>(yaw_rad_) * fade(age));
   }
   /// Seconds from `now_s` to the next copy, if one may come [s].
   std::optional<double> next_due_in(double now_s) const {
     if (!active_ || config_.hold_s <= 0.0) return std::nullopt;
-    return std::max(0.0, last_write_s_ + config_.period_s - now_s);
+    return std::max(0.0, next_s_ - now_s);
   }
   /// Forget the last command (e.g. this navigator stopped writing rt/yaw_cmd).
   void clear() { active_ = false; }
@@ -68,7 +72,7 @@ class CommandHold {
 
   HoldConfig config_;
   double fresh_s_ = 0.0;
-  double last_write_s_ = 0.0;
+  double next_s_ = 0.0;  // time of the next copy [s]
   float yaw_rad_ = 0.0f;
   bool active_ = false;
 };

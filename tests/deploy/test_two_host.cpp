@@ -194,6 +194,7 @@ struct LossReport {
   size_t held = 0;                     // copies: arrivals repeating the previous command number
   int64_t writes = 0;                  // writes spanned by the arrivals (RTPS sequence numbers)
   int64_t copies_lost = 0;             // of them never received (lost, superseded unrepaired)
+  double longest_next_write_ms = 0.0;  // between two consecutive writes that both arrived [ms]
   size_t scans = 0;                    // scans published between the first and last command
   int64_t scans_lost_out = 0;          // of them, no command made (lost on the way out)
   int64_t fresh_lost_back = 0;         // fresh commands made but not received
@@ -202,12 +203,13 @@ struct LossReport {
   void print() const {
     std::printf(
         "  writes %lld, copies lost %lld (%.1f %%); scans %zu, lost on the way to the ground "
-        "%lld (%.1f %%), fresh commands lost on the way back %lld\n",
+        "%lld (%.1f %%), fresh commands lost on the way back %lld; longest interval between "
+        "consecutive writes that both arrived %.0f ms\n",
         static_cast<long long>(writes), static_cast<long long>(copies_lost),
         writes > 0 ? 100.0 * static_cast<double>(copies_lost) / static_cast<double>(writes) : 0.0,
         scans, static_cast<long long>(scans_lost_out),
         scans > 0 ? 100.0 * static_cast<double>(scans_lost_out) / static_cast<double>(scans) : 0.0,
-        static_cast<long long>(fresh_lost_back));
+        static_cast<long long>(fresh_lost_back), longest_next_write_ms);
     for (const std::string& line : long_gaps) std::printf("  %s\n", line.c_str());
   }
 };
@@ -243,6 +245,7 @@ LossReport analyse_loss(const std::vector<YawArrival>& arrivals,
     if (a.writes > previous->writes) {  // else a new writer (a swap): its own numbers
       r.writes += a.writes - previous->writes;
       copies_lost = a.writes - previous->writes - 1;
+      if (copies_lost == 0) r.longest_next_write_ms = std::max(r.longest_next_write_ms, gap);
     }
     if (a.sequence > previous->sequence && a.stamp_ns > previous->stamp_ns) {
       fresh_lost = static_cast<int64_t>(a.sequence - previous->sequence) - 1;
@@ -423,12 +426,12 @@ TEST(TwoHost, FlightFailoverToTheGroundAndLossyLink) {
   std::printf(
       "two_host_result profile=%s max_gap_ms=%.0f p99_gap_ms=%.0f alarms=%u "
       "gateway_age_max_ms=%.0f writes=%lld copies_lost=%lld scans=%zu scans_lost_out=%lld "
-      "fresh_lost_back=%lld\n",
+      "fresh_lost_back=%lld next_write_max_ms=%.0f\n",
       g_profile.c_str(), percentile(gaps_ms, 1.0), percentile(gaps_ms, 0.99), alarms,
       gateway_age_max_ms, static_cast<long long>(report.writes),
       static_cast<long long>(report.copies_lost), report.scans,
-      static_cast<long long>(report.scans_lost_out),
-      static_cast<long long>(report.fresh_lost_back));
+      static_cast<long long>(report.scans_lost_out), static_cast<long long>(report.fresh_lost_back),
+      report.longest_next_write_ms);
   EXPECT_LT(handover_reader_ms, 5000.0);
   EXPECT_GT(gaps_ms.size(), static_cast<size_t>(3.0 * loss_s)) << "commands stopped under loss";
   EXPECT_LT(percentile(gaps_ms, 1.0), 300.0) << "a gap longer than the gateway's deadline";

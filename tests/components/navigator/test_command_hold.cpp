@@ -1,6 +1,6 @@
 // The navigator's command hold: re-sends every period whether scans arrive or
-// not, exact within the grace time, fading linearly to neutral at hold_s,
-// neutral up to neutral_s, then silent; off at hold_s 0.
+// not, on a grid from the fresh command, exact within the grace time, fading linearly to neutral at
+// hold_s, neutral up to neutral_s, then silent; off at hold_s 0.
 #include <gtest/gtest.h>
 
 #include "components/navigator/command_hold.hpp"
@@ -56,6 +56,19 @@ TEST(CommandHold, ExactCopiesWithinTheGraceThenTheFadeThenNeutralUntilSilence) {
   }
   EXPECT_FALSE(hold.due(9.0).has_value()) << "silent once neutral_s has passed";
   EXPECT_FALSE(hold.due(9.5).has_value());
+}
+
+TEST(CommandHold, ALateCopyDoesNotDelayTheNextOnes) {
+  // Slots at 1/8, 2/8, 3/8 s after the fresh command, whatever the wake-ups.
+  CommandHold hold(HoldConfig{1.0, 0.125, 1.0, 0.0});
+  hold.on_fresh(0.0, 0.5f);
+  ASSERT_TRUE(hold.due(0.1875).has_value()) << "a copy 1/16 s late";
+  EXPECT_DOUBLE_EQ(*hold.next_due_in(0.1875), 0.0625) << "the next one on its slot";
+  EXPECT_FALSE(hold.due(0.2).has_value());
+  ASSERT_TRUE(hold.due(0.25).has_value());
+  ASSERT_TRUE(hold.due(0.625).has_value()) << "a wake-up two slots late: one copy";
+  EXPECT_FALSE(hold.due(0.6875).has_value()) << "no burst for the missed slots";
+  EXPECT_TRUE(hold.due(0.75).has_value());
 }
 
 TEST(CommandHold, AFreshCommandRestartsTheHoldAndClearStopsIt) {
