@@ -40,7 +40,7 @@ struct NavigatorIdentity {
   int32_t standby_strength = 10;   ///< ownership strength while not selected [-]
   int32_t active_strength = 1000;  ///< ownership strength once selected [-]
   uint32_t grid_every = 0;         ///< attach a potential grid every N scans, 0 = never [scans]
-  HoldConfig hold;                 ///< re-send of the last command while scans are missing
+  HoldConfig hold;                 ///< copies of the last command for a lossy link
 };
 
 /// Counters since start [samples].
@@ -49,7 +49,7 @@ struct NavigatorCounters {
   uint64_t commands;    ///< yaw commands written
   uint64_t invalid;     ///< scans rejected (bad shape or a core error)
   uint64_t selections;  ///< selections that changed the role
-  uint64_t held;        ///< faded re-sends of the last command while scans were missing
+  uint64_t held;        ///< copies of the last command written by the hold
 };
 
 /// The navigator process' node.

@@ -47,7 +47,9 @@
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
-      <!-- a lost command is repaired within ~50 ms on a lossy link (default 3 s) -->
+      <!-- a lost command is repaired at the next heartbeat, 50 ms (default 3 s),
+           unless a newer write supersedes it first; across Wi-Fi the ground
+           navigator's copies every 40 ms carry it (docs/DEPLOYMENT.md) -->
       <times>
         <heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod>
       </times>

@@ -147,8 +147,10 @@ struct YawArrival {
   uint32_t sequence;  // the navigator's command number (a held re-send repeats it)
   int64_t writes;     // the writer's RTPS sequence number: +1 per write, copies included
   int64_t stamp_ns;   // the scan's stamp [ns]
+  int64_t write_ns;   // when it was written (the sample's source time stamp; one clock) [ns]
   Clock::time_point at;
-  double age_ms;  // arrival wall time - the command's stamp (the scan's time) [ms]
+  double age_ms;      // arrival wall time - the command's stamp (the scan's time) [ms]
+  double transit_ms;  // arrival wall time - write time (a repaired write arrives late) [ms]
 };
 
 int64_t stamp_ns(const builtin_interfaces::msg::Time& t) {
@@ -194,7 +196,8 @@ struct LossReport {
   size_t held = 0;                     // copies: arrivals repeating the previous command number
   int64_t writes = 0;                  // writes spanned by the arrivals (RTPS sequence numbers)
   int64_t copies_lost = 0;             // of them never received (lost, superseded unrepaired)
-  double longest_next_write_ms = 0.0;  // between two consecutive writes that both arrived [ms]
+  double longest_write_step_ms = 0.0;  // writer's time between consecutive writes (both arrived)
+  std::vector<double> transits_ms;     // write to arrival [ms]
   size_t scans = 0;                    // scans published between the first and last command
   int64_t scans_lost_out = 0;          // of them, no command made (lost on the way out)
   int64_t fresh_lost_back = 0;         // fresh commands made but not received
@@ -203,13 +206,15 @@ struct LossReport {
   void print() const {
     std::printf(
         "  writes %lld, copies lost %lld (%.1f %%); scans %zu, lost on the way to the ground "
-        "%lld (%.1f %%), fresh commands lost on the way back %lld; longest interval between "
-        "consecutive writes that both arrived %.0f ms\n",
+        "%lld (%.1f %%), fresh commands lost on the way back %lld; longest time between two "
+        "consecutive writes at the writer %.1f ms; write to arrival p50 %.1f p99 %.1f max %.1f "
+        "ms\n",
         static_cast<long long>(writes), static_cast<long long>(copies_lost),
         writes > 0 ? 100.0 * static_cast<double>(copies_lost) / static_cast<double>(writes) : 0.0,
         scans, static_cast<long long>(scans_lost_out),
         scans > 0 ? 100.0 * static_cast<double>(scans_lost_out) / static_cast<double>(scans) : 0.0,
-        static_cast<long long>(fresh_lost_back), longest_next_write_ms);
+        static_cast<long long>(fresh_lost_back), longest_write_step_ms,
+        percentile(transits_ms, 0.5), percentile(transits_ms, 0.99), percentile(transits_ms, 1.0));
     for (const std::string& line : long_gaps) std::printf("  %s\n", line.c_str());
   }
 };
@@ -230,6 +235,7 @@ LossReport analyse_loss(const std::vector<YawArrival>& arrivals,
     if (a.source != source || a.at < from || a.at > to) continue;
     const double gap = ms_between(previous != nullptr ? previous->at : from, a.at);
     r.gaps_ms.push_back(gap);
+    r.transits_ms.push_back(a.transit_ms);
     const bool held = previous != nullptr && a.sequence == previous->sequence;
     if (held) {
       ++r.held;
@@ -245,7 +251,10 @@ LossReport analyse_loss(const std::vector<YawArrival>& arrivals,
     if (a.writes > previous->writes) {  // else a new writer (a swap): its own numbers
       r.writes += a.writes - previous->writes;
       copies_lost = a.writes - previous->writes - 1;
-      if (copies_lost == 0) r.longest_next_write_ms = std::max(r.longest_next_write_ms, gap);
+      if (copies_lost == 0) {
+        r.longest_write_step_ms = std::max(
+            r.longest_write_step_ms, static_cast<double>(a.write_ns - previous->write_ns) / 1e6);
+      }
     }
     if (a.sequence > previous->sequence && a.stamp_ns > previous->stamp_ns) {
       fresh_lost = static_cast<int64_t>(a.sequence - previous->sequence) - 1;
@@ -309,9 +318,11 @@ TEST(TwoHost, FlightFailoverToTheGroundAndLossyLink) {
                 .count();
         const double stamp_s = m.stamp().sec() + m.stamp().nanosec() * 1e-9;
         std::lock_guard<std::mutex> lock(mutex);
+        const auto write_ns = static_cast<int64_t>(info.source_timestamp.to_ns());
         arrivals.push_back({m.source(), m.sequence_number(),
                             static_cast<int64_t>(info.sample_identity.sequence_number().to64long()),
-                            stamp_ns(m.stamp()), Clock::now(), (now_s - stamp_s) * 1e3});
+                            stamp_ns(m.stamp()), write_ns, Clock::now(), (now_s - stamp_s) * 1e3,
+                            now_s * 1e3 - static_cast<double>(write_ns) / 1e6});
       });
   node.make_reader<pasillo::msg::LinkStatusPubSubType>(
       "rt/link_status", "telemetry", [&](const pasillo::msg::LinkStatus& s, const auto&) {
@@ -426,12 +437,12 @@ TEST(TwoHost, FlightFailoverToTheGroundAndLossyLink) {
   std::printf(
       "two_host_result profile=%s max_gap_ms=%.0f p99_gap_ms=%.0f alarms=%u "
       "gateway_age_max_ms=%.0f writes=%lld copies_lost=%lld scans=%zu scans_lost_out=%lld "
-      "fresh_lost_back=%lld next_write_max_ms=%.0f\n",
+      "fresh_lost_back=%lld write_step_max_ms=%.1f transit_max_ms=%.1f\n",
       g_profile.c_str(), percentile(gaps_ms, 1.0), percentile(gaps_ms, 0.99), alarms,
       gateway_age_max_ms, static_cast<long long>(report.writes),
       static_cast<long long>(report.copies_lost), report.scans,
       static_cast<long long>(report.scans_lost_out), static_cast<long long>(report.fresh_lost_back),
-      report.longest_next_write_ms);
+      report.longest_write_step_ms, percentile(report.transits_ms, 1.0));
   EXPECT_LT(handover_reader_ms, 5000.0);
   EXPECT_GT(gaps_ms.size(), static_cast<size_t>(3.0 * loss_s)) << "commands stopped under loss";
   EXPECT_LT(percentile(gaps_ms, 1.0), 300.0) << "a gap longer than the gateway's deadline";

@@ -91,8 +91,16 @@ chain_counts() {
 }
 
 counters() {
-  for ns in "$companion" "$ground"; do
-    echo "$ns egress: $(chain_counts "$ns" fragments), $(chain_counts "$ns" datagrams)"
+  for pair in "$companion:pasillo-c" "$ground:pasillo-g"; do
+    local ns=${pair%%:*} dev=${pair##*:} netem
+    netem=$(ip netns exec "$ns" tc -s qdisc show dev "$dev" 2>/dev/null | grep -A1 netem |
+      grep -o 'Sent [0-9]* bytes [0-9]* pkt (dropped [0-9]*' || true)
+    if [ -n "$netem" ]; then
+      read -r _ _ _ sent _ _ dropped <<<"${netem//[(,]/ }"
+      echo "$ns egress (tc netem): dropped $dropped of $((sent + dropped))"
+    else
+      echo "$ns egress: $(chain_counts "$ns" fragments), $(chain_counts "$ns" datagrams)"
+    fi
   done
 }
 
