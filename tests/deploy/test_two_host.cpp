@@ -445,7 +445,8 @@ TEST(TwoHost, FlightFailoverToTheGroundAndLossyLink) {
       report.longest_write_step_ms, percentile(report.transits_ms, 1.0));
   EXPECT_LT(handover_reader_ms, 5000.0);
   EXPECT_GT(gaps_ms.size(), static_cast<size_t>(3.0 * loss_s)) << "commands stopped under loss";
-  EXPECT_LT(percentile(gaps_ms, 1.0), 300.0) << "a gap longer than the gateway's deadline";
+  EXPECT_LT(percentile(gaps_ms, 1.0), 300.0) << "a gap longer than the gateway's deadline\n"
+                                             << logs();
   EXPECT_EQ(alarms, 0u) << "the gateway fell back to neutral under 10 % loss";
   EXPECT_LT(gateway_age_max_ms, 300.0) << "the gateway's last command grew older than its deadline";
 
