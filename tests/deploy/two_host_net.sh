@@ -90,6 +90,12 @@ chain_counts() {
   echo "$2 dropped ${dropped:-0} of $((${dropped:-0} + ${passed:-0}))"
 }
 
+# The namespace's UDP receive-buffer overflows (datagrams a busy process did not
+# read in time: loss that is not the rule's) since the namespaces were made.
+udp_counts() {
+  ip netns exec "$1" awk '/^Udp:/ { if (n++) print "udp rcvbuf_errors " $6 }' /proc/net/snmp
+}
+
 counters() {
   for pair in "$companion:pasillo-c" "$ground:pasillo-g"; do
     local ns=${pair%%:*} dev=${pair##*:} netem
@@ -97,9 +103,9 @@ counters() {
       grep -o 'Sent [0-9]* bytes [0-9]* pkt (dropped [0-9]*' || true)
     if [ -n "$netem" ]; then
       read -r _ _ _ sent _ _ dropped <<<"${netem//[(,]/ }"
-      echo "$ns egress (tc netem): dropped $dropped of $((sent + dropped))"
+      echo "$ns egress (tc netem): dropped $dropped of $((sent + dropped)), $(udp_counts "$ns")"
     else
-      echo "$ns egress: $(chain_counts "$ns" fragments), $(chain_counts "$ns" datagrams)"
+      echo "$ns egress: $(chain_counts "$ns" fragments), $(chain_counts "$ns" datagrams), $(udp_counts "$ns")"
     fi
   done
 }
