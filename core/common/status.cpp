@@ -13,6 +13,7 @@ const char* status_name(Status status) {
     case Status::kMalformed: return "malformed";
     case Status::kChecksum: return "checksum";
     case Status::kIncomplete: return "incomplete";
+    case Status::kNoWorkspace: return "no_workspace";
   }
   return "unknown";
 }

@@ -16,6 +16,7 @@ enum class Status : uint8_t {
   kMalformed,        ///< input bytes do not follow the protocol
   kChecksum,         ///< a checksum did not match
   kIncomplete,       ///< more input is needed
+  kNoWorkspace,      ///< the call needs caller storage that was not given
 };
 
 /// Stable lower-case name of a status, for logs.

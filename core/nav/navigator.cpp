@@ -77,10 +77,13 @@ ConfigCheck NavigatorConfig::validate() const {
 }
 
 Navigator::Navigator(const NavigatorConfig& config, NavigatorWorkspace& workspace)
+    : Navigator(config, workspace.nd, &workspace.potential) {}
+
+Navigator::Navigator(const NavigatorConfig& config, NdWorkspace& nd, PotentialWorkspace* field)
     : config_(config),
       config_ok_(config.validate().is_ok()),
-      ws_(&workspace),
-      field_(config.potential, workspace.potential),
+      nd_ws_(&nd),
+      field_(config.potential, field),
       yaw_(config.yaw),
       nd_state_{false, 0.0f} {}
 
@@ -140,7 +143,7 @@ Status Navigator::step(const ScanView& scan, float dt_s, NavResult* out) {
   Situation situation = Situation::kFree;
 
   if (config_.method == Method::kNd) {
-    const Status s = nd_compute(config_.nd, scan, radius, goal, &nd_state_, &ws_->nd, &out->nd);
+    const Status s = nd_compute(config_.nd, scan, radius, goal, &nd_state_, nd_ws_, &out->nd);
     if (s != Status::kOk) return s;
     if (out->nd.blocked) {
       situation = Situation::kBlocked;
@@ -151,8 +154,9 @@ Status Navigator::step(const ScanView& scan, float dt_s, NavResult* out) {
   } else {
     nd_state_.reset();
     if (config_.method == Method::kPotential && out->obstacle_in_safety_radius) {
-      Status s = field_.build(scan, goal);
-      if (s == Status::kOk) s = field_.command(&out->potential);
+      // The command sums over the readings (no storage); the field for viewers after.
+      Status s = potential_command(config_.potential, scan, goal, &out->potential);
+      if (s == Status::kOk && field_.has_workspace()) s = field_.build(scan, goal);
       if (s != Status::kOk) return s;
       if (out->potential.local_minimum) {
         situation = Situation::kLocalMinimum;

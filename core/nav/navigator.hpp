@@ -55,11 +55,13 @@ struct NavigatorConfig {
   ConfigCheck validate() const;
 };
 
-/// All fixed-capacity storage of a navigator (~100 KB): a static or a member
-/// in hosts, never on a small stack.
+/// All fixed-capacity storage of a navigator with the viewers' potential field
+/// (~60 KB): a static or a member in hosts, never on a small stack. Steering
+/// needs only the NdWorkspace (every method); the PotentialWorkspace keeps the
+/// potential field built for evaluate_grid.
 struct NavigatorWorkspace {
   NdWorkspace nd;                ///< ND obstacle points and boxes
-  PotentialWorkspace potential;  ///< potential field sources and grid scratch
+  PotentialWorkspace potential;  ///< potential field sources and grid scratch (viewers)
 };
 
 /// Result of one navigator step, with what a viewer draws.
@@ -80,6 +82,9 @@ class Navigator {
  public:
   /// Keeps a copy of config (checked by step()) and uses workspace as storage.
   Navigator(const NavigatorConfig& config, NavigatorWorkspace& workspace);
+  /// Small memory: ND storage only; with field (may be null) a kPotential step
+  /// also builds potential_field() for viewers. Every method steers without it.
+  Navigator(const NavigatorConfig& config, NdWorkspace& nd, PotentialWorkspace* field);
 
   /// Switches method at run time (forgets the ND hysteresis); kInvalidArgument if unknown.
   Status set_method(Method method);
@@ -93,14 +98,15 @@ class Navigator {
   void reset();
   /// Active configuration.
   const NavigatorConfig& config() const { return config_; }
-  /// The last potential field built (a kPotential step with an obstacle inside R), for
-  /// evaluate_grid in viewers.
+  /// The last potential field built (a kPotential step with an obstacle inside R, with a
+  /// PotentialWorkspace), for evaluate_grid in viewers; without one its calls return
+  /// kNoWorkspace.
   PotentialField& potential_field() { return field_; }
 
  private:
   NavigatorConfig config_;
   bool config_ok_;
-  NavigatorWorkspace* ws_;
+  NdWorkspace* nd_ws_;
   PotentialField field_;
   YawSetpoint yaw_;
   NdState nd_state_;

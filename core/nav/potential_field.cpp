@@ -148,67 +148,42 @@ ConfigCheck PotentialGridSpec::validate() const {
   return ConfigCheck::ok();
 }
 
-PotentialField::PotentialField(const PotentialFieldConfig& config, PotentialWorkspace& workspace)
-    : config_(config), ws_(&workspace), count_(0), goal_{0.0f, 0.0f}, built_(false) {}
+namespace {
 
-Status PotentialField::set_config(const PotentialFieldConfig& config) {
-  if (!config.validate().is_ok()) return Status::kInvalidArgument;
-  config_ = config;
-  built_ = false;
-  count_ = 0;
-  return Status::kOk;
-}
-
-Status PotentialField::build(const ScanView& scan, float goal_angle_rad) {
-  built_ = false;
-  count_ = 0;
-  if (!config_.validate().is_ok() || !is_finite(goal_angle_rad) || scan.count > kMaxScanReadings ||
-      (scan.range_m == nullptr && scan.count > 0)) {
-    return Status::kInvalidArgument;
-  }
-  const float r_hi = min_f(config_.max_range_m, scan.range_max_m);
-  const float arc_scale = config_.normalisation == DensityNormalisation::kArcLength
-                              ? abs_f(scan.angle_increment_rad) /
-                                    (kSqrtTwoPi * sqrt_f(config_.sigma_x_m * config_.sigma_y_m))
-                              : 0.0f;
-  const bool arc = config_.normalisation == DensityNormalisation::kArcLength;
+// The Gaussians of a scan's usable readings up to max_range_m, in scan order:
+// f(source) for each. build() stores them; potential_command() sums them on the fly.
+template <class F>
+void for_each_scan_source(const PotentialFieldConfig& c, const ScanView& scan, F f) {
+  const float r_hi = min_f(c.max_range_m, scan.range_max_m);
+  const bool arc = c.normalisation == DensityNormalisation::kArcLength;
+  const float arc_scale =
+      arc ? abs_f(scan.angle_increment_rad) / (kSqrtTwoPi * sqrt_f(c.sigma_x_m * c.sigma_y_m))
+          : 0.0f;
   ScanRays rays(scan.angle_min_rad, scan.angle_increment_rad);
   for (size_t i = 0; i < scan.count; ++i, rays.next()) {
     const float r = scan.range_m[i];
     if (!(r >= scan.range_min_m && r <= r_hi)) continue;
-    const float w = config_.amplitude * (arc ? r * arc_scale : 1.0f);
-    ws_->source[count_++] = PotentialSource{r * rays.cos(), r * rays.sin(), w};
+    const float w = c.amplitude * (arc ? r * arc_scale : 1.0f);
+    f(PotentialSource{r * rays.cos(), r * rays.sin(), w});
   }
-  goal_ = Point2{config_.goal_distance_m * cos_f(goal_angle_rad),
-                 config_.goal_distance_m * sin_f(goal_angle_rad)};
-  built_ = true;
-  return Status::kOk;
 }
 
-Status PotentialField::build_from_sources(const PotentialSource* sources, size_t count,
-                                          Point2 goal_m) {
-  built_ = false;
-  count_ = 0;
-  if (!config_.validate().is_ok() || count > kMaxScanReadings ||
-      (sources == nullptr && count > 0) || !is_finite(goal_m.x) || !is_finite(goal_m.y)) {
-    return Status::kInvalidArgument;
-  }
-  for (size_t i = 0; i < count; ++i) {
-    const PotentialSource& s = sources[i];
-    if (!is_finite(s.x_m) || !is_finite(s.y_m) || !is_finite(s.weight)) continue;
-    ws_->source[count_++] = s;
-  }
-  goal_ = goal_m;
-  built_ = true;
-  return Status::kOk;
+bool scan_ok(const ScanView& scan) {
+  return scan.count <= kMaxScanReadings && (scan.range_m != nullptr || scan.count == 0);
 }
 
-void PotentialField::attractive(Point2 p, float* u, Point2* g) const {
-  const float dx = p.x - goal_.x;
-  const float dy = p.y - goal_.y;
+Point2 goal_at(const PotentialFieldConfig& c, float goal_angle_rad) {
+  return Point2{c.goal_distance_m * cos_f(goal_angle_rad),
+                c.goal_distance_m * sin_f(goal_angle_rad)};
+}
+
+// Attractive well U_att and its gradient at p.
+void attractive(const PotentialFieldConfig& c, Point2 goal, Point2 p, float* u, Point2* g) {
+  const float dx = p.x - goal.x;
+  const float dy = p.y - goal.y;
   const float d = sqrt_f(dx * dx + dy * dy);
-  const float k = config_.attractive_gain;
-  const float ds = config_.conic_radius_m;
+  const float k = c.attractive_gain;
+  const float ds = c.conic_radius_m;
   if (d <= ds) {
     *u = k * d * d / (2.0f * ds);
     *g = Point2{k * dx / ds, k * dy / ds};
@@ -218,39 +193,46 @@ void PotentialField::attractive(Point2 p, float* u, Point2* g) const {
   }
 }
 
-float PotentialField::evaluate(Point2 p, Point2* gradient) const {
-  float u = 0.0f;
-  Point2 g{0.0f, 0.0f};
-  attractive(p, &u, &g);
-  const float ax = 0.5f / (config_.sigma_x_m * config_.sigma_x_m);
-  const float ay = 0.5f / (config_.sigma_y_m * config_.sigma_y_m);
-  const float cut_x = config_.cutoff_sigmas * config_.sigma_x_m;
-  const float cut_y = config_.cutoff_sigmas * config_.sigma_y_m;
-  float ur = 0.0f, gx = 0.0f, gy = 0.0f;
-  for (size_t i = 0; i < count_; ++i) {
-    const PotentialSource& s = ws_->source[i];
-    const float dx = p.x - s.x_m;
-    const float dy = p.y - s.y_m;
-    if (abs_f(dx) > cut_x || abs_f(dy) > cut_y) continue;
-    const float e = s.weight * exp_f(-(ax * dx * dx + ay * dy * dy));
-    ur += e;
-    gx -= 2.0f * ax * dx * e;
-    gy -= 2.0f * ay * dy * e;
+// Sum of the repulsive Gaussians at one point, fed one source at a time.
+class RepulsiveSum {
+ public:
+  RepulsiveSum(const PotentialFieldConfig& c, Point2 p)
+      : p_(p),
+        ax_(0.5f / (c.sigma_x_m * c.sigma_x_m)),
+        ay_(0.5f / (c.sigma_y_m * c.sigma_y_m)),
+        cut_x_(c.cutoff_sigmas * c.sigma_x_m),
+        cut_y_(c.cutoff_sigmas * c.sigma_y_m),
+        u_(0.0f),
+        gx_(0.0f),
+        gy_(0.0f) {}
+  void add(const PotentialSource& s) {
+    const float dx = p_.x - s.x_m;
+    const float dy = p_.y - s.y_m;
+    if (abs_f(dx) > cut_x_ || abs_f(dy) > cut_y_) return;
+    const float e = s.weight * exp_f(-(ax_ * dx * dx + ay_ * dy * dy));
+    u_ += e;
+    gx_ -= 2.0f * ax_ * dx * e;
+    gy_ -= 2.0f * ay_ * dy * e;
   }
-  if (gradient != nullptr) *gradient = Point2{g.x + gx, g.y + gy};
-  return u + ur;
-}
+  // U at p with the attractive well; grad U into *gradient when not null.
+  float total(const PotentialFieldConfig& c, Point2 goal, Point2* gradient) const {
+    float u = 0.0f;
+    Point2 g{0.0f, 0.0f};
+    attractive(c, goal, p_, &u, &g);
+    if (gradient != nullptr) *gradient = Point2{g.x + gx_, g.y + gy_};
+    return u + u_;
+  }
 
-Status PotentialField::command(PotentialResult* out) const {
-  if (out == nullptr) return Status::kInvalidArgument;
-  out->valid = false;
-  out->local_minimum = false;
-  out->goal_reached = false;
-  out->path_count = 0;
-  out->source_count = count_;
-  out->goal_m = goal_;
-  if (!built_) return Status::kInvalidArgument;
+ private:
+  Point2 p_;
+  float ax_, ay_, cut_x_, cut_y_;
+  float u_, gx_, gy_;
+};
 
+// Command at the vehicle and the local-minimum descent; evaluate(p, &grad) is U.
+template <class Evaluate>
+void descend(const PotentialFieldConfig& config, Point2 goal, const Evaluate& evaluate,
+             PotentialResult* out) {
   Point2 p{0.0f, 0.0f};
   Point2 g{0.0f, 0.0f};
   float u = evaluate(p, &g);
@@ -262,24 +244,24 @@ Status PotentialField::command(PotentialResult* out) const {
   out->direction_rad = norm > 0.0f ? atan2_f(-g.y, -g.x) : 0.0f;
   out->path_m[out->path_count++] = p;
 
-  const float tol2 = config_.goal_tolerance_m * config_.goal_tolerance_m;
-  auto near_goal = [this, tol2](Point2 q) {
-    const float dx = q.x - goal_.x;
-    const float dy = q.y - goal_.y;
+  const float tol2 = config.goal_tolerance_m * config.goal_tolerance_m;
+  auto near_goal = [goal, tol2](Point2 q) {
+    const float dx = q.x - goal.x;
+    const float dy = q.y - goal.y;
     return dx * dx + dy * dy <= tol2;
   };
   if (near_goal(p)) {
     out->goal_reached = true;
-    return Status::kOk;
+    return;
   }
-  if (norm < config_.min_gradient) {
+  if (norm < config.min_gradient) {
     out->local_minimum = true;
-    return Status::kOk;
+    return;
   }
-  const float h = config_.descent_step_m;
-  for (size_t k = 0; k < config_.descent_steps; ++k) {
+  const float h = config.descent_step_m;
+  for (size_t k = 0; k < config.descent_steps; ++k) {
     const float n = sqrt_f(g.x * g.x + g.y * g.y);
-    if (!(n >= config_.min_gradient) || n <= 0.0f) {
+    if (!(n >= config.min_gradient) || n <= 0.0f) {
       out->local_minimum = true;
       break;
     }
@@ -299,19 +281,116 @@ Status PotentialField::command(PotentialResult* out) const {
     g = gq;
     u = uq;
   }
-  if (!out->goal_reached && !out->local_minimum && config_.descent_steps > 0) {
+  if (!out->goal_reached && !out->local_minimum && config.descent_steps > 0) {
     // Pushed away instead of toward the goal: no progress is a trap as well.
     const Point2 end = out->path_m[out->path_count - 1];
     const float d_end =
-        sqrt_f((end.x - goal_.x) * (end.x - goal_.x) + (end.y - goal_.y) * (end.y - goal_.y));
-    const float d_start = sqrt_f(goal_.x * goal_.x + goal_.y * goal_.y);
+        sqrt_f((end.x - goal.x) * (end.x - goal.x) + (end.y - goal.y) * (end.y - goal.y));
+    const float d_start = sqrt_f(goal.x * goal.x + goal.y * goal.y);
     if (d_end > d_start - h) out->local_minimum = true;
   }
+}
+
+void clear_result(Point2 goal, size_t count, PotentialResult* out) {
+  out->valid = false;
+  out->local_minimum = false;
+  out->goal_reached = false;
+  out->path_count = 0;
+  out->source_count = count;
+  out->goal_m = goal;
+}
+
+}  // namespace
+
+Status potential_command(const PotentialFieldConfig& config, const ScanView& scan,
+                         float goal_angle_rad, PotentialResult* out) {
+  if (out == nullptr) return Status::kInvalidArgument;
+  clear_result(Point2{0.0f, 0.0f}, 0, out);
+  if (!config.validate().is_ok() || !is_finite(goal_angle_rad) || !scan_ok(scan)) {
+    return Status::kInvalidArgument;
+  }
+  size_t count = 0;
+  for_each_scan_source(config, scan, [&count](const PotentialSource&) { ++count; });
+  const Point2 goal = goal_at(config, goal_angle_rad);
+  clear_result(goal, count, out);
+  descend(
+      config, goal,
+      [&config, &scan, goal](Point2 p, Point2* gradient) {
+        RepulsiveSum sum(config, p);
+        for_each_scan_source(config, scan, [&sum](const PotentialSource& s) { sum.add(s); });
+        return sum.total(config, goal, gradient);
+      },
+      out);
+  return Status::kOk;
+}
+
+PotentialField::PotentialField(const PotentialFieldConfig& config, PotentialWorkspace& workspace)
+    : PotentialField(config, &workspace) {}
+
+PotentialField::PotentialField(const PotentialFieldConfig& config, PotentialWorkspace* workspace)
+    : config_(config), ws_(workspace), count_(0), goal_{0.0f, 0.0f}, built_(false) {}
+
+Status PotentialField::set_config(const PotentialFieldConfig& config) {
+  if (!config.validate().is_ok()) return Status::kInvalidArgument;
+  config_ = config;
+  built_ = false;
+  count_ = 0;
+  return Status::kOk;
+}
+
+Status PotentialField::build(const ScanView& scan, float goal_angle_rad) {
+  built_ = false;
+  count_ = 0;
+  if (!config_.validate().is_ok() || !is_finite(goal_angle_rad) || !scan_ok(scan)) {
+    return Status::kInvalidArgument;
+  }
+  if (ws_ == nullptr) return Status::kNoWorkspace;
+  PotentialSource* store = ws_->source;
+  size_t n = 0;
+  for_each_scan_source(config_, scan, [store, &n](const PotentialSource& s) { store[n++] = s; });
+  count_ = n;
+  goal_ = goal_at(config_, goal_angle_rad);
+  built_ = true;
+  return Status::kOk;
+}
+
+Status PotentialField::build_from_sources(const PotentialSource* sources, size_t count,
+                                          Point2 goal_m) {
+  built_ = false;
+  count_ = 0;
+  if (!config_.validate().is_ok() || count > kMaxScanReadings ||
+      (sources == nullptr && count > 0) || !is_finite(goal_m.x) || !is_finite(goal_m.y)) {
+    return Status::kInvalidArgument;
+  }
+  if (ws_ == nullptr) return Status::kNoWorkspace;
+  for (size_t i = 0; i < count; ++i) {
+    const PotentialSource& s = sources[i];
+    if (!is_finite(s.x_m) || !is_finite(s.y_m) || !is_finite(s.weight)) continue;
+    ws_->source[count_++] = s;
+  }
+  goal_ = goal_m;
+  built_ = true;
+  return Status::kOk;
+}
+
+float PotentialField::evaluate(Point2 p, Point2* gradient) const {
+  RepulsiveSum sum(config_, p);
+  for (size_t i = 0; i < count_; ++i) sum.add(ws_->source[i]);
+  return sum.total(config_, goal_, gradient);
+}
+
+Status PotentialField::command(PotentialResult* out) const {
+  if (out == nullptr) return Status::kInvalidArgument;
+  clear_result(goal_, count_, out);
+  if (!built_) return Status::kInvalidArgument;
+  descend(
+      config_, goal_, [this](Point2 p, Point2* gradient) { return evaluate(p, gradient); }, out);
   return Status::kOk;
 }
 
 Status PotentialField::evaluate_grid(const PotentialGridSpec& spec, float* potential, float* grad_x,
                                      float* grad_y, size_t capacity) {
+  if (ws_ == nullptr) return Status::kNoWorkspace;
   if (!built_ || !spec.validate().is_ok() || potential == nullptr) {
     return Status::kInvalidArgument;
   }
@@ -374,7 +453,7 @@ Status PotentialField::evaluate_grid(const PotentialGridSpec& spec, float* poten
       const Point2 p{x0 + static_cast<float>(j) * h, y0 + static_cast<float>(k) * h};
       float u = 0.0f;
       Point2 g{0.0f, 0.0f};
-      attractive(p, &u, &g);
+      attractive(config_, goal_, p, &u, &g);
       const size_t c = k * cols + j;
       pu[c] += u;
       if (with_grad) {

@@ -17,7 +17,11 @@
 //   of the goal angle, with d = |p - g|: k d^2 / (2 d*) for d <= d*, else
 //   k (d - d*/2); k = attractive_gain [1/m] is the slope of the conic part,
 //   d* = conic_radius_m. Its gradient has magnitude k far from the goal.
-// - Command: the direction of -grad U at the vehicle (the origin).
+// - Command: the direction of -grad U at the vehicle (the origin). It needs
+//   neither the grid nor stored sources: potential_command() sums over the
+//   scan's readings directly (the same sums, in the same order, as a built
+//   field's command(), so bit-identical), which is how the navigator and the
+//   firmware steer; the built field (PotentialWorkspace) is for viewers.
 // - Local minimum: |grad U(0)| < min_gradient, or a descent from the vehicle
 //   (up to descent_steps fixed steps of descent_step_m along -grad U / |grad U|)
 //   stalls before coming within goal_tolerance_m of the goal: the gradient
@@ -111,19 +115,29 @@ struct PotentialWorkspace {
   float scratch[4 * kPotentialMaxGridSide];  ///< separable factors for evaluate_grid
 };
 
+/// The command of the field a build(scan, goal_angle_rad) would make, and its
+/// local-minimum check, summed straight over the scan's readings: no workspace
+/// (small-memory path, F28335). kInvalidArgument on bad input.
+Status potential_command(const PotentialFieldConfig& config, const ScanView& scan,
+                         float goal_angle_rad, PotentialResult* out);
+
 /// A potential field over caller storage: build it from a scan (or sources),
 /// then evaluate it at points, on a grid, or as a command.
 class PotentialField {
  public:
   /// Uses workspace as storage; config must pass validate() for build to succeed.
   PotentialField(const PotentialFieldConfig& config, PotentialWorkspace& workspace);
+  /// Without storage (workspace may be null): build() returns kNoWorkspace.
+  PotentialField(const PotentialFieldConfig& config, PotentialWorkspace* workspace);
 
   /// Replaces the configuration (the field must be rebuilt) [-].
   Status set_config(const PotentialFieldConfig& config);
   /// Sources from the usable readings of scan up to max_range_m; goal at
-  /// goal_distance_m along goal_angle_rad [rad]. kInvalidArgument on bad input.
+  /// goal_distance_m along goal_angle_rad [rad]. kInvalidArgument on bad input,
+  /// kNoWorkspace without storage.
   Status build(const ScanView& scan, float goal_angle_rad);
-  /// Sources copied from sources[0..count) (weights already include A); goal [m].
+  /// Sources copied from sources[0..count) (weights already include A); goal [m];
+  /// kNoWorkspace without storage.
   Status build_from_sources(const PotentialSource* sources, size_t count, Point2 goal_m);
   /// U at p [-]; writes grad U [1/m] when gradient is not null.
   float evaluate(Point2 p_m, Point2* gradient) const;
@@ -142,10 +156,10 @@ class PotentialField {
   bool built() const { return built_; }
   /// Active configuration.
   const PotentialFieldConfig& config() const { return config_; }
+  /// True when the field has storage (build() can succeed).
+  bool has_workspace() const { return ws_ != nullptr; }
 
  private:
-  void attractive(Point2 p, float* u, Point2* g) const;
-
   PotentialFieldConfig config_;
   PotentialWorkspace* ws_;
   size_t count_;

@@ -10,4 +10,5 @@ pasillo_add_test(test_nav
     ${CMAKE_CURRENT_SOURCE_DIR}/test_navigator.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_real_log.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_config.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_scan_pipeline.cpp
   LIBS Eigen3::Eigen)

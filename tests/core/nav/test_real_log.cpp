@@ -80,3 +80,95 @@ TEST(RealLog, Exp1AllMethodsGiveFiniteClampedYaw) {
 
 }  // namespace
 }  // namespace pasillo
+
+namespace pasillo {
+namespace {
+
+// The small-memory potential command (sums over the readings, no workspace)
+// against the built field's command (the existing implementation, sources
+// stored in a PotentialWorkspace): bit for bit on every scan, both weightings.
+TEST(RealLog, Exp1PotentialCommandWithoutWorkspaceEqualsBuiltField) {
+  std::vector<double> stamps;
+  const auto scans = load_exp1(&stamps);
+  ASSERT_EQ(scans.size(), 756u);
+  for (const core::DensityNormalisation norm :
+       {core::DensityNormalisation::kArcLength, core::DensityNormalisation::kNone}) {
+    core::PotentialFieldConfig config;
+    config.normalisation = norm;
+    auto ws = std::make_unique<core::PotentialWorkspace>();
+    core::PotentialField field(config, *ws);
+    auto want = std::make_unique<core::PotentialResult>();
+    auto got = std::make_unique<core::PotentialResult>();
+    std::vector<float> filtered(core::kMaxScanReadings);
+    int minima = 0;
+    for (size_t k = 0; k < scans.size(); ++k) {
+      const core::ScanView raw = test::urg_view(scans[k]);
+      ASSERT_EQ(
+          core::median_filter(raw, core::MedianFilterConfig(), filtered.data(), filtered.size()),
+          core::Status::kOk);
+      core::ScanView v = raw;
+      v.range_m = filtered.data();
+      const float goal = 0.3f * std::sin(0.01f * static_cast<float>(k));
+      ASSERT_EQ(field.build(v, goal), core::Status::kOk);
+      ASSERT_EQ(field.command(want.get()), core::Status::kOk);
+      ASSERT_EQ(core::potential_command(config, v, goal, got.get()), core::Status::kOk);
+      ASSERT_EQ(got->direction_rad, want->direction_rad) << k;
+      ASSERT_EQ(got->gradient_norm, want->gradient_norm) << k;
+      ASSERT_EQ(got->potential, want->potential) << k;
+      ASSERT_EQ(got->local_minimum, want->local_minimum) << k;
+      ASSERT_EQ(got->goal_reached, want->goal_reached) << k;
+      ASSERT_EQ(got->source_count, want->source_count) << k;
+      ASSERT_EQ(got->path_count, want->path_count) << k;
+      for (size_t i = 0; i < got->path_count; ++i) {
+        ASSERT_EQ(got->path_m[i].x, want->path_m[i].x) << k;
+        ASSERT_EQ(got->path_m[i].y, want->path_m[i].y) << k;
+      }
+      minima += got->local_minimum ? 1 : 0;
+    }
+    std::printf("normalisation %d: 756 potential commands equal, %d local minima\n",
+                static_cast<int>(norm), minima);
+  }
+}
+
+// The navigator with ND storage only (the firmware's) equals the one with the
+// viewers' potential workspace, for every method, on every scan.
+TEST(RealLog, Exp1NavigatorWithoutPotentialWorkspaceEqualsFull) {
+  std::vector<double> stamps;
+  const auto scans = load_exp1(&stamps);
+  ASSERT_EQ(scans.size(), 756u);
+  for (core::Method m : {core::Method::kAxis, core::Method::kPotential, core::Method::kNd}) {
+    core::NavigatorConfig config;
+    config.method = m;
+    config.safety_radius_m = 2.5f;
+    auto ws = std::make_unique<core::NavigatorWorkspace>();
+    auto nd = std::make_unique<core::NdWorkspace>();
+    core::Navigator full(config, *ws);
+    core::Navigator small(config, *nd, nullptr);
+    auto want = std::make_unique<core::NavResult>();
+    auto got = std::make_unique<core::NavResult>();
+    std::vector<float> filtered(core::kMaxScanReadings);
+    for (size_t k = 0; k < scans.size(); ++k) {
+      const core::ScanView raw = test::urg_view(scans[k]);
+      ASSERT_EQ(
+          core::median_filter(raw, core::MedianFilterConfig(), filtered.data(), filtered.size()),
+          core::Status::kOk);
+      core::ScanView v = raw;
+      v.range_m = filtered.data();
+      ASSERT_EQ(full.step(v, 0.1f, want.get()), core::Status::kOk);
+      ASSERT_EQ(small.step(v, 0.1f, got.get()), core::Status::kOk);
+      ASSERT_EQ(got->situation, want->situation) << k;
+      ASSERT_EQ(got->yaw_rad, want->yaw_rad) << k;
+      ASSERT_EQ(got->target_yaw_rad, want->target_yaw_rad) << k;
+    }
+    // Without storage the viewers' field is a clear status, never a crash.
+    float cell = 0.0f;
+    core::PotentialGridSpec spec;
+    spec.cols = 1;
+    spec.rows = 1;
+    EXPECT_EQ(small.potential_field().evaluate_grid(spec, &cell, nullptr, nullptr, 1),
+              core::Status::kNoWorkspace);
+  }
+}
+
+}  // namespace
+}  // namespace pasillo
