@@ -7,7 +7,6 @@ add_library(pasillo_firmware_app STATIC
   app/firmware_config.cpp
   app/laser_driver.cpp
   app/link_endpoint.cpp
-  app/nd_pipeline.cpp
   app/yaw_pwm.cpp)
 add_library(pasillo::firmware_app ALIAS pasillo_firmware_app)
 target_include_directories(pasillo_firmware_app PUBLIC ${PROJECT_SOURCE_DIR})

@@ -9,7 +9,10 @@ add_library(pasillo_sim STATIC
   vehicle.cpp
   scenario.cpp
   closed_loop.cpp
-  batch_runner.cpp)
+  batch_runner.cpp
+  pulse_epwm.cpp
+  urg_responder.cpp
+  firmware_loop.cpp)
 add_library(pasillo::sim ALIAS pasillo_sim)
 # The yaw set-point -> pulse mapping is the firmware's (firmware/app/yaw_pwm).
 target_link_libraries(pasillo_sim PUBLIC pasillo::core pasillo_firmware_app PRIVATE yaml-cpp)

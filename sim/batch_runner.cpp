@@ -16,6 +16,7 @@ class Accumulator {
   Accumulator(const std::string& family, const LoopConfig& config, uint64_t seed) {
     s_.family = family;
     s_.method = core::method_name(config.navigator.method);
+    s_.navigator = loop_navigator_name(config.host);
     s_.seed = seed;
     s_.min_clearance_m = std::numeric_limits<double>::infinity();
   }

@@ -18,6 +18,7 @@ namespace sim {
 struct BatchSummary {
   std::string family;                   ///< family name
   std::string method;                   ///< navigator method name
+  std::string navigator;                ///< who navigated: "pipeline" or "firmware"
   uint64_t seed = 0;                    ///< first seed
   size_t runs = 0;                      ///< runs flown
   size_t successes = 0;                 ///< runs that met the criteria

@@ -1,4 +1,4 @@
-// The 100 ms loop: sense, filter, navigate, map to a pulse, fly the sub-steps.
+// The 100 ms loop: sense, the core scan pipeline, map to a pulse, fly the sub-steps.
 #include "sim/closed_loop.hpp"
 
 #include <algorithm>
@@ -8,6 +8,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "core/nav/scan_pipeline.hpp"
+#include "sim/firmware_loop.hpp"
 #include "sim/urg_sensor.hpp"
 #include "sim/vehicle.hpp"
 
@@ -25,8 +27,23 @@ bool inside_any(const std::vector<Box>& boxes, Vec2 p) {
 
 }  // namespace
 
+bool parse_loop_navigator(const std::string& text, LoopNavigator* out) {
+  if (text == "pipeline") {
+    *out = LoopNavigator::kPipeline;
+  } else if (text == "firmware") {
+    *out = LoopNavigator::kFirmware;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+const char* loop_navigator_name(LoopNavigator navigator) {
+  return navigator == LoopNavigator::kFirmware ? "firmware" : "pipeline";
+}
+
 RunResult run_closed_loop(const Scenario& scenario, const LoopConfig& config, uint64_t noise_seed,
-                          std::vector<StepRecord>* trajectory) {
+                          std::vector<StepRecord>* trajectory, std::vector<ScanRecord>* scans) {
   if (!config.pulse.validate().is_ok()) {
     throw std::invalid_argument(std::string("pulse config: ") + config.pulse.validate().field);
   }
@@ -41,8 +58,11 @@ RunResult run_closed_loop(const Scenario& scenario, const LoopConfig& config, ui
     vehicle_config.max_yaw_rate_rad_s = config.max_yaw_rate_rad_s;
   if (config.yaw_lag_s >= 0.0) vehicle_config.yaw_lag_s = config.yaw_lag_s;
   Vehicle vehicle(vehicle_config, scenario.start, noise_seed);
-  auto workspace = std::make_unique<core::NavigatorWorkspace>();
-  auto navigator = std::make_unique<core::Navigator>(config.navigator, *workspace);
+  // The hosts' pipeline with the firmware's storage (ND workspace only).
+  auto workspace = std::make_unique<core::NdWorkspace>();
+  auto pipeline = std::make_unique<core::ScanPipeline>(
+      core::PipelineConfig{config.filter, config.navigator, core::ScanIntervalConfig()},
+      *workspace);
   auto nav = std::make_unique<core::NavResult>();
   const double period = scenario.sensor.scan_period_s;
   if (!(config.substep_s > 0.0) || config.substep_s > period) {
@@ -50,7 +70,23 @@ RunResult run_closed_loop(const Scenario& scenario, const LoopConfig& config, ui
   }
   const int substeps = static_cast<int>(std::lround(period / config.substep_s));
   const double dt = period / substeps;
-  const double radius = scenario.vehicle.radius_m;
+  std::unique_ptr<FirmwareNavigator> app;
+  if (config.host == LoopNavigator::kFirmware) {
+    firmware::FirmwareConfig fw =
+        standalone_firmware_config(config.firmware, config.navigator, config.filter,
+                                   static_cast<uint16_t>(scenario.sensor.start_step),
+                                   static_cast<uint16_t>(scenario.sensor.end_step));
+    fw.pwm = config.pulse;
+    app = std::make_unique<FirmwareNavigator>(fw);
+    // The handshake (QT, SCIP2.0, PP, MS) before the flight clock starts.
+    if (!app->connect(10000u))
+      throw std::runtime_error("firmware: the laser session did not start");
+    if (std::fabs(dt * 1000.0 - std::round(dt * 1000.0)) > 1e-9) {
+      throw std::invalid_argument("substep_s must be whole milliseconds with the firmware");
+    }
+  }
+  const uint32_t substep_ms = static_cast<uint32_t>(std::lround(dt * 1000.0));
+  const double radius = footprint_radius_m(config.navigator);
   const SuccessCriteria& success = scenario.success;
 
   RunResult result;
@@ -82,16 +118,30 @@ RunResult run_closed_loop(const Scenario& scenario, const LoopConfig& config, ui
     }
 
     sensor.scan(scenario.world, state.pose, &scan);
-    const core::ScanView raw_view = scan.view();
-    core::median_filter(raw_view, config.filter, filtered.data(), filtered.size());
-    core::ScanView view = raw_view;
-    view.range_m = filtered.data();
-    navigator->step(view, static_cast<float>(period), nav.get());
+    // The sensor stamp of this scan in whole milliseconds, as the URG's.
+    const int64_t stamp_ms = static_cast<int64_t>(std::llround(t * 1000.0));
+    double pulse = 0.0;
+    if (app) {
+      // The sensor's bytes to the firmware, which navigates on its own clock.
+      if (!app->scan(scan.raw_mm, static_cast<uint32_t>(stamp_ms))) {
+        result.outcome = "firmware_missed_scan";
+        break;
+      }
+      *nav = app->last_navigation();
+      pulse = app->pulse_us();
+    } else {
+      const core::Status status =
+          pipeline->step(scan.view(), stamp_ms, filtered.data(), filtered.size(), nav.get());
+      if (status != core::Status::kOk) {
+        result.outcome = std::string("core_") + core::status_name(status);
+        break;
+      }
+      pulse = static_cast<double>(firmware::yaw_to_pulse_us(config.pulse, nav->yaw_rad));
+    }
     ++result.scans;
     ++result.situation_counts[static_cast<size_t>(nav->situation) % 6];
     const double yaw_cmd = nav->yaw_rad;
-    const double pulse =
-        static_cast<double>(firmware::yaw_to_pulse_us(config.pulse, static_cast<float>(yaw_cmd)));
+    if (scans != nullptr) scans->push_back(ScanRecord{stamp_ms, scan.raw_mm, nav->yaw_rad});
 
     double offset = std::numeric_limits<double>::quiet_NaN();
     if (!scenario.centre_lines.empty()) {
@@ -115,7 +165,13 @@ RunResult run_closed_loop(const Scenario& scenario, const LoopConfig& config, ui
         break;
       }
     }
-    for (int i = 0; i < substeps; ++i) vehicle.step(pulse, dt);
+    for (int i = 0; i < substeps; ++i) {
+      if (app) {
+        app->advance(substep_ms);  // the firmware's pulse may change (failsafe) between scans
+        pulse = app->pulse_us();
+      }
+      vehicle.step(pulse, dt);
+    }
     ++step;
   }
   result.time_s = static_cast<double>(step) * period;

@@ -1,8 +1,8 @@
 // PulseEpwm: CMPA ticks to microseconds with the firmware's time base.
-#include "components/sim/pulse_epwm.hpp"
+#include "sim/pulse_epwm.hpp"
 
 namespace pasillo {
-namespace simproc {
+namespace sim {
 
 PulseEpwm::PulseEpwm(const firmware::PwmTiming& timing, double initial_pulse_us)
     : timing_(timing), pulse_us_(initial_pulse_us) {}
@@ -19,5 +19,5 @@ void PulseEpwm::set_compare_a(uint16_t cmpa) {
   ++writes_;
 }
 
-}  // namespace simproc
+}  // namespace sim
 }  // namespace pasillo

@@ -1,8 +1,8 @@
-// The firmware's yaw ePWM in pasillo-sim: instead of a pin, CMPA becomes the
-// pulse width [us] that the simulated autopilot reads (the same conversion as
+// The firmware's yaw ePWM in the simulators (pasillo-sim, the firmware closed loop): instead of a
+// pin, CMPA becomes the pulse width [us] that the simulated autopilot reads (the same conversion as
 // the F28335's time base, firmware/app/yaw_pwm.hpp cmpa_to_pulse_us).
-#ifndef PASILLO_COMPONENTS_SIM_PULSE_EPWM_HPP
-#define PASILLO_COMPONENTS_SIM_PULSE_EPWM_HPP
+#ifndef PASILLO_SIM_PULSE_EPWM_HPP
+#define PASILLO_SIM_PULSE_EPWM_HPP
 
 #include <cstdint>
 
@@ -11,7 +11,7 @@
 #include "sim/vehicle.hpp"
 
 namespace pasillo {
-namespace simproc {
+namespace sim {
 
 /// An Epwm whose output is a number: the pulse width of the current CMPA.
 class PulseEpwm : public firmware::hal::Epwm {
@@ -50,17 +50,17 @@ class PulseEpwm : public firmware::hal::Epwm {
 class PwmDrivenVehicle {
  public:
   /// Both must outlive this object.
-  PwmDrivenVehicle(const PulseEpwm& pwm, sim::Vehicle& vehicle) : pwm_(pwm), vehicle_(vehicle) {}
+  PwmDrivenVehicle(const PulseEpwm& pwm, Vehicle& vehicle) : pwm_(pwm), vehicle_(vehicle) {}
   /// Advances the vehicle dt_s [s] with the pulse of now held.
   void step(double dt_s) { vehicle_.step(pwm_.pulse_us(), dt_s); }
-  const sim::VehicleState& state() const { return vehicle_.state(); }
+  const VehicleState& state() const { return vehicle_.state(); }
 
  private:
   const PulseEpwm& pwm_;
-  sim::Vehicle& vehicle_;
+  Vehicle& vehicle_;
 };
 
-}  // namespace simproc
+}  // namespace sim
 }  // namespace pasillo
 
-#endif  // PASILLO_COMPONENTS_SIM_PULSE_EPWM_HPP
+#endif  // PASILLO_SIM_PULSE_EPWM_HPP

@@ -293,10 +293,8 @@ class Builder {
     if (!node.IsDefined() || node.IsNull()) return;
     if (!node.IsMap()) fail(node, "vehicle", "expected a mapping");
     check_keys(node, "vehicle.",
-               {"radius_m", "speed_m_s", "max_yaw_rate_rad_s", "yaw_lag_s", "drift_sigma_m_s",
-                "drift_tau_s"});
+               {"speed_m_s", "max_yaw_rate_rad_s", "yaw_lag_s", "drift_sigma_m_s", "drift_tau_s"});
     VehicleConfig& v = out_.vehicle;
-    read(node, "vehicle.", "radius_m", &v.radius_m, 0.01, 5.0);
     read(node, "vehicle.", "speed_m_s", &v.speed_m_s, 0.0, 10.0);
     read(node, "vehicle.", "max_yaw_rate_rad_s", &v.max_yaw_rate_rad_s, 0.01, 20.0);
     read(node, "vehicle.", "yaw_lag_s", &v.yaw_lag_s, 0.0, 5.0);

@@ -11,7 +11,7 @@ namespace sim {
 
 Vehicle::Vehicle(const VehicleConfig& config, const Pose& start, uint64_t seed)
     : config_(config), state_{start, 0.0, 0.0}, random_(seed, 3) {
-  if (!(config_.radius_m > 0.0) || !(config_.speed_m_s >= 0.0) || !(config_.full_scale_us > 0.0) ||
+  if (!(config_.speed_m_s >= 0.0) || !(config_.full_scale_us > 0.0) ||
       !(config_.max_yaw_rate_rad_s > 0.0) || !(config_.yaw_lag_s >= 0.0) ||
       !(config_.drift_sigma_m_s >= 0.0) || !(config_.drift_tau_s > 0.0)) {
     throw std::invalid_argument("vehicle parameters out of range");

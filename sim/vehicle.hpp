@@ -8,15 +8,22 @@
 
 #include <cstdint>
 
+#include "core/nav/navigator.hpp"
 #include "sim/random.hpp"
 #include "sim/world.hpp"
 
 namespace pasillo {
 namespace sim {
 
-/// Vehicle parameters.
+/// The vehicle's footprint radius: half the navigator's nd.vehicle_diameter_m (an
+/// F450 with 10-inch propellers, 0.7 m), the one vehicle ND plans with and the
+/// simulator judges collisions on [m].
+inline double footprint_radius_m(const core::NavigatorConfig& navigator) {
+  return 0.5 * static_cast<double>(navigator.nd.vehicle_diameter_m);
+}
+
+/// Vehicle parameters (the footprint is the navigator's: footprint_radius_m()).
 struct VehicleConfig {
-  double radius_m = 0.3;            ///< [m] footprint radius (F450 with propellers), > 0
   double speed_m_s = 0.5;           ///< [m/s] forward speed the pilot holds, >= 0
   double neutral_us = 1500.0;       ///< [us] yaw pulse with no turn
   double full_scale_us = 500.0;     ///< [us] offset of the full-rate pulse (1000/2000 us), > 0

@@ -96,17 +96,19 @@ struct RtaOptions {
 
 /// Options of `pasillo sim batch`.
 struct SimBatchOptions {
-  std::string method = "nd";         ///< axis | potential | nd (overrides the config's method)
-  std::string family;                ///< family name: <scenarios_dir>/<family>.yaml
-  std::string scenario;              ///< or a single scenario file
-  std::size_t runs = 20;             ///< variants (family) or noise seeds (scenario)
-  std::uint64_t seed = 1;            ///< first seed
-  std::string format = "summary";    ///< summary | json
-  std::string trajectory;            ///< write the first run as CSV here ("" = none)
-  std::string scenarios_dir;         ///< "": $PASILLO_SIM_SCENARIOS_DIR, else sim/scenarios
-  std::string navigator_config;      ///< "": deploy/config/navigator.yaml of the source tree
-  std::string filter_config;         ///< "": deploy/config/filter.yaml of the source tree
-  double speed_m_s = -1.0;           ///< [m/s] forward speed override, < 0 keeps the scenario's
+  std::string method = "nd";  ///< axis | potential | nd (overrides the config's method)
+  std::string navigator =
+      "pipeline";                  ///< pipeline (core in process) | firmware (the app, standalone)
+  std::string family;              ///< family name: <scenarios_dir>/<family>.yaml
+  std::string scenario;            ///< or a single scenario file
+  std::size_t runs = 20;           ///< variants (family) or noise seeds (scenario)
+  std::uint64_t seed = 1;          ///< first seed
+  std::string format = "summary";  ///< summary | json
+  std::string trajectory;          ///< write the first run as CSV here ("" = none)
+  std::string scenarios_dir;       ///< "": $PASILLO_SIM_SCENARIOS_DIR, else sim/scenarios
+  std::string navigator_config;    ///< "": deploy/config/navigator.yaml of the source tree
+  std::string filter_config;       ///< "": deploy/config/filter.yaml of the source tree
+  double speed_m_s = -1.0;         ///< [m/s] forward speed override, < 0 keeps the scenario's
   double max_yaw_rate_rad_s = -1.0;  ///< [rad/s] full-pulse yaw rate override, < 0 keeps it
 };
 

@@ -169,6 +169,11 @@ int main(int argc, char** argv) {
       "batch", "fly a scenario family's variants in closed loop, faster than real time");
   sim_batch_cmd->add_option("--method", sim_batch.method, "navigation method (default nd)")
       ->check(CLI::IsMember({"axis", "potential", "nd"}));
+  sim_batch_cmd
+      ->add_option("--navigator", sim_batch.navigator,
+                   "who navigates: pipeline (core in process, default) or firmware (the app in "
+                   "standalone mode on a simulated URG)")
+      ->check(CLI::IsMember({"pipeline", "firmware"}));
   sim_batch_cmd->add_option("--family", sim_batch.family,
                             "scenario family (sim/scenarios/NAME.yaml)");
   sim_batch_cmd->add_option("--scenario", sim_batch.scenario, "a single scenario file");

@@ -1,5 +1,6 @@
-// `pasillo nav offline`: median filter and a navigator over a recorded log,
-// one CSV row per scan or a readable summary.
+// `pasillo nav offline`: the core scan pipeline (median filter, scan interval
+// from the log's stamps, navigator) over a recorded log, one CSV row per scan
+// or a readable summary.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,14 +13,11 @@
 #include "components/cli/commands.hpp"
 #include "components/cli/svg_scene.hpp"
 #include "components/common/scan_log.hpp"
-#include "core/filter/median_filter.hpp"
-#include "core/nav/navigator.hpp"
+#include "core/nav/scan_pipeline.hpp"
 
 namespace pasillo {
 namespace cli {
 namespace {
-
-constexpr double kDefaultScanPeriodS = 0.1;  // URG-04LX, used for the first scan
 
 struct Summary {
   std::size_t scans = 0;
@@ -78,13 +76,14 @@ bool write_text(const std::string& path, const std::string& text) {
 }  // namespace
 
 int run_nav_offline(const NavOfflineOptions& options) {
-  core::NavigatorConfig config;
+  core::PipelineConfig pipeline_config;
+  core::NavigatorConfig& config = pipeline_config.navigator;
   if (!core::parse_method(options.method.c_str(), &config.method)) {
     std::fprintf(stderr, "pasillo: error: --method: unknown method '%s' (axis, potential, nd)\n",
                  options.method.c_str());
     return kExitBadInput;
   }
-  core::MedianFilterConfig filter_config;
+  core::MedianFilterConfig& filter_config = pipeline_config.filter;
   filter_config.half_window = static_cast<uint16_t>(options.median_half_window);
   for (const core::ConfigCheck check : {config.validate(), filter_config.validate()}) {
     if (!check.is_ok()) {
@@ -105,26 +104,19 @@ int run_nav_offline(const NavOfflineOptions& options) {
 
   // The workspace is large (fixed capacity): keep it off the stack.
   auto workspace = std::make_unique<core::NavigatorWorkspace>();
-  core::Navigator navigator(config, *workspace);
+  core::ScanPipeline pipeline(pipeline_config, workspace->nd, &workspace->potential);
   std::vector<float> filtered(core::kMaxScanReadings);
   const bool csv = options.format == "csv";
   if (csv) std::printf("index,stamp_s,yaw_rad,situation,compute_us\n");
 
   Summary summary;
   logs::LoggedScan scan;
-  double previous_stamp_s = 0.0;
   while (reader->next(&scan, &error)) {
     const auto start = std::chrono::steady_clock::now();
     core::ScanView raw = scan.view();
-    core::Status status = core::median_filter(raw, filter_config, filtered.data(), filtered.size());
     core::NavResult result{};
-    if (status == core::Status::kOk) {
-      core::ScanView view = raw;
-      view.range_m = filtered.data();
-      const double dt = summary.scans == 0 ? kDefaultScanPeriodS : scan.stamp_s - previous_stamp_s;
-      status =
-          navigator.step(view, static_cast<float>(dt > 0.0 ? dt : kDefaultScanPeriodS), &result);
-    }
+    const core::Status status = pipeline.step(raw, core::seconds_to_ms(scan.stamp_s),
+                                              filtered.data(), filtered.size(), &result);
     const auto stop = std::chrono::steady_clock::now();
     if (status != core::Status::kOk) {
       std::fprintf(stderr, "pasillo: error: %s:%zu: scan rejected by the core: %s\n",
@@ -134,7 +126,8 @@ int run_nav_offline(const NavOfflineOptions& options) {
     const double compute_us = std::chrono::duration<double, std::micro>(stop - start).count();
     const char* situation = core::situation_name(result.situation);
     if (csv) {
-      std::printf("%zu,%.6f,%.6f,%s,%.1f\n", summary.scans, scan.stamp_s,
+      // The set-point with every bit (%.9g reads back as the same float).
+      std::printf("%zu,%.6f,%.9g,%s,%.1f\n", summary.scans, scan.stamp_s,
                   static_cast<double>(result.yaw_rad), situation, compute_us);
     }
     if (!options.svg_path.empty() && summary.scans == options.svg_scan) {
@@ -152,7 +145,6 @@ int run_nav_offline(const NavOfflineOptions& options) {
     }
     if (summary.scans == 0) summary.first_stamp_s = scan.stamp_s;
     summary.last_stamp_s = scan.stamp_s;
-    previous_stamp_s = scan.stamp_s;
     ++summary.scans;
     ++summary.situations[situation];
     const double yaw = static_cast<double>(result.yaw_rad);

@@ -35,6 +35,7 @@ nlohmann::json to_json(const sim::BatchSummary& s, const std::string& source) {
   j["family"] = s.family;
   j["source"] = source;
   j["method"] = s.method;
+  j["navigator"] = s.navigator;
   j["seed"] = s.seed;
   j["runs"] = s.runs;
   j["successes"] = s.successes;
@@ -59,8 +60,8 @@ nlohmann::json to_json(const sim::BatchSummary& s, const std::string& source) {
 }
 
 void print_summary(const sim::BatchSummary& s) {
-  std::printf("family %s, method %s, seeds %llu..%llu\n", s.family.c_str(), s.method.c_str(),
-              static_cast<unsigned long long>(s.seed),
+  std::printf("family %s, method %s, navigator %s, seeds %llu..%llu\n", s.family.c_str(),
+              s.method.c_str(), s.navigator.c_str(), static_cast<unsigned long long>(s.seed),
               static_cast<unsigned long long>(s.seed + s.runs - (s.runs > 0 ? 1 : 0)));
   std::printf("  successes        %zu / %zu (%.1f %%)\n", s.successes, s.runs,
               100.0 * s.success_rate());
@@ -101,6 +102,12 @@ int run_sim_batch(const SimBatchOptions& options) {
     std::fprintf(stderr,
                  "pasillo sim batch: error: --method '%s': expected axis, potential or nd\n",
                  options.method.c_str());
+    return kExitBadInput;
+  }
+  if (!sim::parse_loop_navigator(options.navigator, &config.host)) {
+    std::fprintf(stderr,
+                 "pasillo sim batch: error: --navigator '%s': expected pipeline or firmware\n",
+                 options.navigator.c_str());
     return kExitBadInput;
   }
   config.speed_m_s = options.speed_m_s;

@@ -9,17 +9,10 @@ namespace pasillo {
 namespace navigator {
 namespace {
 
-constexpr double kDefaultPeriodS = 0.1;  // URG-04LX scan period, for the first scan [s]
-constexpr double kMaxPeriodS = 1.0;      // a longer gap restarts the rate limit's clock [s]
-
 constexpr auto kWorkerTick = std::chrono::milliseconds(10);  // hold and writer-swap resolution
 
 double monotonic_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-double stamp_seconds(const builtin_interfaces::msg::Time& t) {
-  return static_cast<double>(t.sec()) + 1e-9 * static_cast<double>(t.nanosec());
 }
 
 }  // namespace
@@ -32,7 +25,9 @@ NavigatorNode::NavigatorNode(const core::NavigatorConfig& config, const Navigato
       log_(std::move(logger)),
       policy_(identity.id, config.method, identity.standby_strength, identity.active_strength),
       workspace_(std::make_unique<core::NavigatorWorkspace>()),
-      navigator_(std::make_unique<core::Navigator>(config, *workspace_)),
+      pipeline_(std::make_unique<core::ScanPipeline>(
+          core::PipelineConfig{core::MedianFilterConfig(), config, core::ScanIntervalConfig()},
+          workspace_->nd, &workspace_->potential)),
       result_(std::make_unique<core::NavResult>()),
       hold_(identity.hold) {
   if (identity_.grid_every > 0) {
@@ -157,7 +152,7 @@ void NavigatorNode::on_select(const pasillo::msg::NavigatorSelect& msg) {
   const Role before = policy_.role();
   if (!policy_.apply(Selection{msg.target(), msg.method(), msg.active(), msg.strength()})) return;
   const Role& now = policy_.role();
-  if (now.method != before.method) navigator_->set_method(now.method);
+  if (now.method != before.method) pipeline_->navigator().set_method(now.method);
   if (now.strength != before.strength) apply_strength(now.strength);
   ++selections_;
   log_->info("selected target={} method={} writes_yaw={} strength={}", msg.target(),
@@ -170,13 +165,11 @@ void NavigatorNode::on_scan(const sensor_msgs::msg::LaserScan& msg) {
   ++scans_;
   core::ScanView view{};
   const dds::ScanCheck check = dds::to_scan_view(msg, &view);
-  const double stamp_s = stamp_seconds(msg.header().stamp());
-  double dt = last_stamp_s_ < 0.0 ? kDefaultPeriodS : stamp_s - last_stamp_s_;
-  if (!(dt > 0.0) || dt > kMaxPeriodS) dt = kDefaultPeriodS;
+  // The scan interval from the sensor stamp, rounded to the sensor's milliseconds.
+  const int64_t stamp_ms =
+      core::stamp_ms(msg.header().stamp().sec(), msg.header().stamp().nanosec());
   core::Status status = core::Status::kInvalidArgument;
-  if (check == dds::ScanCheck::kOk) {
-    status = navigator_->step(view, static_cast<float>(dt), result_.get());
-  }
+  if (check == dds::ScanCheck::kOk) status = pipeline_->navigate(view, stamp_ms, result_.get());
   if (status != core::Status::kOk) {
     const uint64_t n = ++invalid_;
     if (n <= 10 || n % 100 == 0) {
@@ -187,7 +180,6 @@ void NavigatorNode::on_scan(const sensor_msgs::msg::LaserScan& msg) {
     }
     return;
   }
-  last_stamp_s_ = stamp_s;
   const uint32_t sequence = sequence_++;
   if (policy_.role().writes_yaw) {
     dds::to_yaw_command(*result_, config_, msg.header().stamp(), identity_.id, sequence, &yaw_msg_);
@@ -201,10 +193,10 @@ void NavigatorNode::on_scan(const sensor_msgs::msg::LaserScan& msg) {
   const core::PotentialGridSpec spec;
   bool with_grid = identity_.grid_every > 0 && sequence % identity_.grid_every == 0 &&
                    result_->method == core::Method::kPotential &&
-                   navigator_->potential_field().built();
+                   pipeline_->navigator().potential_field().built();
   if (with_grid) {
-    with_grid = navigator_->potential_field().evaluate_grid(spec, grid_.data(), nullptr, nullptr,
-                                                            grid_.size()) == core::Status::kOk;
+    with_grid = pipeline_->navigator().potential_field().evaluate_grid(
+                    spec, grid_.data(), nullptr, nullptr, grid_.size()) == core::Status::kOk;
   }
   dds::to_nav_telemetry(*result_, msg.header().stamp(), identity_.id, sequence, compute_us,
                         with_grid ? &spec : nullptr, with_grid ? grid_.data() : nullptr,

@@ -1,4 +1,5 @@
-// NavigatorNode: rt/scan_filtered -> core::Navigator -> rt/yaw_cmd (EXCLUSIVE
+// NavigatorNode: rt/scan_filtered -> core::ScanPipeline's navigator stage (the
+// filter stage is pasillo-filter's) -> rt/yaw_cmd (EXCLUSIVE
 // ownership, strength from the selection rules) and rt/nav_telemetry; obeys
 // rt/nav_select at run time (method, role, strength) without a restart.
 #ifndef PASILLO_COMPONENTS_NAVIGATOR_NAVIGATOR_NODE_HPP
@@ -19,7 +20,7 @@
 #include "components/common/dds/node.hpp"
 #include "components/navigator/command_hold.hpp"
 #include "components/navigator/selection.hpp"
-#include "core/nav/navigator.hpp"
+#include "core/nav/scan_pipeline.hpp"
 #include "pasillo/msg/NavTelemetryPubSubTypes.h"
 #include "pasillo/msg/NavigatorSelectPubSubTypes.h"
 #include "pasillo/msg/YawCommandPubSubTypes.h"
@@ -81,13 +82,12 @@ class NavigatorNode {
   mutable std::mutex mutex_;
   SelectionPolicy policy_;
   std::unique_ptr<core::NavigatorWorkspace> workspace_;
-  std::unique_ptr<core::Navigator> navigator_;
+  std::unique_ptr<core::ScanPipeline> pipeline_;
   std::unique_ptr<core::NavResult> result_;
   std::vector<float> grid_;
   // Sent messages, filled in place on every scan: no allocation per sample.
   pasillo::msg::YawCommand yaw_msg_;
   pasillo::msg::NavTelemetry telemetry_msg_;
-  double last_stamp_s_ = -1.0;
   uint32_t sequence_ = 0;
   std::atomic<uint64_t> scans_{0};
   std::atomic<uint64_t> commands_{0};

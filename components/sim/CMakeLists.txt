@@ -2,8 +2,8 @@
 # chain through a virtual URG-04LX and the firmware app (companion mode) on ptys.
 find_package(CLI11 CONFIG REQUIRED)
 
-# Scan source, ePWM-to-pulse coupling and the judge: no DDS, unit tested.
-add_library(pasillo_sim_coupling STATIC sim_scan_source.cpp pulse_epwm.cpp flight_judge.cpp)
+# Scan source and the judge: no DDS, unit tested.
+add_library(pasillo_sim_coupling STATIC sim_scan_source.cpp flight_judge.cpp)
 target_include_directories(pasillo_sim_coupling PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pasillo_sim_coupling PUBLIC pasillo_sim pasillo_urg_emulator
   pasillo_firmware_app)

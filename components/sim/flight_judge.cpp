@@ -30,9 +30,11 @@ double distance(sim::Vec2 a, sim::Vec2 b) {
 
 }  // namespace
 
-FlightJudge::FlightJudge(const sim::Scenario& scenario, double time_limit_s)
+FlightJudge::FlightJudge(const sim::Scenario& scenario, double time_limit_s,
+                         double footprint_radius_m)
     : scenario_(scenario),
       time_limit_s_(time_limit_s >= 0.0 ? time_limit_s : scenario.success.time_limit_s),
+      footprint_radius_m_(footprint_radius_m),
       target_{scenario.start.x, scenario.start.y},
       start_distance_(0.0) {
   const std::vector<sim::Box>& targets = scenario.success.kind == sim::SuccessKind::kReachGoal
@@ -69,7 +71,7 @@ const FlightStatus& FlightJudge::observe(sim::Vec2 p, double t_s) {
   status_.min_clearance_m = std::min(status_.min_clearance_m, status_.clearance_m);
   status_.progress = progress_at(p);
   const sim::SuccessCriteria& success = scenario_.success;
-  if (status_.clearance_m < scenario_.vehicle.radius_m) {
+  if (status_.clearance_m < footprint_radius_m_) {
     status_.collision = true;
     status_.finished = true;
     status_.outcome = "collision";

@@ -34,8 +34,9 @@ struct FlightStatus {
 /// Judges one flight; observe() after every vehicle step.
 class FlightJudge {
  public:
-  /// time_limit_s < 0 keeps the scenario's [s]. scenario must outlive the judge.
-  FlightJudge(const sim::Scenario& scenario, double time_limit_s);
+  /// time_limit_s < 0 keeps the scenario's [s]; footprint_radius_m: the navigator's vehicle
+  /// (sim::footprint_radius_m) [m]. scenario must outlive the judge.
+  FlightJudge(const sim::Scenario& scenario, double time_limit_s, double footprint_radius_m);
 
   /// The vehicle centre is at p at run time t_s [m, s]; nothing changes once finished.
   const FlightStatus& observe(sim::Vec2 p, double t_s);
@@ -54,6 +55,7 @@ class FlightJudge {
 
   const sim::Scenario& scenario_;
   double time_limit_s_;
+  double footprint_radius_m_;
   sim::Vec2 target_;
   double start_distance_;
   FlightStatus status_;

@@ -44,7 +44,7 @@ SimFlight::SimFlight(sim::Scenario scenario, const firmware::FirmwareConfig& fir
       log_(std::move(log)),
       vehicle_config_(vehicle_config(scenario_, options_.speed_m_s)),
       vehicle_(vehicle_config_, scenario_.start, options_.seed),
-      judge_(scenario_, options_.time_limit_s),
+      judge_(scenario_, options_.time_limit_s, sim::footprint_radius_m(firmware.nav)),
       pose_(std::make_shared<SharedPose>(scenario_.start)) {
   firmware_config_.mode = core::link::FirmwareMode::kCompanion;
   judge_.observe(sim::Vec2{scenario_.start.x, scenario_.start.y}, 0.0);
@@ -78,7 +78,8 @@ void SimFlight::open() {
   node_ = std::make_unique<dds::Node>(node_options_);
   state_writer_ = node_->make_writer<pasillo::msg::SimStatePubSubType>("rt/sim_state", "telemetry");
   world_writer_ = node_->make_writer<pasillo::msg::SimWorldPubSubType>("rt/sim_world", "state");
-  world_writer_->write(make_world_message(scenario_, options_.label));
+  world_writer_->write(
+      make_world_message(scenario_, options_.label, sim::footprint_radius_m(firmware_config_.nav)));
   node_->make_reader<pasillo::msg::NavTelemetryPubSubType>(
       "rt/nav_telemetry", "telemetry",
       [this](const pasillo::msg::NavTelemetry& m, const eprosima::fastdds::dds::SampleInfo&) {
@@ -98,7 +99,7 @@ void SimFlight::open() {
                                    &timing) != core::Status::kOk) {
     throw SetupError("--config: pwm: no ePWM time base fits");
   }
-  pwm_ = std::make_unique<PulseEpwm>(timing, firmware_config_.pwm.neutral_us);
+  pwm_ = std::make_unique<sim::PulseEpwm>(timing, firmware_config_.pwm.neutral_us);
   firmware::hal::Hal hal{&clock_, link_sci_.get(), nullptr, pwm_.get(), &gate_, nullptr, nullptr};
   app_ = std::make_unique<firmware::App>(firmware_config_, hal);
   const core::ConfigCheck started = app_->start();
@@ -171,7 +172,7 @@ FlightReport SimFlight::run(int stop_fd) {
   SteadyClock::time_point run_start = wall_start;
   SteadyClock::time_point next_step = wall_start + step;
   SteadyClock::time_point next_publish = wall_start;
-  PwmDrivenVehicle driven(*pwm_, vehicle_);
+  sim::PwmDrivenVehicle driven(*pwm_, vehicle_);
   if (!flying) {
     log_->info("holding still until the first set-point (at most {} s)", options_.wait_for_link_s);
   }

@@ -20,7 +20,6 @@
 #include "components/common/dds/node.hpp"
 #include "components/common/serial/pseudo_terminal.hpp"
 #include "components/sim/flight_judge.hpp"
-#include "components/sim/pulse_epwm.hpp"
 #include "components/sim/shared_pose.hpp"
 #include "components/sim/sim_scan_source.hpp"
 #include "components/urg_emulator/urg_emulator.hpp"
@@ -29,6 +28,7 @@
 #include "pasillo/msg/NavTelemetryPubSubTypes.h"
 #include "pasillo/msg/SimStatePubSubTypes.h"
 #include "pasillo/msg/SimWorldPubSubTypes.h"
+#include "sim/pulse_epwm.hpp"
 #include "sim/scenario.hpp"
 #include "sim/vehicle.hpp"
 
@@ -112,7 +112,7 @@ class SimFlight {
   std::unique_ptr<firmware::host::FdSciPort> link_sci_;
   firmware::host::MonotonicClock clock_;
   firmware::host::NoGate gate_;
-  std::unique_ptr<PulseEpwm> pwm_;
+  std::unique_ptr<sim::PulseEpwm> pwm_;
   std::unique_ptr<firmware::App> app_;
   std::unique_ptr<urg::UrgEmulator> emulator_;
   SimScanSource* scan_source_ = nullptr;  // owned by the emulator

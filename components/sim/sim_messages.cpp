@@ -20,7 +20,8 @@ pasillo::msg::Point2 point(sim::Vec2 v) {
 
 }  // namespace
 
-pasillo::msg::SimWorld make_world_message(const sim::Scenario& scenario, const std::string& name) {
+pasillo::msg::SimWorld make_world_message(const sim::Scenario& scenario, const std::string& name,
+                                          double footprint_radius_m) {
   pasillo::msg::SimWorld w;
   w.scenario(name);
   w.seed(static_cast<uint32_t>(scenario.seed));
@@ -49,7 +50,7 @@ pasillo::msg::SimWorld make_world_message(const sim::Scenario& scenario, const s
   if (!scenario.centre_lines.empty()) {
     for (sim::Vec2 v : scenario.centre_lines.front()) w.centre_line().push_back(point(v));
   }
-  w.footprint_radius_m(static_cast<float>(scenario.vehicle.radius_m));
+  w.footprint_radius_m(static_cast<float>(footprint_radius_m));
   return w;
 }
 

@@ -15,7 +15,8 @@ namespace pasillo {
 namespace simproc {
 
 /// The scenario's geometry for viewers; name is the scenario's label (family or file).
-pasillo::msg::SimWorld make_world_message(const sim::Scenario& scenario, const std::string& name);
+pasillo::msg::SimWorld make_world_message(const sim::Scenario& scenario, const std::string& name,
+                                          double footprint_radius_m);
 
 /// Fills *out (keeping its scenario string's storage) from the vehicle, the judge and the
 /// pulse; speed_m_s is what the pilot holds now (0 while waiting for the link) [m/s].

@@ -3,7 +3,6 @@
 #include "firmware/app/app.hpp"
 
 #include "core/common/math.hpp"
-#include "core/filter/median_filter.hpp"
 #include "core/scip/ranges.hpp"
 
 namespace pasillo {
@@ -31,10 +30,10 @@ App::App(const FirmwareConfig& config, const hal::Hal& hal)
       laser_(config.laser),
       metres_(),
       decoded_seq_(0u),
-      previous_sensor_ms_(0u),
-      have_previous_scan_(false),
+      unwrapper_(),
       nd_workspace_(),
-      pipeline_(config.nav, nd_workspace_),
+      pipeline_(core::PipelineConfig{config.median, config.nav, core::ScanIntervalConfig()},
+                nd_workspace_, nullptr),
       nav_result_(),
       navigated_seq_(0u),
       link_(config.link, config.signing),
@@ -158,22 +157,16 @@ bool App::decode_task() {
                                geometry.angle_increment_rad,
                                geometry.range_min_m,
                                geometry.range_max_m};
-  const bool ok =
-      core::median_filter(view, config_.median, data_.filtered, kMaxReadings) == core::Status::kOk;
-  float dt = geometry.scan_time_s > 0.0f ? geometry.scan_time_s : 0.1f;
-  if (have_previous_scan_) {
-    const uint32_t delta_ms = (sensor_ms - previous_sensor_ms_) & 0xFFFFFFu;
-    if (delta_ms > 0u && delta_ms <= 2000u) dt = static_cast<float>(delta_ms) * 0.001f;
-  }
-  previous_sensor_ms_ = sensor_ms;
-  have_previous_scan_ = true;
+  const bool ok = pipeline_.filter(view, data_.filtered, kMaxReadings) == core::Status::kOk;
+  // Every received scan is unwrapped (wraps are seen); the interval is the navigator's.
+  const int64_t stamp_ms = static_cast<int64_t>(unwrapper_.unwrap(sensor_ms));
   {
     hal::GateLock lock(hal_.gate);
     data_.filtered_owner = DataServer::kOwnerNone;
     if (ok) {
       data_.filtered_geometry = geometry;
       data_.filtered_count = count;
-      data_.filtered_dt_s = dt;
+      data_.filtered_stamp_ms = stamp_ms;
       data_.filtered_received_ms = received_ms;
       data_.filtered_seq = seq;
     }
@@ -188,7 +181,7 @@ bool App::navigation_task() {
   if (!started_) return false;
   const uint32_t start_us = hal_.clock->now_us();
   core::ScanView view;
-  float dt = 0.1f;
+  int64_t stamp_ms = 0;
   {
     hal::GateLock lock(hal_.gate);
     if (data_.filtered_seq == navigated_seq_) return false;
@@ -201,10 +194,10 @@ bool App::navigation_task() {
     view.angle_increment_rad = data_.filtered_geometry.angle_increment_rad;
     view.range_min_m = data_.filtered_geometry.range_min_m;
     view.range_max_m = data_.filtered_geometry.range_max_m;
-    dt = data_.filtered_dt_s;
+    stamp_ms = data_.filtered_stamp_ms;
   }
-  // ND runs outside the gate: the filtered buffer is ours until released.
-  const core::Status s = pipeline_.step(view, dt, &nav_result_);
+  // The navigator runs outside the gate: the filtered buffer is ours until released.
+  const core::Status s = pipeline_.navigate(view, stamp_ms, &nav_result_);
   const uint32_t elapsed_us = hal_.clock->now_us() - start_us;
   const uint32_t now = hal_.clock->now_ms();
   bool decode_waiting = false;

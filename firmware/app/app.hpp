@@ -1,7 +1,7 @@
 // The F28335 application (thesis chapter 5): four tasks over three servers.
 //   Laser reception (prio 4): SCI bytes -> SCIP frames -> Data server (raw)
-//   Decode          (prio 3): raw -> metres -> median filter -> Data server
-//   Navigation      (prio 2): principal axis + ND -> Navigation server -> PWM
+//   Decode          (prio 3): raw -> metres -> pipeline's median filter -> Data server
+//   Navigation      (prio 2): core::ScanPipeline (axis + method) -> Navigation server -> PWM
 //   XBee            (prio 1): link frames -> set-points / heartbeats / laser
 //                             commands; telemetry at 5 Hz, NavSummary per scan
 // A port runs each *_task() from its own task (SYS/BIOS: after a semaphore
@@ -15,11 +15,12 @@
 
 #include "core/common/status.hpp"
 #include "core/nav/nd.hpp"
+#include "core/nav/scan_pipeline.hpp"
+#include "core/scip/timestamp.hpp"
 #include "firmware/app/failsafe.hpp"
 #include "firmware/app/firmware_config.hpp"
 #include "firmware/app/laser_driver.hpp"
 #include "firmware/app/link_endpoint.hpp"
-#include "firmware/app/nd_pipeline.hpp"
 #include "firmware/app/servers.hpp"
 #include "firmware/app/yaw_pwm.hpp"
 #include "firmware/hal/hal.hpp"
@@ -51,7 +52,8 @@ struct AppStatus {
 };
 
 /// The application. Holds all its memory (about 30 KB with the ND
-/// workspace): make it a static (or heap object on a host), not a local.
+/// workspace, the only navigation storage of every method): make it a static (or heap object on a
+/// host), not a local.
 class App : private ScanSink {
  public:
   /// Keeps copies of config and hal; nothing runs before start().
@@ -83,7 +85,9 @@ class App : private ScanSink {
   /// The configuration.
   const FirmwareConfig& config() const { return config_; }
   /// Last on-chip navigation result (standalone; navigation task's storage).
-  const NdStepResult& last_navigation() const { return nav_result_; }
+  const core::NavResult& last_navigation() const { return nav_result_; }
+  /// dt of the last on-chip navigation step (the pipeline's scan interval) [s].
+  float last_navigation_dt_s() const { return pipeline_.last_dt_s(); }
 
  private:
   void on_scan(const uint32_t* raw, size_t count, const core::scip::ScanGeometry& geometry,
@@ -112,12 +116,11 @@ class App : private ScanSink {
   // Decode task.
   float metres_[kMaxReadings];
   uint32_t decoded_seq_;
-  uint32_t previous_sensor_ms_;
-  bool have_previous_scan_;
-  // Navigation task.
-  core::NdWorkspace nd_workspace_;
-  NdPipeline pipeline_;
-  NdStepResult nav_result_;
+  core::scip::TimestampUnwrapper unwrapper_;  // 24-bit sensor ms -> 64-bit
+  // Navigation task (the pipeline's filter stage runs in the decode task).
+  core::NdWorkspace nd_workspace_;  // every method steers with it (no potential grid)
+  core::ScanPipeline pipeline_;
+  core::NavResult nav_result_;
   uint32_t navigated_seq_;
   // XBee task.
   LinkEndpoint link_;

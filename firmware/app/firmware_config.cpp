@@ -21,12 +21,8 @@ core::ConfigCheck FirmwareConfig::validate() const {
   if (!check.is_ok()) return check;
   check = median.validate();
   if (!check.is_ok()) return core::ConfigCheck::fail("median.half_window", check.reason);
-  check = nav.validate();
-  if (!check.is_ok()) return check;
-  if (nav.method != core::Method::kNd) {
-    return core::ConfigCheck::fail("nav.method", "must be nd on the F28335 (thesis 4.2.2)");
-  }
-  return core::ConfigCheck::ok();
+  // Every method flies on-chip (the thesis ran ND and the potential field on the F28335).
+  return nav.validate();
 }
 
 }  // namespace firmware

@@ -39,7 +39,7 @@ struct FirmwareConfig {
   core::link::SigningConfig signing = firmware_signing_defaults();
   LaserConfig laser;                ///< standalone: URG-04LX session
   core::MedianFilterConfig median;  ///< standalone: filter (thesis K = 2)
-  core::NavigatorConfig nav;        ///< standalone: navigator; method must be nd
+  core::NavigatorConfig nav;        ///< standalone: navigator (every method, full config)
 
   /// The first bad field ("pwm.neutral_us", "nav.method", ...) and why, or ok.
   core::ConfigCheck validate() const;

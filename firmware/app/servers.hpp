@@ -52,7 +52,7 @@ struct DataServer {
   core::scip::ScanGeometry filtered_geometry;  ///< geometry of the filtered scan
   size_t filtered_count;                       ///< [readings]
   uint32_t filtered_seq;                       ///< scans filtered (equals raw_seq of its source)
-  float filtered_dt_s;                         ///< time since the previous scan [s]
+  int64_t filtered_stamp_ms;                   ///< unwrapped sensor timestamp [ms]
   uint32_t filtered_received_ms;               ///< local reception time of its raw scan [ms]
 };
 

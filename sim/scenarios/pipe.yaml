@@ -1,4 +1,4 @@
-# pipe: a narrow tunnel or pipe 1.2 m wide (0.3 m either side of the 0.6 m
+# pipe: a narrow tunnel or pipe 1.2 m wide (0.25 m either side of the 0.7 m
 # vehicle when centred) with two gentle bends; ND is always active (the walls
 # are inside the safety radius) and the vehicle must stay centred.
 family: pipe

@@ -1,24 +1,24 @@
-// Drives filter + principal axis + ND over every scan of a real log, one call
-// of process_scan() per scan, so that callgrind can count the instructions
-// inside it (scripts/count_instructions.sh): a proxy for the F28335's budget.
+// Drives the firmware's pipeline (core::ScanPipeline with ND storage only:
+// median filter, scan interval, principal axis, the method) over every scan
+// of a real log, one call of process_scan() per scan, so that callgrind can
+// count the instructions inside it (scripts/count_instructions.sh): a proxy
+// for the F28335's budget. An optional second argument picks the method
+// (nd by default; potential is the small-memory potential path).
 #include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "components/common/scan_log.hpp"
-#include "core/filter/median_filter.hpp"
-#include "core/nav/navigator.hpp"
+#include "core/nav/scan_pipeline.hpp"
 
 namespace {
 
 namespace core = pasillo::core;
 
 struct Pipeline {
-  core::MedianFilterConfig filter;
-  std::unique_ptr<core::NavigatorWorkspace> workspace =
-      std::make_unique<core::NavigatorWorkspace>();
-  std::unique_ptr<core::Navigator> navigator;
+  std::unique_ptr<core::NdWorkspace> workspace = std::make_unique<core::NdWorkspace>();
+  std::unique_ptr<core::ScanPipeline> pipeline;
   std::vector<float> filtered = std::vector<float>(core::kMaxScanReadings);
   core::NavResult result{};
 };
@@ -27,17 +27,17 @@ struct Pipeline {
 
 // The measured unit: one scan through the on-board chain.
 extern "C" __attribute__((noinline)) float pasillo_process_scan(Pipeline* p,
-                                                                const core::ScanView* scan) {
-  core::median_filter(*scan, p->filter, p->filtered.data(), p->filtered.size());
-  core::ScanView view = *scan;
-  view.range_m = p->filtered.data();
-  p->navigator->step(view, 0.1f, &p->result);
+                                                                const core::ScanView* scan,
+                                                                int64_t stamp_ms) {
+  p->pipeline->step(*scan, stamp_ms, p->filtered.data(), p->filtered.size(), &p->result);
   return p->result.yaw_rad;
 }
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: %s LOG\n", argv[0]);
+  core::PipelineConfig config;
+  if (argc < 2 || argc > 3 ||
+      (argc == 3 && !core::parse_method(argv[2], &config.navigator.method))) {
+    std::fprintf(stderr, "usage: %s LOG [axis|potential|nd]\n", argv[0]);
     return 2;
   }
   std::string error;
@@ -54,13 +54,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   Pipeline pipeline;
-  core::NavigatorConfig config;
-  config.method = core::Method::kNd;
-  pipeline.navigator = std::make_unique<core::Navigator>(config, *pipeline.workspace);
+  pipeline.pipeline = std::make_unique<core::ScanPipeline>(config, *pipeline.workspace);
   double sum = 0.0;
   for (const auto& s : scans) {
     const core::ScanView view = s.view();
-    sum += static_cast<double>(pasillo_process_scan(&pipeline, &view));
+    sum +=
+        static_cast<double>(pasillo_process_scan(&pipeline, &view, core::seconds_to_ms(s.stamp_s)));
   }
   std::printf("scans %zu checksum %.6f\n", scans.size(), sum);
   return 0;

@@ -64,5 +64,4 @@ add_test(NAME firmware_task_costs
   COMMAND pasillo-firmware-task-costs --log ${PASILLO_SHARED_DIR}/data/real/urg04lx-breezyslam/exp1.dat --scans 50)
 set_tests_properties(firmware_task_costs PROPERTIES
   PASS_REGULAR_EXPRESSION "name,priority,C_ms,T_ms,D_ms,B_ms\nlaser,4,[0-9.]+,100,100,[0-9.]+\ndecode,3,[0-9.]+,100,100,[0-9.]+\nnavigation,2,[0-9.]+,100,100,[0-9.]+\nxbee,1,[0-9.]+,10,10,0")
-pasillo_add_test(test_firmware_nd_pipeline SOURCES test_nd_pipeline.cpp
-  LIBS pasillo_firmware_app pasillo_urg_emulator)
+

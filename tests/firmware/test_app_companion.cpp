@@ -218,9 +218,12 @@ TEST(AppStart, RefusesABadConfigOrAMissingHal) {
   App no_sci(standalone, no_laser);
   EXPECT_STREQ(no_sci.start().field, "hal.laser");
 
+  // Every method flies on-chip (the thesis ran both on the F28335); a bad nav is still named.
   FirmwareConfig potential;
   potential.nav.method = core::Method::kPotential;
-  EXPECT_STREQ(potential.validate().field, "nav.method");
+  EXPECT_TRUE(potential.validate().is_ok());
+  potential.nav.safety_radius_m = 0.0f;
+  EXPECT_STREQ(potential.validate().field, "safety_radius_m");
 }
 
 TEST(AppStart, CompanionCanBootStopped) {

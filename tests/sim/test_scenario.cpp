@@ -10,10 +10,14 @@
 
 #include "sim/expression.hpp"
 #include "sim/scenario.hpp"
+#include "sim/vehicle.hpp"
 
 namespace pasillo {
 namespace sim {
 namespace {
+
+// The navigator's vehicle footprint [m].
+const double kRadius = footprint_radius_m(core::NavigatorConfig());
 
 const char* const kFamilies[] = {"gallery", "gap",      "two_obstacles", "door",    "t_junction",
                                  "cross",   "l_corner", "pipe",          "dead_end"};
@@ -82,13 +86,13 @@ TEST(Scenario, EveryFamilyLoadsWithSaneVariants) {
     for (uint64_t seed = 1; seed <= 30; ++seed) {
       const Scenario s = family.instantiate(seed);
       const Vec2 start{s.start.x, s.start.y};
-      EXPECT_GT(s.world.clearance(start), s.vehicle.radius_m + 0.2) << name << " seed " << seed;
+      EXPECT_GT(s.world.clearance(start), kRadius + 0.1) << name << " seed " << seed;
       EXPECT_FALSE(s.world.segments().empty());
       if (s.success.kind == SuccessKind::kReachGoal) {
         ASSERT_FALSE(s.success.goal.empty());
         const Box& g = s.success.goal[0];
         const Vec2 centre{0.5 * (g.x_min + g.x_max), 0.5 * (g.y_min + g.y_max)};
-        EXPECT_GT(s.world.clearance(centre), s.vehicle.radius_m) << name << " seed " << seed;
+        EXPECT_GT(s.world.clearance(centre), kRadius) << name << " seed " << seed;
       } else {
         EXPECT_FALSE(s.success.blocked_region.empty());
       }

@@ -71,7 +71,7 @@ TEST(Vehicle, DriftIsSeededAndSidewaysOnly) {
 
 TEST(Vehicle, RejectsBadConfig) {
   VehicleConfig c;
-  c.radius_m = 0.0;
+  c.full_scale_us = 0.0;
   EXPECT_THROW(Vehicle(c, Pose{}, 1), std::invalid_argument);
 }
 

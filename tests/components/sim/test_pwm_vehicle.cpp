@@ -7,13 +7,13 @@
 #include <cmath>
 #include <memory>
 
-#include "components/sim/pulse_epwm.hpp"
 #include "firmware/app/app.hpp"
+#include "sim/pulse_epwm.hpp"
 #include "tests/firmware/fake_hal.hpp"
 #include "tests/firmware/link_frames.hpp"
 
 namespace pasillo {
-namespace simproc {
+namespace sim {
 namespace {
 
 firmware::PwmTiming timing_73hz() {
@@ -117,5 +117,5 @@ TEST_F(FirmwareFliesTheVehicle, NoSetpointsForTheFailsafeTimeGiveNeutralAndAStra
 }
 
 }  // namespace
-}  // namespace simproc
+}  // namespace sim
 }  // namespace pasillo

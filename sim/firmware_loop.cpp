@@ -1,0 +1,122 @@
+// FirmwareNavigator: the virtual board (clock, laser SCI to the UrgResponder,
+// link sink) and the app's task loop in 1 ms ticks.
+#include "sim/firmware_loop.hpp"
+
+#include <stdexcept>
+
+namespace pasillo {
+namespace sim {
+
+namespace {
+
+class VirtualClock : public firmware::hal::Clock {
+ public:
+  uint32_t now_us() override { return static_cast<uint32_t>(us_); }
+  uint32_t now_ms() override { return static_cast<uint32_t>(us_ / 1000u); }
+  void advance_ms(uint32_t ms) { us_ += static_cast<uint64_t>(ms) * 1000u; }
+  uint32_t ms() const { return static_cast<uint32_t>(us_ / 1000u); }
+
+ private:
+  uint64_t us_ = 0;
+};
+
+// The laser SCI: what the app writes goes to the sensor, what the sensor sends is read.
+class LaserSci : public firmware::hal::SciPort {
+ public:
+  explicit LaserSci(UrgResponder& urg) : urg_(urg) {}
+  size_t read(uint8_t* out, size_t capacity) override { return urg_.read(out, capacity); }
+  size_t write(const uint8_t* data, size_t n) override {
+    urg_.receive(data, n);
+    return n;
+  }
+
+ private:
+  UrgResponder& urg_;
+};
+
+// The link SCI: nothing arrives, everything sent is dropped.
+class SinkSci : public firmware::hal::SciPort {
+ public:
+  size_t read(uint8_t*, size_t) override { return 0; }
+  size_t write(const uint8_t*, size_t n) override { return n; }
+};
+
+}  // namespace
+
+struct FirmwareNavigator::Board {
+  VirtualClock clock;
+  UrgResponder urg;
+  LaserSci laser{urg};
+  SinkSci link;
+};
+
+firmware::FirmwareConfig standalone_firmware_config(const firmware::FirmwareConfig& base,
+                                                    const core::NavigatorConfig& navigator,
+                                                    const core::MedianFilterConfig& filter,
+                                                    uint16_t start_step, uint16_t end_step) {
+  firmware::FirmwareConfig c = base;
+  c.mode = core::link::FirmwareMode::kStandalone;
+  c.laser.autostart = true;
+  c.laser.start_step = start_step;
+  c.laser.end_step = end_step;
+  c.median = filter;
+  c.nav = navigator;
+  return c;
+}
+
+FirmwareNavigator::FirmwareNavigator(const firmware::FirmwareConfig& config) : board_(new Board()) {
+  if (config.mode != core::link::FirmwareMode::kStandalone) {
+    throw std::invalid_argument("firmware config: mode must be standalone");
+  }
+  firmware::PwmTiming timing{};
+  if (firmware::compute_pwm_timing(config.pwm.sysclkout_hz, config.pwm.frequency_hz, &timing) !=
+      core::Status::kOk) {
+    throw std::invalid_argument("firmware config: pwm.frequency_hz: no ePWM prescaler fits");
+  }
+  pwm_.reset(new PulseEpwm(timing, config.pwm.neutral_us));
+  const firmware::hal::Hal hal{&board_->clock, &board_->link, &board_->laser, pwm_.get(),
+                               nullptr,        nullptr,       nullptr};
+  app_.reset(new firmware::App(config, hal));
+  const core::ConfigCheck check = app_->start();
+  if (!check.is_ok()) {
+    throw std::invalid_argument(std::string("firmware config: ") + check.field + ": " +
+                                check.reason);
+  }
+}
+
+FirmwareNavigator::~FirmwareNavigator() = default;
+
+uint32_t FirmwareNavigator::now_ms() const {
+  return board_->clock.ms();
+}
+
+void FirmwareNavigator::tick() {
+  board_->clock.advance_ms(1u);
+  app_->step();
+}
+
+bool FirmwareNavigator::connect(uint32_t timeout_ms) {
+  for (uint32_t t = 0; t < timeout_ms; ++t) {
+    tick();
+    if (board_->urg.streaming() &&
+        app_->status().laser_state == core::link::LaserStateCode::kSending) {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool FirmwareNavigator::scan(const std::vector<uint32_t>& raw, uint32_t sensor_ms) {
+  if (!board_->urg.put_scan(raw, sensor_ms)) return false;
+  const uint32_t before = app_->status().scans_navigated;
+  app_->step();  // the scan's bytes are all there: reception, decode, navigation in one pass
+  for (int i = 0; i < 50 && app_->status().scans_navigated == before; ++i) tick();
+  return app_->status().scans_navigated != before;
+}
+
+void FirmwareNavigator::advance(uint32_t dt_ms) {
+  for (uint32_t i = 0; i < dt_ms; ++i) tick();
+}
+
+}  // namespace sim
+}  // namespace pasillo
