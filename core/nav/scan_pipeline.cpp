@@ -13,14 +13,14 @@ ConfigCheck PipelineConfig::validate() const {
 }
 
 ScanPipeline::ScanPipeline(const PipelineConfig& config, NdWorkspace& nd, PotentialWorkspace* field)
-    : config_(config),
+    : filter_(config.filter),
       navigator_(config.navigator, nd, field),
       interval_(config.interval),
       last_dt_s_(0.0f) {}
 
 Status ScanPipeline::filter(const ScanView& raw, float* filtered, size_t capacity,
                             MedianFilterStats* stats) const {
-  return median_filter(raw, config_.filter, filtered, capacity, stats);
+  return median_filter(raw, filter_, filtered, capacity, stats);
 }
 
 Status ScanPipeline::navigate(const ScanView& filtered, int64_t stamp_ms, NavResult* out) {

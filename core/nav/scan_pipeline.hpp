@@ -54,11 +54,12 @@ class ScanPipeline {
   void reset();
   /// The navigator stage (method switch, potential field for viewers).
   Navigator& navigator() { return navigator_; }
-  /// Active configuration.
-  const PipelineConfig& config() const { return config_; }
+  /// The filter stage's configuration (the navigator's is navigator().config()).
+  const MedianFilterConfig& filter_config() const { return filter_; }
 
  private:
-  PipelineConfig config_;
+  // No copy of the whole PipelineConfig: the navigator keeps its own (firmware RAM).
+  MedianFilterConfig filter_;
   Navigator navigator_;
   ScanInterval interval_;
   float last_dt_s_;

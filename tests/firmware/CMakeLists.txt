@@ -36,12 +36,16 @@ if(TARGET pasillo-xbee-emulator)
   add_dependencies(test_firmware_rogue_injection pasillo-firmware-host pasillo-xbee-emulator)
 endif()
 
-# Static RAM of app + core for a Cortex-M4 (< 32 KiB) and no heap/exceptions/stdio.
+# Static RAM of app + core for a Cortex-M4 (< 33 KiB) and no heap/exceptions/stdio.
+# 33 KiB since issue 12: the app flies every method through core::ScanPipeline,
+# so its navigation result holds the potential command too (PotentialResult with
+# its 65-point descent path, ~0.6 KB); 33268 B measured. The F28335 has 68 KiB
+# of SARAM, so the budget is still the Cortex-M4 stand-in's, not the DSP's.
 find_program(PASILLO_ARM_GXX arm-none-eabi-g++)
 if(PASILLO_ARM_GXX)
   add_test(NAME firmware_static_ram
     COMMAND ${PROJECT_SOURCE_DIR}/scripts/firmware_ram_report.sh ${PROJECT_SOURCE_DIR}
-            ${CMAKE_BINARY_DIR}/firmware-ram 32768)
+            ${CMAKE_BINARY_DIR}/firmware-ram 33792)
   set_tests_properties(firmware_static_ram PROPERTIES TIMEOUT 600)
 endif()
 

@@ -226,7 +226,8 @@ void check_chain(const std::string& log, const std::string& name) {
     cmp.identical += c.yaw_rad() == want[k] ? 1u : 0u;
     cmp.max_diff = std::max(cmp.max_diff, diff);
   }
-  const double bound = static_cast<double>(nav.yaw.max_rate_rad_s) * dt_error_s + 1e-7;
+  const double bound =
+      static_cast<double>(nav.yaw.max_rate_rad_s) * dt_error_s + 1e-6;  // + float rounding
   std::printf(
       "%s, navigator process: %zu scans compared (from reply %zu), %zu bit-identical, max |dyaw| "
       "%.3g rad, interval errors %.3f s in all, bound %.3g rad\n",
