@@ -6,7 +6,9 @@
 # minimum clearance and where the video, snapshot and trajectory are.
 #
 #   scripts/demo.sh [--scenario gallery|gap|FILE] [--seed N] [--method nd|axis|potential]
-#                   [--out DIR]
+#                   [--standalone] [--out DIR]
+#   --standalone: the firmware flies on its own (its SCIP session, filter and
+#   navigator with deploy/config/navigator.yaml; flight_demo_standalone.yaml)
 #   scripts/demo.sh offline [nd|axis|potential]   # the old demo: ND offline over exp1.dat
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -28,14 +30,16 @@ fi
 scenario=two_obstacles
 seed=1
 method=nd
+standalone=0
 out=$root/out/flight  # /out/ is in .gitignore
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --scenario) scenario=$2; shift 2 ;;
     --seed) seed=$2; shift 2 ;;
     --method) method=$2; shift 2 ;;
+    --standalone) standalone=1; shift ;;
     --out) out=$2; shift 2 ;;
-    -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "demo.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -51,11 +55,22 @@ out=$(cd "$out" && pwd)
 
 build_targets pasillo pasillo-sim pasillo-laser pasillo-filter pasillo-navigator \
   pasillo-gateway pasillo-viewer
-echo "flight demo: $(basename "$scenario" .yaml) seed $seed, navigator $method (real time)"
 status=0
-"$build/bin/pasillo" launch "$root/deploy/launch/flight_demo.yaml" \
-  --arg scenario="$scenario" --arg seed="$seed" --arg method="$method" --arg out="$out" \
-  >"$out/launch.log" 2>&1 || status=$?
+if [[ $standalone == 1 ]]; then
+  if [[ $method != nd ]]; then
+    echo "demo.sh: --standalone flies the method of deploy/config/navigator.yaml" >&2
+    exit 2
+  fi
+  echo "flight demo: $(basename "$scenario" .yaml) seed $seed, firmware standalone (real time)"
+  "$build/bin/pasillo" launch "$root/deploy/launch/flight_demo_standalone.yaml" \
+    --arg scenario="$scenario" --arg seed="$seed" --arg out="$out" \
+    >"$out/launch.log" 2>&1 || status=$?
+else
+  echo "flight demo: $(basename "$scenario" .yaml) seed $seed, navigator $method (real time)"
+  "$build/bin/pasillo" launch "$root/deploy/launch/flight_demo.yaml" \
+    --arg scenario="$scenario" --arg seed="$seed" --arg method="$method" --arg out="$out" \
+    >"$out/launch.log" 2>&1 || status=$?
+fi
 
 summary=$(grep -o 'summary outcome=.*' "$out/launch.log" | grep -v frames= | tail -n 1 || true)
 field() { sed -n "s/.* $1=\([^ ]*\).*/\1/p" <<<" $summary"; }

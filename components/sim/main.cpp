@@ -12,6 +12,7 @@
 #include <string>
 
 #include "components/common/dds/component_main.hpp"
+#include "components/common/dds/config.hpp"
 #include "components/common/dds/logging.hpp"
 #include "components/sim/sim_flight.hpp"
 #include "firmware/port/host/firmware_config_loader.hpp"
@@ -66,6 +67,16 @@ int main(int argc, char** argv) {
                  "hold still until the firmware's first valid set-point, at most this [s] "
                  "(0: fly at once)")
       ->check(CLI::Range(0.0, 3600.0));
+  std::string navigator_config_path;
+  std::string filter_config_path;
+  app.add_flag("--standalone", options.standalone,
+               "the firmware flies on its own: its SCIP session on the URG pty, its median "
+               "filter and navigator (no laser, filter or navigator process)");
+  app.add_option("--navigator-config", navigator_config_path,
+                 "standalone: the navigator YAML the firmware flies with "
+                 "(deploy/config/navigator.yaml, the host's tuned one)");
+  app.add_option("--filter-config", filter_config_path,
+                 "standalone: the filter YAML (deploy/config/filter.yaml)");
   dds::add_dds_options(app, node_options);
   if (auto status = dds::parse_options(app, argc, argv, kName)) return *status;
   options.seed = seed;
@@ -86,7 +97,19 @@ int main(int argc, char** argv) {
       return usage_error(std::string("--config: ") + e.what(), false);
     }
   }
-  firmware_config.mode = core::link::FirmwareMode::kCompanion;
+  try {
+    // The host's navigator and filter, in full: one configuration for both modes.
+    if (!navigator_config_path.empty()) {
+      firmware_config.nav = dds::load_navigator_config(navigator_config_path);
+    }
+    if (!filter_config_path.empty()) {
+      firmware_config.median = dds::load_filter_config(filter_config_path);
+    }
+  } catch (const dds::ConfigError& e) {
+    return usage_error(e.what(), false);
+  }
+  firmware_config.mode = options.standalone ? core::link::FirmwareMode::kStandalone
+                                            : core::link::FirmwareMode::kCompanion;
   const core::ConfigCheck check = firmware_config.validate();
   if (!check.is_ok()) {
     return usage_error(std::string("--config: ") + check.field + ": " + check.reason, false);

@@ -2,6 +2,8 @@
 // loop (poll <= 2 ms, firmware step, vehicle steps due, judge, publish).
 #include "components/sim/sim_flight.hpp"
 
+#include <fcntl.h>
+
 #include <poll.h>
 #include <sys/eventfd.h>
 #include <unistd.h>
@@ -46,7 +48,9 @@ SimFlight::SimFlight(sim::Scenario scenario, const firmware::FirmwareConfig& fir
       vehicle_(vehicle_config_, scenario_.start, options_.seed),
       judge_(scenario_, options_.time_limit_s, sim::footprint_radius_m(firmware.nav)),
       pose_(std::make_shared<SharedPose>(scenario_.start)) {
-  firmware_config_.mode = core::link::FirmwareMode::kCompanion;
+  firmware_config_.mode = options_.standalone ? core::link::FirmwareMode::kStandalone
+                                              : core::link::FirmwareMode::kCompanion;
+  if (options_.standalone) firmware_config_.laser.autostart = true;
   judge_.observe(sim::Vec2{scenario_.start.x, scenario_.start.y}, 0.0);
 }
 
@@ -100,12 +104,6 @@ void SimFlight::open() {
     throw SetupError("--config: pwm: no ePWM time base fits");
   }
   pwm_ = std::make_unique<sim::PulseEpwm>(timing, firmware_config_.pwm.neutral_us);
-  firmware::hal::Hal hal{&clock_, link_sci_.get(), nullptr, pwm_.get(), &gate_, nullptr, nullptr};
-  app_ = std::make_unique<firmware::App>(firmware_config_, hal);
-  const core::ConfigCheck started = app_->start();
-  if (!started.is_ok()) {
-    throw SetupError(std::string("--config: ") + started.field + ": " + started.reason);
-  }
 
   auto source = std::make_unique<SimScanSource>(std::make_shared<const sim::World>(scenario_.world),
                                                 scenario_.sensor, options_.seed, pose_);
@@ -124,6 +122,25 @@ void SimFlight::open() {
     emulator_code_.store(emulator_->run(emulator_stop_fd_));
     emulator_done_.store(true);
   });
+  if (options_.standalone) {
+    // The firmware's laser SCI is the emulator's pty, as on the vehicle.
+    const int flags =
+        laser_port_.open(emulator_->client_path(), firmware_config_.laser.baud, &error)
+            ? ::fcntl(laser_port_.fd(), F_GETFL, 0)
+            : -1;
+    if (flags < 0 || ::fcntl(laser_port_.fd(), F_SETFL, flags | O_NONBLOCK) != 0) {
+      throw SetupError("standalone: cannot open the laser pty " + emulator_->client_path() + ": " +
+                       error);
+    }
+    laser_sci_ = std::make_unique<firmware::host::FdSciPort>(laser_port_.fd());
+  }
+  firmware::hal::Hal hal{&clock_, link_sci_.get(), laser_sci_.get(), pwm_.get(),
+                         &gate_,  nullptr,         nullptr};
+  app_ = std::make_unique<firmware::App>(firmware_config_, hal);
+  const core::ConfigCheck started = app_->start();
+  if (!started.is_ok()) {
+    throw SetupError(std::string("--config: ") + started.field + ": " + started.reason);
+  }
   log_->info("ready scenario={} seed={} laser={} link={} speed_m_s={} time_limit_s={}",
              options_.label, options_.seed, emulator_->client_path(), link_pty_.client_path(),
              vehicle_config_.speed_m_s, judge_.time_limit_s());
@@ -150,6 +167,18 @@ void SimFlight::write_row() {
 void SimFlight::take_navigation() {
   bool blocked = false;
   double yaw = 0.0;
+  if (options_.standalone) {
+    // The firmware's own navigator: its last result, once per navigated scan.
+    const uint32_t navigated = app_->status().scans_navigated;
+    if (navigated == navigated_seen_) return;
+    navigated_seen_ = navigated;
+    const core::NavResult& r = app_->last_navigation();
+    if (r.situation != core::Situation::kBlocked) return;
+    const sim::Pose p = vehicle_.state().pose;
+    judge_.on_navigation(static_cast<uint8_t>(core::Situation::kBlocked), r.yaw_rad,
+                         sim::Vec2{p.x, p.y});
+    return;
+  }
   {
     std::lock_guard<std::mutex> lock(nav_mutex_);
     blocked = blocked_pending_;
@@ -189,7 +218,8 @@ FlightReport SimFlight::run(int stop_fd) {
     if (!flying) {
       // The gateway sends neutral set-points before any rt/yaw_cmd: the flight starts once the
       // firmware drives its output and a navigator is steering.
-      if ((app_->status().flags & core::link::kTelemetryFailsafe) == 0 && navigator_seen_.load()) {
+      if ((app_->status().flags & core::link::kTelemetryFailsafe) == 0 &&
+          (options_.standalone || navigator_seen_.load())) {
         flying = true;
         run_start = now;
         next_step = now + step;

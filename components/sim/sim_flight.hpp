@@ -1,8 +1,9 @@
 // pasillo-sim's flight in real time: the virtual URG-04LX on a pty (scans of
-// the world at the vehicle's pose), the firmware app in companion mode with
-// its link UART on a pty and its yaw ePWM flying the vehicle (integrated at a
-// fixed step in wall-clock time), judged per scenario, published as
-// rt/sim_state (and the world once as rt/sim_world), logged as a trajectory.
+// the world at the vehicle's pose), the firmware app in companion mode (or, with
+// standalone, flying on its own: its SCIP session on the emulator's pty, its
+// median filter and navigator) with its link UART on a pty and its yaw ePWM flying the vehicle
+// (integrated at a fixed step in wall-clock time), judged per scenario, published as rt/sim_state
+// (and the world once as rt/sim_world), logged as a trajectory.
 #ifndef PASILLO_COMPONENTS_SIM_SIM_FLIGHT_HPP
 #define PASILLO_COMPONENTS_SIM_SIM_FLIGHT_HPP
 
@@ -19,6 +20,7 @@
 
 #include "components/common/dds/node.hpp"
 #include "components/common/serial/pseudo_terminal.hpp"
+#include "components/common/serial/serial_port.hpp"
 #include "components/sim/flight_judge.hpp"
 #include "components/sim/shared_pose.hpp"
 #include "components/sim/sim_scan_source.hpp"
@@ -58,6 +60,9 @@ struct SimFlightOptions {
   double step_s = 0.01;            ///< [s] vehicle integration step (100 Hz)
   double publish_period_s = 0.05;  ///< [s] rt/sim_state and trajectory rows (20 Hz)
   uint32_t link_baud = 115200;     ///< [bit/s] link pty rate (as the gateway's default)
+  /// The firmware in standalone mode: it opens the emulated URG-04LX's pty itself (laser
+  /// autostart) and navigates on-chip; no host navigator is waited for.
+  bool standalone = false;
 };
 
 /// What the run measured.
@@ -78,7 +83,7 @@ struct FlightReport {
 /// One flight; open() then run().
 class SimFlight {
  public:
-  /// firmware: the app's configuration (companion mode is forced). Throws
+  /// firmware: the app's configuration (the mode is options.standalone's). Throws
   /// std::invalid_argument for a bad vehicle or sensor configuration.
   SimFlight(sim::Scenario scenario, const firmware::FirmwareConfig& firmware,
             SimFlightOptions options, dds::NodeOptions node_options,
@@ -110,6 +115,9 @@ class SimFlight {
 
   serial::PseudoTerminal link_pty_;
   std::unique_ptr<firmware::host::FdSciPort> link_sci_;
+  serial::SerialPort laser_port_;  // standalone: the firmware's end of the URG pty
+  std::unique_ptr<firmware::host::FdSciPort> laser_sci_;
+  uint32_t navigated_seen_ = 0;  // standalone: app scans_navigated already judged
   firmware::host::MonotonicClock clock_;
   firmware::host::NoGate gate_;
   std::unique_ptr<sim::PulseEpwm> pwm_;
