@@ -50,6 +50,26 @@ TEST(SimBatchCli, JsonSummaryOfAFamily) {
   EXPECT_GT(j["sim_s_per_wall_s"].get<double>(), 1.0);  // faster than real time
 }
 
+// The firmware app itself navigates (standalone mode on the simulated URG's bytes): the same
+// outcomes as the in-process pipeline on a family where both succeed, and a dead end blocked.
+TEST(SimBatchCli, FirmwareNavigatorFliesTheBatch) {
+  for (const char* family : {"gallery", "dead_end"}) {
+    const Result fw =
+        run({"--family", family, "--navigator", "firmware", "--runs", "3", "--format", "json"});
+    ASSERT_EQ(fw.code, 0) << fw.err;
+    const nlohmann::json j = nlohmann::json::parse(fw.out);
+    EXPECT_EQ(j["navigator"], "firmware");
+    EXPECT_EQ(j["successes"], 3) << family;
+    EXPECT_EQ(j["collisions"], 0) << family;
+    if (std::string(family) == "dead_end") {
+      EXPECT_EQ(j["blocked_reported"], 3);
+    }
+  }
+  const Result bad = run({"--family", "gallery", "--navigator", "fpga"});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--navigator"), std::string::npos) << bad.err;
+}
+
 TEST(SimBatchCli, DeadEndFailuresAreListedBySeed) {
   const Result r =
       run({"--family", "dead_end", "--method", "axis", "--runs", "2", "--format", "json"});
