@@ -192,5 +192,26 @@ TEST(SimFlight, SigtermWhileWaitingForTheLinkEndsCleanly) {
   EXPECT_TRUE(shm.new_files().empty());
 }
 
+// Standalone: the firmware flies on its own (its SCIP session on the URG pty, its filter and
+// navigator with the host's tuned navigator.yaml): no laser, filter or navigator process.
+TEST(SimFlight, StandaloneFirmwareFliesTheGapAlone) {
+  kit::ShmGuard shm;
+  kit::LoopbackDomain domain("sim_standalone");
+  simtest::TempDir dir;
+  ChildProcess sim(
+      {PASILLO_SIM, "--scenario", source_path("sim/scenarios/gap.yaml"), "--seed", "2",
+       "--laser-link", dir.path() + "/urg", "--link", dir.path() + "/link", "--standalone",
+       "--navigator-config", source_path("deploy/config/navigator.yaml"), "--filter-config",
+       source_path("deploy/config/filter.yaml"), "--wait-for-link-s", "20"},
+      domain.env());
+  const auto code = sim.wait_exit(90.0);
+  ASSERT_TRUE(code.has_value()) << sim.stderr_text();
+  EXPECT_EQ(*code, 0) << sim.stderr_text();
+  const std::string log = sim.stderr_text() + sim.stdout_text();
+  EXPECT_NE(log.find("summary outcome=goal success=true"), std::string::npos) << log;
+  EXPECT_NE(log.find("collisions=0"), std::string::npos) << log;
+  EXPECT_TRUE(shm.new_files().empty());
+}
+
 }  // namespace
 }  // namespace pasillo
