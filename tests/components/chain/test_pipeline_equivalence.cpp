@@ -21,6 +21,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -110,13 +111,15 @@ std::vector<float> nav_offline(const std::string& dat) {
   return yaw;
 }
 
-// The reference for a host run: nav offline on the scans from `first` with the run's stamps.
-std::vector<float> reference(const Scans& all, size_t first, const std::vector<int64_t>& stamps,
-                             const std::string& name) {
+// The reference for a host run: nav offline on the given replies (in order) with the run's
+// stamps.
+std::vector<float> reference(const Scans& all, const std::vector<size_t>& replies,
+                             const std::vector<int64_t>& stamps, const std::string& name) {
   const std::string dat = temp_path(name + ".dat");
   Scans scans;
   std::vector<int64_t> s;
-  for (size_t k = first; k < stamps.size() && k < all.size(); ++k) {
+  for (size_t k : replies) {
+    if (k >= stamps.size() || k >= all.size()) break;
     scans.push_back(all[k]);
     s.push_back(stamps[k]);
   }
@@ -124,6 +127,12 @@ std::vector<float> reference(const Scans& all, size_t first, const std::vector<i
   std::vector<float> yaw = nav_offline(dat);
   std::remove(dat.c_str());
   return yaw;
+}
+
+std::vector<size_t> first_replies(size_t first, size_t count) {
+  std::vector<size_t> r;
+  for (size_t k = 0; k < count; ++k) r.push_back(first + k);
+  return r;
 }
 
 struct Comparison {
@@ -165,46 +174,85 @@ ChainRun run_chain(const std::string& log, size_t n) {
   return run;
 }
 
-// Matches commands to replies: command with sequence q is reply first + q. first is the
-// one offset whose stamp differences agree with the sensor's within 2 ms on every command.
-bool match_chain(const ChainRun& run, size_t* first) {
-  if (run.commands.empty()) return false;
-  const auto ms_of = [](const pasillo::msg::YawCommand& c) {
-    return core::stamp_ms(c.stamp().sec(), c.stamp().nanosec());
-  };
-  const auto& c0 = run.commands.front();
-  size_t found = 0, count = 0;
-  for (size_t f = 0; f + c0.sequence_number() < run.sensor_ms.size(); ++f) {
-    bool ok = true;
-    for (const auto& c : run.commands) {
-      const size_t j = f + c.sequence_number();
-      if (j >= run.sensor_ms.size()) {
-        ok = false;
-        break;
-      }
-      const int64_t want = run.sensor_ms[j] - run.sensor_ms[f + c0.sequence_number()];
-      const int64_t got = ms_of(c) - ms_of(c0);
-      if (std::llabs(want - got) > 2) {
-        ok = false;
-        break;
+int64_t ms_of(const pasillo::msg::YawCommand& c) {
+  return core::stamp_ms(c.stamp().sec(), c.stamp().nanosec());
+}
+
+// The emulator reply of every navigator sequence number from 0 to the last command's, by
+// time: pasillo-laser's stamp is the sensor time plus a host offset that moves by
+// milliseconds at most, so with the offset of the best-fitting first reply every command's
+// stamp lies within a few ms of its reply's sensor time (replies are ~100 ms apart). A scan
+// lost upstream of the navigator is skipped (the navigator never saw it); sequences the
+// test's reader missed are the replies between their neighbours'. False when ambiguous.
+bool map_chain(const ChainRun& run, std::vector<size_t>* replies_of_seq) {
+  const auto& cmds = run.commands;
+  const auto& sensor = run.sensor_ms;
+  if (cmds.empty() || sensor.empty()) return false;
+  auto nearest = [&](int64_t t, int64_t* residual) {
+    size_t best = 0;
+    int64_t r = INT64_MAX;
+    for (size_t j = 0; j < sensor.size(); ++j) {
+      const int64_t d = std::llabs(t - sensor[j]);
+      if (d < r) {
+        r = d;
+        best = j;
       }
     }
-    if (ok) {
-      found = f;
-      ++count;
+    *residual = r;
+    return best;
+  };
+  size_t best_score = 0;
+  int64_t offset = 0;
+  for (size_t j0 = 0; j0 < sensor.size() && j0 < 100; ++j0) {
+    const int64_t o = ms_of(cmds.front()) - sensor[j0];
+    size_t score = 0;
+    for (const auto& c : cmds) {
+      int64_t r = 0;
+      nearest(ms_of(c) - o, &r);
+      score += r <= 5 ? 1u : 0u;
+    }
+    if (score > best_score) {
+      best_score = score;
+      offset = o;
     }
   }
-  *first = found;
-  return count == 1;
+  std::vector<size_t> reply(cmds.size());
+  for (size_t i = 0; i < cmds.size(); ++i) {
+    int64_t r = 0;
+    reply[i] = nearest(ms_of(cmds[i]) - offset, &r);
+    if (r > 20) return false;
+    if (i > 0 && reply[i] <= reply[i - 1]) return false;
+  }
+  const uint32_t last_seq = cmds.back().sequence_number();
+  replies_of_seq->assign(last_seq + 1u, SIZE_MAX);
+  // Before the first command the reader saw: the replies just before (no loss assumed there).
+  const uint32_t q0 = cmds.front().sequence_number();
+  if (reply[0] < q0) return false;
+  for (uint32_t q = 0; q < q0; ++q) (*replies_of_seq)[q] = reply[0] - (q0 - q);
+  for (size_t i = 0; i < cmds.size(); ++i) {
+    (*replies_of_seq)[cmds[i].sequence_number()] = reply[i];
+    if (i == 0) continue;
+    const uint32_t gap = cmds[i].sequence_number() - cmds[i - 1].sequence_number();
+    if (gap > 1) {
+      if (reply[i] - reply[i - 1] != gap) return false;  // which scans the navigator saw is unclear
+      for (uint32_t g = 1; g < gap; ++g) {
+        (*replies_of_seq)[cmds[i - 1].sequence_number() + g] = reply[i - 1] + g;
+      }
+    }
+  }
+  return true;
 }
 
 void check_chain(const std::string& log, const std::string& name) {
   const ChainRun run = run_chain(log, kScans);
   ASSERT_GE(run.commands.size(), kScans);
-  size_t first = 0;
-  ASSERT_TRUE(match_chain(run, &first)) << "commands do not match the emulator's replies";
+  std::vector<size_t> replies;
+  ASSERT_TRUE(map_chain(run, &replies)) << "commands do not match the emulator's replies";
   const Scans all = emulator_scans(log, run.sensor_ms.size());
-  const std::vector<float> want = reference(all, first, run.sensor_ms, name + "-chain");
+  const std::vector<float> want = reference(all, replies, run.sensor_ms, name + "-chain");
+  ASSERT_EQ(want.size(), replies.size());
+  size_t skipped = 0;
+  for (size_t q = 1; q < replies.size(); ++q) skipped += replies[q] - replies[q - 1] - 1u;
   // The bound: max_rate times the summed interval errors (navigator's ms vs the sensor's).
   const core::NavigatorConfig nav;
   Comparison cmp;
@@ -216,7 +264,7 @@ void check_chain(const std::string& log, const std::string& name) {
     ASSERT_LT(k, want.size());
     const int64_t ms = core::stamp_ms(c.stamp().sec(), c.stamp().nanosec());
     if (previous_ms >= 0 && k == previous_seq + 1) {
-      const int64_t sensor = run.sensor_ms[first + k] - run.sensor_ms[first + k - 1];
+      const int64_t sensor = run.sensor_ms[replies[k]] - run.sensor_ms[replies[k - 1]];
       dt_error_s += 1e-3 * static_cast<double>(std::llabs((ms - previous_ms) - sensor));
     }
     previous_ms = ms;
@@ -229,9 +277,10 @@ void check_chain(const std::string& log, const std::string& name) {
   const double bound =
       static_cast<double>(nav.yaw.max_rate_rad_s) * dt_error_s + 1e-6;  // + float rounding
   std::printf(
-      "%s, navigator process: %zu scans compared (from reply %zu), %zu bit-identical, max |dyaw| "
-      "%.3g rad, interval errors %.3f s in all, bound %.3g rad\n",
-      name.c_str(), cmp.compared, first, cmp.identical, cmp.max_diff, dt_error_s, bound);
+      "%s, navigator process: %zu scans compared (from reply %zu, %zu lost upstream), %zu "
+      "bit-identical, max |dyaw| %.3g rad, interval errors %.3f s in all, bound %.3g rad\n",
+      name.c_str(), cmp.compared, replies.front(), skipped, cmp.identical, cmp.max_diff, dt_error_s,
+      bound);
   EXPECT_LE(cmp.max_diff, bound);
 }
 
@@ -272,7 +321,8 @@ void check_firmware_host(const std::string& log, const std::string& name) {
   std::remove(pwm.c_str());
   ASSERT_GE(summaries.size(), kScans);
   const Scans all = emulator_scans(log, sensor_ms.size());
-  const std::vector<float> want = reference(all, 0, sensor_ms, name + "-firmware");
+  const std::vector<float> want =
+      reference(all, first_replies(0, sensor_ms.size()), sensor_ms, name + "-firmware");
   ASSERT_GE(want.size(), summaries.size());
   Comparison cmp;
   for (size_t k = 0; k < summaries.size(); ++k) {
