@@ -6,7 +6,6 @@ add_library(pasillo_firmware_app STATIC
   app/failsafe.cpp
   app/firmware_config.cpp
   app/link_endpoint.cpp
-  app/nd_pipeline.cpp
   app/task_set.cpp
   app/yaw_pwm.cpp)
 add_library(pasillo::firmware_app ALIAS pasillo_firmware_app)

@@ -1,10 +1,10 @@
 // The F28335 application (thesis chapter 5): four tasks over three servers,
 // with deadline-monotonic priorities (firmware/app/task_set.hpp):
-//   Laser reception (prio 4, 10 ms): SCI bytes -> SCIP frames -> Data server (raw)
+//   Laser reception (prio 4, 10 ms): SCI bytes -> SCIP session -> Data server (raw)
 //   XBee            (prio 3, 10 ms): link frames -> set-points / heartbeats /
 //                   laser commands; failsafe check; telemetry at 5 Hz, NavSummary per scan
-//   Decode          (prio 2, per scan): raw -> metres -> median filter -> Data server
-//   Navigation      (prio 1, per scan): principal axis + ND -> Navigation server -> PWM
+//   Decode          (prio 2, per scan): raw -> metres -> pipeline's median filter -> Data server
+//   Navigation      (prio 1, per scan): core::ScanPipeline (axis + method) -> Navigation server -> PWM
 // A port runs each *_task() from its own task (SYS/BIOS: after a semaphore
 // or a clock tick) or calls step() from one loop (host, simulator). A task
 // with nothing to do returns false at once.
@@ -16,11 +16,12 @@
 
 #include "core/common/status.hpp"
 #include "core/nav/nd.hpp"
+#include "core/nav/scan_pipeline.hpp"
 #include "core/scip/session.hpp"
+#include "core/scip/timestamp.hpp"
 #include "firmware/app/failsafe.hpp"
 #include "firmware/app/firmware_config.hpp"
 #include "firmware/app/link_endpoint.hpp"
-#include "firmware/app/nd_pipeline.hpp"
 #include "firmware/app/servers.hpp"
 #include "firmware/app/task_set.hpp"
 #include "firmware/app/yaw_pwm.hpp"
@@ -47,7 +48,8 @@ struct AppStatus {
 };
 
 /// The application. Holds all its memory (about 30 KB with the ND
-/// workspace): make it a static (or heap object on a host), not a local.
+/// workspace, the only navigation storage of every method): make it a static (or heap object on a
+/// host), not a local.
 class App : private core::scip::ScanSink {
  public:
   /// Keeps copies of config and hal; nothing runs before start().
@@ -82,7 +84,9 @@ class App : private core::scip::ScanSink {
   /// The configuration.
   const FirmwareConfig& config() const { return config_; }
   /// Last on-chip navigation result (standalone; navigation task's storage).
-  const NdStepResult& last_navigation() const { return nav_result_; }
+  const core::NavResult& last_navigation() const { return nav_result_; }
+  /// dt of the last on-chip navigation step (the pipeline's scan interval) [s].
+  float last_navigation_dt_s() const { return pipeline_.last_dt_s(); }
 
  private:
   void on_scan(const core::scip::ScanDelivery& scan) override;
@@ -112,12 +116,11 @@ class App : private core::scip::ScanSink {
   // Decode task.
   float metres_[kMaxReadings];
   uint32_t decoded_seq_;
-  uint32_t previous_sensor_ms_;
-  bool have_previous_scan_;
-  // Navigation task.
-  core::NdWorkspace nd_workspace_;
-  NdPipeline pipeline_;
-  NdStepResult nav_result_;
+  core::scip::TimestampUnwrapper unwrapper_;  // 24-bit sensor ms -> 64-bit
+  // Navigation task (the pipeline's filter stage runs in the decode task).
+  core::NdWorkspace nd_workspace_;  // every method steers with it (no potential grid)
+  core::ScanPipeline pipeline_;
+  core::NavResult nav_result_;
   uint32_t navigated_seq_;
   // XBee task.
   LinkEndpoint link_;

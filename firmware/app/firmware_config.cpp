@@ -49,9 +49,7 @@ const ParamEntry kSigningEntries[] = {
 core::ConfigCheck firmware_rules(const void* object) {
   using core::ConfigCheck;
   const FirmwareConfig& c = *static_cast<const FirmwareConfig*>(object);
-  if (c.nav.method != core::Method::kNd) {
-    return ConfigCheck::fail("nav.method", "must be nd on the F28335 (thesis 4.2.2)");
-  }
+  // Every method flies on-chip (the thesis ran ND and the potential field on the F28335).
   if (c.laser.readings() > kMaxReadings) {
     return ConfigCheck::fail("laser.end_step", "more readings than the firmware holds (682)");
   }
@@ -84,7 +82,7 @@ const ParamEntry kFirmwareEntries[] = {
     core::param_group("median", offsetof(FirmwareConfig, median), core::kMedianFilterParams,
                       "standalone: median filter"),
     core::param_group("nav", offsetof(FirmwareConfig, nav), core::kNavigatorParams,
-                      "standalone: navigator (the host navigator's keys; method nd)"),
+                      "standalone: navigator (the host navigator's keys; every method)"),
 };
 
 }  // namespace

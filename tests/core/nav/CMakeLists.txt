@@ -10,5 +10,6 @@ pasillo_add_test(test_nav
     ${CMAKE_CURRENT_SOURCE_DIR}/test_navigator.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_real_log.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_config.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_scan_pipeline.cpp
   LIBS Eigen3::Eigen)
 pasillo_add_test(test_obstacle_sectors SOURCES test_obstacle_sectors.cpp)
