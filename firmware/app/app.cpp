@@ -3,6 +3,7 @@
 #include "firmware/app/app.hpp"
 
 #include "core/common/math.hpp"
+#include "core/nav/obstacle_sectors.hpp"
 #include "core/scip/ranges.hpp"
 
 namespace pasillo {
@@ -14,6 +15,14 @@ namespace {
 
 // Bytes moved per SCI read [bytes].
 constexpr size_t kReadChunk = 64u;
+
+// Metres to whole centimetres, saturated to the link's int16 [cm].
+int16_t to_cm(float m) {
+  const float cm = m * 100.0f + (m < 0.0f ? -0.5f : 0.5f);
+  if (!(cm > -32768.0f)) return static_cast<int16_t>(-32768);
+  if (!(cm < 32767.0f)) return static_cast<int16_t>(32767);
+  return static_cast<int16_t>(cm);
+}
 
 // The laser SCI as the SCIP session's port.
 class LaserPort : public core::scip::SessionPort {
@@ -225,6 +234,13 @@ bool App::navigation_task() {
   // The navigator runs outside the gate: the filtered buffer is ours until released.
   const core::Status s = pipeline_.navigate(view, stamp_ms, &nav_result_);
   const uint32_t elapsed_us = hal_.clock->now_us() - start_us;
+  // What the ground station shows of this scan: the obstacles inside R (docs/LINK.md).
+  core::Point2 points[link::kMaxObstaclePoints];
+  const size_t point_count =
+      s == core::Status::kOk
+          ? core::nearest_per_sector(view, config_.nav.safety_radius_m, link::kMaxObstaclePoints,
+                                     points, link::kMaxObstaclePoints)
+          : 0u;
   const uint32_t now = hal_.clock->now_ms();
   bool decode_waiting = false;
   {
@@ -239,6 +255,11 @@ bool App::navigation_task() {
       navigation_.summary.compute_us =
           elapsed_us > 0xFFFFu ? static_cast<uint16_t>(0xFFFFu) : static_cast<uint16_t>(elapsed_us);
       navigation_.summary.situation = static_cast<uint8_t>(nav_result_.situation);
+      navigation_.obstacles.count = static_cast<uint8_t>(point_count);
+      for (size_t i = 0; i < point_count; ++i) {
+        navigation_.obstacles.point[i].x_cm = to_cm(points[i].x);
+        navigation_.obstacles.point[i].y_cm = to_cm(points[i].y);
+      }
       ++navigation_.summary_seq;
       failsafe_.on_valid_setpoint(now);
       update_output(now);
@@ -268,15 +289,23 @@ bool App::xbee_task() {
   link_.poll(now);
   uint32_t summary_seq = 0u;
   link::NavSummary summary = link::NavSummary();
+  link::NavObstacles obstacles = link::NavObstacles();
   {
     hal::GateLock lock(hal_.gate);
     update_output(now);
     summary_seq = navigation_.summary_seq;
     summary = navigation_.summary;
+    obstacles = navigation_.obstacles;
   }
   if (summary_seq != sent_summary_seq_) {
     sent_summary_seq_ = summary_seq;
     link::Message msg;
+    // The scan's obstacles first: the gateway pairs them with the summary that follows.
+    msg.type = link::MessageType::kNavObstacles;
+    msg.flags = 0u;
+    msg.sequence = 0u;
+    msg.nav_obstacles = obstacles;
+    link_.send(msg);
     msg.type = link::MessageType::kNavSummary;
     msg.flags = 0u;
     msg.sequence = 0u;

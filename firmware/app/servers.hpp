@@ -64,6 +64,7 @@ struct NavigationServer {
   float yaw_rad;         ///< current set-point [rad]
   uint32_t summary_seq;  ///< navigated scans
   core::link::NavSummary summary;
+  core::link::NavObstacles obstacles;  ///< the summary's scan: nearest inside R per sector
 };
 
 }  // namespace firmware

@@ -11,6 +11,7 @@
 #include "components/urg_emulator/log_scan_source.hpp"
 #include "core/filter/median_filter.hpp"
 #include "core/nav/navigator.hpp"
+#include "core/nav/obstacle_sectors.hpp"
 #include "core/scip/angle_model.hpp"
 #include "core/scip/command.hpp"
 #include "core/scip/ranges.hpp"
@@ -184,6 +185,7 @@ TEST_F(StandaloneApp, SessionScansAndNdPulsesEqualTheReferenceNavigator) {
   core::Navigator reference(core::NavigatorConfig(), *ws);
   std::unique_ptr<core::NavResult> result(new core::NavResult());
   std::vector<float> expected_yaw;
+  std::vector<std::vector<core::Point2>> expected_obstacles;
   for (size_t k = 0; k < urg_->sent_.size(); ++k) {
     std::vector<float> m(682), f(682);
     for (size_t i = 0; i < 682; ++i) m[i] = scip::raw_to_metres(urg_->sent_[k][i]);
@@ -191,18 +193,44 @@ TEST_F(StandaloneApp, SessionScansAndNdPulsesEqualTheReferenceNavigator) {
                      g.range_min_m, g.range_max_m};
     ASSERT_EQ(core::median_filter(v, core::MedianFilterConfig(), f.data(), 682), core::Status::kOk);
     v.range_m = f.data();
+    core::Point2 pts[link::kMaxObstaclePoints];
+    const size_t n =
+        core::nearest_per_sector(v, core::NavigatorConfig().safety_radius_m,
+                                 link::kMaxObstaclePoints, pts, link::kMaxObstaclePoints);
+    expected_obstacles.push_back(std::vector<core::Point2>(pts, pts + n));
     const float dt = k == 0 ? g.scan_time_s : 0.1f;
     ASSERT_EQ(reference.step(v, dt, result.get()), core::Status::kOk);
     expected_yaw.push_back(result->yaw_rad);
   }
 
   // What the firmware sent: one NavSummary per navigated scan, in order.
+  // Each NavSummary right after the NavObstacles of the same scan (the thesis's ground
+  // station showed the obstacles being detected).
   std::vector<link::NavSummary> summaries;
+  std::vector<link::NavObstacles> obstacles;
+  link::MessageType previous = link::MessageType::kHeartbeat;
   for (const auto& f : test::parse_sent(board_.link.take_tx())) {
     ASSERT_TRUE(f.decoded);
-    if (f.message.type == link::MessageType::kNavSummary)
+    if (f.message.type == link::MessageType::kNavSummary) {
+      EXPECT_EQ(previous, link::MessageType::kNavObstacles);
       summaries.push_back(f.message.nav_summary);
+    }
+    if (f.message.type == link::MessageType::kNavObstacles) {
+      obstacles.push_back(f.message.nav_obstacles);
+    }
+    previous = f.message.type;
   }
+  ASSERT_EQ(obstacles.size(), summaries.size());
+  size_t with_points = 0;
+  for (size_t k = 0; k < obstacles.size() && k < expected_obstacles.size(); ++k) {
+    ASSERT_EQ(obstacles[k].count, expected_obstacles[k].size()) << "scan " << k;
+    for (size_t i = 0; i < obstacles[k].count; ++i) {
+      EXPECT_NEAR(0.01f * obstacles[k].point[i].x_cm, expected_obstacles[k][i].x, 0.0051f);
+      EXPECT_NEAR(0.01f * obstacles[k].point[i].y_cm, expected_obstacles[k][i].y, 0.0051f);
+    }
+    if (obstacles[k].count > 0) ++with_points;
+  }
+  EXPECT_GT(with_points, 0u);  // the log has walls inside R
   ASSERT_GE(summaries.size(), urg_->sent_.size() - 1);
   int turning = 0;
   for (size_t k = 0; k < summaries.size(); ++k) {
