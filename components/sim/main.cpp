@@ -11,8 +11,8 @@
 #include <memory>
 #include <string>
 
-#include "components/common/dds/component_main.hpp"
 #include "components/common/config/config.hpp"
+#include "components/common/dds/component_main.hpp"
 #include "components/common/dds/logging.hpp"
 #include "components/sim/sim_flight.hpp"
 #include "firmware/port/host/firmware_config_loader.hpp"

@@ -4,7 +4,8 @@
 //   XBee            (prio 3, 10 ms): link frames -> set-points / heartbeats /
 //                   laser commands; failsafe check; telemetry at 5 Hz, NavSummary per scan
 //   Decode          (prio 2, per scan): raw -> metres -> pipeline's median filter -> Data server
-//   Navigation      (prio 1, per scan): core::ScanPipeline (axis + method) -> Navigation server -> PWM
+//   Navigation      (prio 1, per scan): core::ScanPipeline (axis + method) -> Navigation server ->
+//   PWM
 // A port runs each *_task() from its own task (SYS/BIOS: after a semaphore
 // or a clock tick) or calls step() from one loop (host, simulator). A task
 // with nothing to do returns false at once.
