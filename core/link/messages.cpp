@@ -15,7 +15,7 @@ constexpr size_t kYawSetpointPayload = 14u;
 constexpr size_t kHeartbeatPayload = 8u;
 constexpr size_t kLaserCommandPayload = 1u;
 constexpr size_t kFirmwareTelemetryPayload = 21u;
-constexpr size_t kNavSummaryPayload = 15u;
+constexpr size_t kNavSummaryPayload = 16u;
 constexpr size_t kObstaclePointBytes = 4u;
 constexpr size_t kNavObstaclesMaxPayload = 1u + kObstaclePointBytes * kMaxObstaclePoints;
 constexpr size_t kOverhead = kMessageHeaderSize + kMessageCrcSize;
@@ -143,7 +143,8 @@ bool values_valid(const Message& msg) {
     case MessageType::kNavSummary: {
       const NavSummary& m = msg.nav_summary;
       return finite(m.axis_rad) && finite(m.yaw_rad) && finite(m.confidence) &&
-             m.confidence >= 0.0f && m.confidence <= 1.0f && m.situation <= kMaxSituation;
+             m.confidence >= 0.0f && m.confidence <= 1.0f && m.situation <= kMaxSituation &&
+             m.method <= kMaxMethod;
     }
     case MessageType::kNavObstacles: return msg.nav_obstacles.count <= kMaxObstaclePoints;
   }
@@ -186,6 +187,7 @@ void encode_payload(const Message& msg, uint8_t* p) {
       put_f32(m.confidence, p + 8);
       put_u16(m.compute_us, p + 12);
       p[14] = m.situation;
+      p[15] = m.method;
       return;
     }
     case MessageType::kNavObstacles: {
@@ -246,6 +248,7 @@ bool decode_payload(MessageType type, const uint8_t* p, Message* out) {
       m.confidence = bits_float(get_u32(p + 8));
       m.compute_us = get_u16(p + 12);
       m.situation = p[14];
+      m.method = p[15];
       break;
     }
     case MessageType::kNavObstacles: {

@@ -86,6 +86,7 @@ struct NavSummary {
   float confidence;     ///< axis confidence 0..1
   uint16_t compute_us;  ///< on-chip navigation time [us]
   uint8_t situation;    ///< core::nav situation code
+  uint8_t method;       ///< method flown on-chip: 0 axis, 1 potential, 2 nd
 };
 
 /// Most obstacle points in one NavObstacles message (61 payload bytes: fits signed).

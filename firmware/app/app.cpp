@@ -255,6 +255,7 @@ bool App::navigation_task() {
       navigation_.summary.compute_us =
           elapsed_us > 0xFFFFu ? static_cast<uint16_t>(0xFFFFu) : static_cast<uint16_t>(elapsed_us);
       navigation_.summary.situation = static_cast<uint8_t>(nav_result_.situation);
+      navigation_.summary.method = static_cast<uint8_t>(nav_result_.method);
       navigation_.obstacles.count = static_cast<uint8_t>(point_count);
       for (size_t i = 0; i < point_count; ++i) {
         navigation_.obstacles.point[i].x_cm = to_cm(points[i].x);

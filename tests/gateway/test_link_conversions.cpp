@@ -186,7 +186,7 @@ TEST(LinkConversions, FirmwareTelemetryEveryField) {
 }
 
 TEST(LinkConversions, NavSummaryAsNavTelemetryFromTheFirmware) {
-  core::link::NavSummary s{0.25f, -0.5f, 0.75f, 28000, 2};
+  core::link::NavSummary s{0.25f, -0.5f, 0.75f, 28000, 2, 2};
   builtin_interfaces::msg::Time at;
   pasillo::msg::NavTelemetry m;
   m.gaps().resize(3);
@@ -209,7 +209,7 @@ TEST(LinkConversions, NavSummaryAsNavTelemetryFromTheFirmware) {
 }
 
 TEST(LinkConversions, NavObstaclesBecomeTheTelemetrysPointsInMetres) {
-  core::link::NavSummary s{0.0f, 0.1f, 0.9f, 900, 2};
+  core::link::NavSummary s{0.0f, 0.1f, 0.9f, 900, 2, 1};
   core::link::NavObstacles o{};
   o.count = 3;
   o.point[0] = core::link::ObstaclePoint{120, -40};
@@ -218,6 +218,7 @@ TEST(LinkConversions, NavObstaclesBecomeTheTelemetrysPointsInMetres) {
   builtin_interfaces::msg::Time at;
   pasillo::msg::NavTelemetry m;
   dds::to_nav_telemetry(s, &o, at, 1, &m);
+  EXPECT_EQ(m.method(), pasillo::msg::YawCommand_Constants::METHOD_POTENTIAL);  // as flown
   ASSERT_EQ(m.obstacles().size(), 3u);
   EXPECT_FLOAT_EQ(m.obstacles()[0].x_m(), 1.2f);
   EXPECT_FLOAT_EQ(m.obstacles()[0].y_m(), -0.4f);

@@ -81,7 +81,7 @@ void to_nav_telemetry(const core::link::NavSummary& in, const core::link::NavObs
                       pasillo::msg::NavTelemetry* out) {
   out->stamp(stamp);
   out->source(kFirmwareSource);
-  out->method(yawc::METHOD_ND);
+  out->method(in.method);  // the link's codes are YawCommand_Constants::METHOD_*
   out->situation(in.situation);
   out->axis_valid(std::isfinite(in.axis_rad));
   out->axis_angle_rad(in.axis_rad);

@@ -52,7 +52,7 @@ void to_firmware_telemetry(const core::link::FirmwareTelemetry& in, uint16_t seq
                            uint32_t sequence_gaps, pasillo::msg::FirmwareTelemetry* out);
 
 /// rt/nav_telemetry from the firmware's NavSummary (standalone mode): source "firmware",
-/// method ND, axis, confidence, situation, yaw (target = sent), compute time; gaps and
+/// the method it flew, axis, confidence, situation, yaw (target = sent), compute time; gaps and
 /// grid empty, chosen_gap -1; the obstacle points of `obstacles` in metres (none when
 /// null) and nearest_m their nearest (NaN without points: the link carries no more).
 void to_nav_telemetry(const core::link::NavSummary& in, const core::link::NavObstacles* obstacles,

@@ -54,6 +54,7 @@ inline std::vector<plink::Message> sample_messages(bool nasty) {
   m.nav_summary.confidence = nasty ? f32(0x3F117E7Du) : 1.0f;
   m.nav_summary.compute_us = nasty ? 0x7E11 : 850;
   m.nav_summary.situation = 5;
+  m.nav_summary.method = 1;
   out.push_back(m);
   m = make(plink::MessageType::kNavObstacles, nasty ? 0x137D : 10);
   m.nav_obstacles.count = static_cast<uint8_t>(plink::kMaxObstaclePoints);
@@ -112,6 +113,7 @@ inline void expect_same(const plink::Message& a, const plink::Message& b) {
       EXPECT_EQ(bits(a.nav_summary.confidence), bits(b.nav_summary.confidence));
       EXPECT_EQ(a.nav_summary.compute_us, b.nav_summary.compute_us);
       EXPECT_EQ(a.nav_summary.situation, b.nav_summary.situation);
+      EXPECT_EQ(a.nav_summary.method, b.nav_summary.method);
       break;
     case plink::MessageType::kNavObstacles:
       ASSERT_EQ(a.nav_obstacles.count, b.nav_obstacles.count);

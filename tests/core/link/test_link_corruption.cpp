@@ -73,6 +73,7 @@ plink::Message random_message(Rng* r, uint16_t sequence) {
       m.nav_summary.confidence = r->real(0.0f, 1.0f);
       m.nav_summary.compute_us = r->u16();
       m.nav_summary.situation = static_cast<uint8_t>(r->below(6));
+      m.nav_summary.method = static_cast<uint8_t>(r->below(3));
       break;
     case plink::MessageType::kNavObstacles:
       m.nav_obstacles.count = static_cast<uint8_t>(r->below(16));

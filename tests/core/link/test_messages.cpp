@@ -46,13 +46,14 @@ TEST(Messages, GoldenLayoutLittleEndian) {
   // 0x36EE80.
   EXPECT_EQ(to_hex(encode(msgs[3]).data(), 27),
             "01 00 04 08 00 15 01 02 03 DC 05 FF FF 03 00 A0 86 01 00 0C 00 00 00 80 EE 36 00");
-  // NavSummary: -0.5f = 0xBF000000, 0.1f = 0x3DCCCCCD, 1.0f = 0x3F800000, 850 = 0x0352.
-  EXPECT_EQ(to_hex(encode(msgs[4]).data(), 21),
-            "01 00 05 09 00 0F 00 00 00 BF CD CC CC 3D 00 00 80 3F 52 03 05");
+  // NavSummary: -0.5f = 0xBF000000, 0.1f = 0x3DCCCCCD, 1.0f = 0x3F800000, 850 = 0x0352,
+  // situation 5, method 1 (potential).
+  EXPECT_EQ(to_hex(encode(msgs[4]).data(), 22),
+            "01 00 05 09 00 10 00 00 00 BF CD CC CC 3D 00 00 80 3F 52 03 05 01");
 }
 
 TEST(Messages, EveryTypeFitsTheRfPayload) {
-  const size_t expected_sizes[] = {22u, 16u, 9u, 29u, 23u, 69u};
+  const size_t expected_sizes[] = {22u, 16u, 9u, 29u, 24u, 69u};
   size_t i = 0;
   for (const auto& m : sample_messages(true)) {
     const auto bytes = encode(m);
