@@ -11,26 +11,13 @@
 #include "core/common/params.hpp"
 #include "core/filter/median_filter.hpp"
 #include "core/nav/navigator.hpp"
+#include "tests/core/common/param_leaves.hpp"
 
 namespace pasillo {
 namespace {
 
-struct Leaf {
-  std::string path;
-  const core::ParamEntry* entry;
-  size_t offset;
-};
-
-std::vector<Leaf> leaves(const core::ParamTable& table) {
-  std::vector<Leaf> out;
-  core::params_visit(
-      table,
-      [](const char* path, const core::ParamEntry& e, size_t offset, void* context) {
-        static_cast<std::vector<Leaf>*>(context)->push_back(Leaf{path, &e, offset});
-      },
-      &out);
-  return out;
-}
+using test::Leaf;
+using test::leaves;
 
 std::string real(float v) {
   char buf[32];
