@@ -172,8 +172,7 @@ void NavigatorNode::on_scan(const sensor_msgs::msg::LaserScan& msg) {
   core::ScanView view{};
   const dds::ScanCheck check = dds::to_scan_view(msg, &view);
   // The scan interval from the sensor stamp, rounded to the sensor's milliseconds.
-  const int64_t stamp_ms =
-      core::stamp_ms(msg.header().stamp().sec(), msg.header().stamp().nanosec());
+  const int64_t stamp_ms = dds::to_stamp_ms(msg.header().stamp());
   core::Status status = core::Status::kInvalidArgument;
   if (check == dds::ScanCheck::kOk) status = pipeline_->navigate(view, stamp_ms, result_.get());
   if (status != core::Status::kOk) {

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "core/nav/scan_interval.hpp"
+
 namespace pasillo {
 namespace dds {
 
@@ -104,6 +106,10 @@ builtin_interfaces::msg::Time time_from_seconds(double seconds) {
 
 double to_seconds(const builtin_interfaces::msg::Time& t) {
   return static_cast<double>(t.sec()) + 1e-9 * static_cast<double>(t.nanosec());
+}
+
+int64_t to_stamp_ms(const builtin_interfaces::msg::Time& t) {
+  return core::stamp_ms(t.sec(), t.nanosec());
 }
 
 pasillo::msg::YawCommand to_yaw_command(const core::NavResult& result,

@@ -49,6 +49,8 @@ builtin_interfaces::msg::Time now_time();
 builtin_interfaces::msg::Time time_from_seconds(double seconds);
 /// A ROS 2 Time as seconds since the epoch [s].
 double to_seconds(const builtin_interfaces::msg::Time& t);
+/// A ROS 2 Time as the core's scan-interval stamp: whole milliseconds (core::stamp_ms) [ms].
+int64_t to_stamp_ms(const builtin_interfaces::msg::Time& t);
 
 /// The yaw command of one navigator step; rate limit [rad/s] from config.yaw.
 pasillo::msg::YawCommand to_yaw_command(const core::NavResult& result,

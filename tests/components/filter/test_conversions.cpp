@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "components/common/dds/conversions.hpp"
+#include "core/nav/scan_interval.hpp"
 #include "pasillo/msg/NavTelemetryPubSubTypes.h"
 #include "pasillo/msg/YawCommandPubSubTypes.h"
 #include "sensor_msgs/msg/LaserScanPubSubTypes.h"
@@ -158,6 +159,16 @@ TEST(Conversions, RejectsBadShapes) {
   EXPECT_EQ(dds::to_scan_view(limits, &view), dds::ScanCheck::kBadLimits);
 
   EXPECT_STREQ(dds::scan_check_name(dds::ScanCheck::kTooLong), "too_long");
+}
+
+TEST(Conversions, StampInWholeMillisecondsIsTheCoresRule) {
+  builtin_interfaces::msg::Time t;
+  t.sec(12);
+  t.nanosec(345600000u);
+  EXPECT_EQ(dds::to_stamp_ms(t), pasillo::core::stamp_ms(12, 345600000u));
+  EXPECT_EQ(dds::to_stamp_ms(t), 12346);  // rounded to the millisecond
+  t.nanosec(345400000u);
+  EXPECT_EQ(dds::to_stamp_ms(t), 12345);
 }
 
 TEST(Conversions, TimeFromClock) {
