@@ -345,8 +345,9 @@ void GatewayNode::run() {
     bool publish = status_timer.due(now);
     if (session_->scheduler().alarm() != alarm) {
       alarm = session_->scheduler().alarm();
-      if (alarm) {
-        log_->warn("alarm_raised reason=deadline deadline_ms={} neutral=yes", config_.deadline_ms);
+      if (alarm && session_->scheduler().has_command()) {
+        log_->warn("alarm_raised reason=deadline deadline_ms={} age_ms={} neutral=yes",
+                   config_.deadline_ms, elapsed_ms(session_->scheduler().last_command_ms(), now));
       }
       publish = true;
     }

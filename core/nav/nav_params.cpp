@@ -106,6 +106,8 @@ const ParamEntry kNdEntries[] = {
           "largest direction change that is still the same gap"),
     param(PASILLO_PARAM_SLOT(NdConfig, security_distance_m), "m", closed(0.0f, 5.0f),
           "Ds: nearer points push the direction away (ND low safety)", "0 = off"),
+    param(PASILLO_PARAM_SLOT(NdConfig, axis_lookahead_m), "m", closed(0.0f, 5.0f),
+          "narrow gaps: aim at the gap's centre line this far ahead", "0 = off"),
 };
 
 const ParamEntry kYawEntries[] = {

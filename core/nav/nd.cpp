@@ -269,6 +269,31 @@ Status nd_compute(const NdConfig& config, const ScanView& scan, float safety_rad
         g.target_m = Point2{reach * cos_f(g.direction_rad), reach * sin_f(g.direction_rad)};
       }
     }
+    // Narrow gap between two obstacle sides: pure pursuit of its axis while
+    // the gap is farther than the lookahead along it (see nd.hpp).
+    if (config.axis_lookahead_m > 0.0f && !lo.fov && !hi.fov && g.width_m < 2.0f * required &&
+        g.width_m > 1e-3f) {
+      const Point2 mid{0.5f * (g.closest_lo_m.x + g.closest_hi_m.x),
+                       0.5f * (g.closest_lo_m.y + g.closest_hi_m.y)};
+      const float tx = (g.closest_hi_m.x - g.closest_lo_m.x) / g.width_m;
+      const float ty = (g.closest_hi_m.y - g.closest_lo_m.y) / g.width_m;
+      float nx = ty;
+      float ny = -tx;
+      float depth = nx * mid.x + ny * mid.y;
+      if (depth < 0.0f) {
+        nx = -nx;
+        ny = -ny;
+        depth = -depth;
+      }
+      const float lateral = tx * mid.x + ty * mid.y;
+      const float ahead = config.axis_lookahead_m;
+      const Point2 aim{lateral * tx + ahead * nx, lateral * ty + ahead * ny};
+      if (depth > ahead) {
+        g.rule = NdRule::kAxis;
+        g.direction_rad = atan2_f(aim.y, aim.x);
+        g.target_m = aim;
+      }
+    }
     g.candidate = g.width_m >= required;
     g.score = g.candidate
                   ? config.width_gain_rad_per_m * min_f(g.width_m - required, config.width_cap_m) -

@@ -32,6 +32,13 @@
 //   outside the free sector, through the middle of the two clearance bounds,
 //   (lo + hi) / 2: equal angular shortfall from both sides (kBalanced; the
 //   bisector of the free sector it replaced passed a near box corner).
+// - Narrow gap (ND's narrow region: two obstacle sides, width < 2 w_req),
+//   with axis_lookahead_m L > 0: its axis is the line through the midpoint M
+//   of the minimum-distance segment, perpendicular to it (a door's centre
+//   line). While the gap is farther than L along that line the direction is
+//   pure pursuit of the axis: toward the axis point L beyond the robot's foot
+//   on it (kAxis), so that a yaw-only vehicle lines up and crosses on the
+//   centre line instead of at an angle; nearer, the rules above apply.
 // - Choice: score = width_gain_rad_per_m * min(width - w_req, width_cap_m)
 //   - |direction| [rad]: against the current heading (0), not the goal, so
 //   that an obstacle that swings the goal (the principal axis) does not swap
@@ -81,7 +88,9 @@ struct NdConfig {
   float width_cap_m = 0.5f;             ///< [m] spare width beyond this earns nothing
   float hysteresis_margin_rad = 0.15f;  ///< [rad] score a new gap needs over the kept one
   float hysteresis_match_rad = 0.3f;    ///< [rad] max direction change that is the same gap
-  float security_distance_m = 1.0f;     ///< [m] Ds: nearer points push the direction away (0: off)
+  float security_distance_m = 0.8f;     ///< [m] Ds: nearer points push the direction away (0: off)
+  float axis_lookahead_m =
+      0.6f;  ///< [m] narrow gap: pursue its centre line this far ahead (0: off)
 
   /// Width a gap needs: vehicle_diameter_m + margin_m [m].
   float required_width_m() const { return vehicle_diameter_m + margin_m; }
@@ -97,6 +106,7 @@ enum class NdRule : uint8_t {
   kSector = 0,    ///< goal clamped to the non-empty safe sector
   kMidpoint = 1,  ///< through the midpoint of the minimum-distance segment
   kBalanced = 2,  ///< empty sector, midpoint outside the free sector: (lo + hi) / 2
+  kAxis = 3,      ///< narrow gap: pursuit of the gap's axis (the door's centre line)
 };
 
 /// One gap, with what a viewer draws.

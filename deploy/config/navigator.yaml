@@ -31,7 +31,8 @@ nd:
   width_cap_m: 0.5             # [m]
   hysteresis_margin_rad: 0.15  # [rad]
   hysteresis_match_rad: 0.3    # [rad]
-  security_distance_m: 1.0     # [m] Ds: nearer points push the direction away (0 = off)
+  security_distance_m: 0.8     # [m] Ds: nearer points push the direction away (0 = off)
+  axis_lookahead_m: 0.6        # [m] narrow gap: pursue its centre line this far ahead (0 = off)
 yaw:
   max_yaw_rad: 1.0      # [rad] (0, pi]
   max_rate_rad_s: 3.0   # [rad/s] 0 = unlimited

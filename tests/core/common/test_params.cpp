@@ -45,7 +45,7 @@ TEST(Params, FormatsNumbersShortest) {
 
 TEST(Params, EveryNavigatorKeyIsUniqueReachableAndAtItsMember) {
   const std::vector<Leaf> all = leaves(core::kNavigatorParams);
-  ASSERT_EQ(all.size(), 2u + 5u + 13u + 7u + 2u);
+  ASSERT_EQ(all.size(), 2u + 5u + 13u + 8u + 2u);
   std::set<std::string> paths;
   for (const Leaf& l : all) {
     EXPECT_TRUE(paths.insert(l.path).second) << l.path;
@@ -123,7 +123,7 @@ TEST(Params, GetAndSetByKeyPath) {
   core::ParamValue v;
   ASSERT_EQ(core::param_get(core::kNavigatorParams, &c, "nd.security_distance_m", &v),
             core::Status::kOk);
-  EXPECT_FLOAT_EQ(v.real, 1.0f);
+  EXPECT_FLOAT_EQ(v.real, 0.8f);
   ASSERT_EQ(core::param_get(core::kNavigatorParams, &c, "method", &v), core::Status::kOk);
   EXPECT_EQ(v.integer, static_cast<uint64_t>(core::Method::kNd));
   EXPECT_EQ(core::param_get(core::kNavigatorParams, &c, "nd", &v), core::Status::kInvalidArgument);

@@ -182,6 +182,7 @@ TEST(Nd, ObstacleOnTheAxisIsPassedOnTheWiderSide) {
 
 TEST(Nd, PointsThroughTheOnlyDoor) {
   Nd nd;
+  nd.config.axis_lookahead_m = 0.0f;  // the ray itself crosses the door (axis pursuit: below)
   for (double door_lo : {-0.9, -0.3, 0.1}) {
     const double door_hi = door_lo + 0.9;
     test::Scene scene = test::corridor(2.4);
@@ -354,7 +355,7 @@ double reference_push(const std::vector<float>& r, float radius, double ds, doub
 }
 
 TEST(Nd, LowSafetyPushesAwayFromTheNearSide) {
-  // 2.4 m corridor, the vehicle 0.45 m from the right wall: only that wall is inside Ds = 1 m.
+  // 2.4 m corridor, the vehicle 0.45 m from the right wall: only that wall is inside Ds (0.8 m).
   for (double side : {1.0, -1.0}) {
     test::Scene scene;
     scene.wall(-5, -0.45 * side, 5, -0.45 * side).wall(-5, 1.95 * side, 5, 1.95 * side);
@@ -364,7 +365,9 @@ TEST(Nd, LowSafetyPushesAwayFromTheNearSide) {
     ASSERT_GE(out.chosen, 0);
     const double sol = out.gaps[out.chosen].direction_rad;
     EXPECT_GT(out.safety_push_rad * side, 0.1) << side;  // away from the near wall
-    EXPECT_NEAR(out.safety_push_rad, reference_push(r, 2.5f, 1.0, sol), 1e-3) << side;
+    EXPECT_NEAR(out.safety_push_rad, reference_push(r, 2.5f, nd.config.security_distance_m, sol),
+                1e-3)
+        << side;
     EXPECT_NEAR(out.direction_rad, sol + out.safety_push_rad, 1e-6);
     nd.config.security_distance_m = 0.0f;  // off: the gap's own direction
     const NdResult& off = nd.run(r, 2.5f, 0.0f);
@@ -382,7 +385,9 @@ TEST(Nd, LowSafetyBalancesTwoNearSides) {
     const NdResult& out = nd.run(r, 2.5f, 0.0f);
     ASSERT_GE(out.chosen, 0) << y;
     const double sol = out.gaps[out.chosen].direction_rad;
-    EXPECT_NEAR(out.safety_push_rad, reference_push(r, 2.5f, 1.0, sol), 1e-3) << y;
+    EXPECT_NEAR(out.safety_push_rad, reference_push(r, 2.5f, nd.config.security_distance_m, sol),
+                1e-3)
+        << y;
     if (y == 0.0) {
       EXPECT_NEAR(out.safety_push_rad, 0.0, 0.03);
     } else {
@@ -424,6 +429,7 @@ TEST(Nd, EmptySectorRulesFollowTheirDefinition) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   Nd nd;
+  nd.config.axis_lookahead_m = 0.0f;  // these rules alone (axis pursuit: below)
   int midpoint = 0, balanced = 0;
   for (int trial = 0; trial < 300; ++trial) {
     test::Scene scene = test::corridor(1.6 + 0.8 * std::fabs(u(rng)));
@@ -459,6 +465,73 @@ TEST(Nd, EmptySectorRulesFollowTheirDefinition) {
   }
   EXPECT_GT(midpoint, 0);
   EXPECT_GT(balanced, 0);
+}
+
+TEST(Nd, NarrowDoorIsApproachedOnItsCentreLine) {
+  // A 1.0 m door in a wall 2 m ahead, its centre 0.4 m to the left: the
+  // direction is toward the centre line's point L = 0.6 m ahead (atan(0.4 /
+  // 0.6)), steeper than toward the door's midpoint (atan(0.4 / 2)), so that
+  // the vehicle is on the line before the door. Within L of the door the
+  // midpoint rules take over.
+  Nd nd;
+  ASSERT_FLOAT_EQ(nd.config.axis_lookahead_m, 0.6f);
+  for (double wall_x : {2.0, 0.5}) {
+    test::Scene scene = test::corridor(3.0, -5.0, wall_x);
+    scene.wall(wall_x, -1.5, wall_x, -0.1).wall(wall_x, 0.9, wall_x, 1.5);
+    const NdResult& out = nd.run(scene.scan(), 2.5f, 0.0f);
+    ASSERT_GE(out.chosen, 0) << wall_x;
+    const core::NdGap& g = out.gaps[out.chosen];
+    EXPECT_NEAR(g.width_m, 1.0, 0.03);
+    if (wall_x > 1.0) {
+      EXPECT_EQ(g.rule, core::NdRule::kAxis);
+      EXPECT_NEAR(g.direction_rad, std::atan2(0.4, 0.6), 0.03);
+    } else {
+      EXPECT_NE(g.rule, core::NdRule::kAxis);
+    }
+  }
+}
+
+TEST(Nd, AxisRuleFollowsItsDefinition) {
+  // Random narrow openings between boxes, seen from random poses: a gap gets
+  // kAxis exactly when both sides are obstacles, w_req <= width < 2 w_req and
+  // the midpoint lies farther than L along the gap's normal; its direction
+  // is then toward (lateral t + L n), in double precision.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Nd nd;
+  const double lookahead = nd.config.axis_lookahead_m;
+  const double required = nd.config.required_width_m();
+  int axis = 0, near = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    test::Scene scene = test::corridor(3.0);
+    const double x = 0.3 + 1.8 * std::fabs(u(rng)), y = 0.5 * u(rng),
+                 w = 0.8 + 0.6 * std::fabs(u(rng));
+    scene.box(x, -1.5, x + 0.15, y - 0.5 * w).box(x, y + 0.5 * w, x + 0.15, 1.5);
+    const NdResult& out = nd.run(scene.scan(0.0, 0.2 * u(rng), 0.4 * u(rng)), 2.5f, 0.0f);
+    for (size_t k = 0; k < out.gap_count; ++k) {
+      const core::NdGap& g = out.gaps[k];
+      const double mx = 0.5 * (g.closest_lo_m.x + g.closest_hi_m.x);
+      const double my = 0.5 * (g.closest_lo_m.y + g.closest_hi_m.y);
+      const double tx = (g.closest_hi_m.x - g.closest_lo_m.x) / g.width_m;
+      const double ty = (g.closest_hi_m.y - g.closest_lo_m.y) / g.width_m;
+      double nx = ty, ny = -tx;
+      if (nx * mx + ny * my < 0) nx = -nx, ny = -ny;
+      const double depth = nx * mx + ny * my;
+      const bool narrow = !g.fov_lo && !g.fov_hi && g.width_m < 2 * required;
+      if (narrow && depth > lookahead + 1e-4) {
+        ASSERT_EQ(g.rule, core::NdRule::kAxis) << trial << " gap " << k;
+        ++axis;
+        const double lateral = tx * mx + ty * my;
+        EXPECT_NEAR(g.direction_rad,
+                    std::atan2(lateral * ty + lookahead * ny, lateral * tx + lookahead * nx), 1e-3);
+      } else if (!narrow || depth < lookahead - 1e-4) {
+        EXPECT_NE(g.rule, core::NdRule::kAxis) << trial << " gap " << k;
+        if (narrow) ++near;
+      }
+    }
+  }
+  EXPECT_GT(axis, 50);
+  EXPECT_GT(near, 10);
 }
 
 TEST(Nd, RejectsBadArguments) {
