@@ -7,6 +7,7 @@ add_library(pasillo_sim STATIC
   expression.cpp
   urg_sensor.cpp
   vehicle.cpp
+  sim_params.cpp
   scenario.cpp
   closed_loop.cpp
   batch_runner.cpp

@@ -1,14 +1,21 @@
 // Scenario loading with yaml-cpp: parameters drawn from the seed in file
-// order, then every geometric value evaluated as an expression of them;
-// unknown keys are rejected and every error names file, line and key.
+// order, then every geometric value evaluated as an expression of them; the
+// vehicle: and sensor: sections are read through their parameter tables
+// (sim/sim_params.hpp); unknown keys are rejected and every error names file,
+// line and key.
 #include "sim/scenario.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <set>
+
+#include "core/common/params.hpp"
+#include "sim/sim_params.hpp"
 
 namespace pasillo {
 namespace sim {
@@ -30,9 +37,10 @@ class Builder {
 
   Scenario build() {
     if (!root_.IsMap()) fail(root_, "(top level)", "expected a mapping of keys to values");
-    check_keys(root_, "",
-               {"family", "description", "parameters", "walls", "obstacles", "start", "goal",
-                "centre_line", "success", "vehicle", "sensor"});
+    std::set<std::string> known = {"family", "description", "parameters",  "walls",  "obstacles",
+                                   "start",  "goal",        "centre_line", "success"};
+    for (size_t i = 0; i < kSimModelParams.count; ++i) known.insert(kSimModelParams.entries[i].key);
+    check_keys(root_, "", known);
     const YAML::Node family = root_["family"];
     if (!family.IsDefined() || !family.IsScalar() || family.Scalar().empty()) {
       fail(family.IsDefined() ? family : root_, "family", "expected a non-empty family name");
@@ -44,8 +52,7 @@ class Builder {
     start(root_["start"]);
     centre_line(root_["centre_line"]);
     success(root_["success"]);
-    vehicle(root_["vehicle"]);
-    sensor(root_["sensor"]);
+    models();
     return out_;
   }
 
@@ -277,40 +284,47 @@ class Builder {
     }
   }
 
-  void read(const YAML::Node& map, const std::string& prefix, const char* key, double* out,
-            double lo, double hi) {
-    const YAML::Node v = map[key];
-    if (!v.IsDefined()) return;
-    const double x = number(v, prefix + key);
-    if (!(x >= lo && x <= hi)) {
-      fail(v, prefix + key,
-           "expected a value in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  // One section of kSimModelParams at key: every key of its table, each value a number
+  // or an expression of the parameters checked against the table's range; others rejected.
+  void read_section(const YAML::Node& node, const std::string& key, const core::ParamTable& table,
+                    uint8_t* base) {
+    if (!node.IsDefined() || node.IsNull()) return;
+    if (!node.IsMap()) fail(node, key, "expected a mapping");
+    std::set<std::string> known;
+    for (size_t i = 0; i < table.count; ++i) known.insert(table.entries[i].key);
+    check_keys(node, key + ".", known);
+    for (size_t i = 0; i < table.count; ++i) {
+      const core::ParamEntry& e = table.entries[i];
+      const YAML::Node v = node[e.key];
+      const std::string k = key + "." + e.key;
+      if (!v.IsDefined()) continue;
+      if (e.type == core::ParamType::kGroup) {
+        read_section(v, k, *e.group, base + e.offset);
+        continue;
+      }
+      if (e.type != core::ParamType::kDouble) fail(v, k, "not read from scenario files");
+      const double x = number(v, k);
+      std::memcpy(base + e.offset, &x, sizeof x);
+      char reason[core::kConfigReasonCapacity];
+      if (!core::param_entry_ok(e, base + e.offset, reason, sizeof reason)) {
+        fail(v, k, std::string(reason) + ", got '" + v.Scalar() + "'");
+      }
     }
-    *out = x;
   }
 
-  void vehicle(const YAML::Node& node) {
-    if (!node.IsDefined() || node.IsNull()) return;
-    if (!node.IsMap()) fail(node, "vehicle", "expected a mapping");
-    check_keys(node, "vehicle.",
-               {"speed_m_s", "max_yaw_rate_rad_s", "yaw_lag_s", "drift_sigma_m_s", "drift_tau_s"});
-    VehicleConfig& v = out_.vehicle;
-    read(node, "vehicle.", "speed_m_s", &v.speed_m_s, 0.0, 10.0);
-    read(node, "vehicle.", "max_yaw_rate_rad_s", &v.max_yaw_rate_rad_s, 0.01, 20.0);
-    read(node, "vehicle.", "yaw_lag_s", &v.yaw_lag_s, 0.0, 5.0);
-    read(node, "vehicle.", "drift_sigma_m_s", &v.drift_sigma_m_s, 0.0, 2.0);
-    read(node, "vehicle.", "drift_tau_s", &v.drift_tau_s, 0.01, 100.0);
-  }
-
-  void sensor(const YAML::Node& node) {
-    if (!node.IsDefined() || node.IsNull()) return;
-    if (!node.IsMap()) fail(node, "sensor", "expected a mapping");
-    check_keys(node, "sensor.", {"sigma_near_m", "sigma_relative", "spurious_rate", "error_rate"});
-    UrgSensorConfig& s = out_.sensor;
-    read(node, "sensor.", "sigma_near_m", &s.sigma_near_m, 0.0, 1.0);
-    read(node, "sensor.", "sigma_relative", &s.sigma_relative, 0.0, 1.0);
-    read(node, "sensor.", "spurious_rate", &s.spurious_rate, 0.0, 1.0);
-    read(node, "sensor.", "error_rate", &s.error_rate, 0.0, 1.0);
+  // The vehicle: and sensor: sections through kSimModelParams (absent keys keep the
+  // defaults), then the tables' cross-field rules.
+  void models() {
+    SimModelConfig m{out_.vehicle, out_.sensor};
+    uint8_t* base = reinterpret_cast<uint8_t*>(&m);
+    for (size_t i = 0; i < kSimModelParams.count; ++i) {
+      const core::ParamEntry& e = kSimModelParams.entries[i];
+      read_section(root_[e.key], e.key, *e.group, base + e.offset);
+    }
+    const core::ConfigCheck check = core::params_check(kSimModelParams, &m);
+    if (!check.is_ok()) fail(root_, check.field, check.reason);
+    out_.vehicle = m.vehicle;
+    out_.sensor = m.sensor;
   }
 
   std::string path_;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "core/scip/ranges.hpp"
 
@@ -17,13 +18,9 @@ core::ScanView UrgScan::view() const {
 
 UrgSensor::UrgSensor(const UrgSensorConfig& config, uint64_t seed)
     : config_(config), geometry_{}, count_(0), random_(seed, 2) {
-  if (config_.end_step > 768 || config_.start_step > config_.end_step) {
-    throw std::invalid_argument("sensor steps must satisfy start <= end <= 768");
-  }
-  if (!(config_.spurious_rate >= 0.0 && config_.spurious_rate <= 1.0) ||
-      !(config_.error_rate >= 0.0 && config_.error_rate <= 1.0) || !(config_.sigma_near_m >= 0.0) ||
-      !(config_.sigma_relative >= 0.0)) {
-    throw std::invalid_argument("sensor rates must be in [0, 1] and sigmas >= 0");
+  const core::ConfigCheck check = config_.validate();
+  if (!check.is_ok()) {
+    throw std::invalid_argument(std::string("sensor.") + check.field + ": " + check.reason);
   }
   if (core::scip::scan_geometry(core::scip::kUrg04lxModel, config_.start_step, config_.end_step, 0,
                                 2, &geometry_) != core::Status::kOk) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/common/scan.hpp"
+#include "core/common/status.hpp"
 #include "core/scip/angle_model.hpp"
 #include "sim/random.hpp"
 #include "sim/world.hpp"
@@ -22,6 +23,8 @@ namespace sim {
 /// Noise: the data sheet gives an accuracy of +/-10 mm up to 1 m and +/-1 % of
 /// the distance beyond; we read the tolerance as 2 sigma of a Gaussian, so
 /// sigma = 5 mm up to 1 m and 0.5 % of the distance beyond (continuous at 1 m).
+/// Ranges and docs of the noise and faults: kUrgSensorParams (sim/sim_params.hpp), a
+/// scenario file's `sensor:` section; the steps, limits and period are the URG-04LX's.
 struct UrgSensorConfig {
   uint32_t start_step = 44;       ///< first step (AMIN) [step]
   uint32_t end_step = 725;        ///< last step (AMAX) [step]
@@ -33,6 +36,10 @@ struct UrgSensorConfig {
   double spurious_rate = 0.0;     ///< [-] chance a reading is a random short return, [0, 1]
   double error_rate = 0.0;        ///< [-] chance a reading is an error code 1..19, [0, 1]
   double scan_period_s = 0.1;     ///< [s] one scan every 100 ms (600 rpm)
+
+  /// ok, or the first member out of its range (steps: start <= end <= 768):
+  /// kUrgSensorParams' check.
+  core::ConfigCheck validate() const;
 };
 
 /// One simulated scan.

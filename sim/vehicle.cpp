@@ -5,16 +5,16 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace pasillo {
 namespace sim {
 
 Vehicle::Vehicle(const VehicleConfig& config, const Pose& start, uint64_t seed)
     : config_(config), state_{start, 0.0, 0.0}, random_(seed, 3) {
-  if (!(config_.speed_m_s >= 0.0) || !(config_.full_scale_us > 0.0) ||
-      !(config_.max_yaw_rate_rad_s > 0.0) || !(config_.yaw_lag_s >= 0.0) ||
-      !(config_.drift_sigma_m_s >= 0.0) || !(config_.drift_tau_s > 0.0)) {
-    throw std::invalid_argument("vehicle parameters out of range");
+  const core::ConfigCheck check = config_.validate();
+  if (!check.is_ok()) {
+    throw std::invalid_argument(std::string("vehicle.") + check.field + ": " + check.reason);
   }
 }
 

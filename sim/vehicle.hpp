@@ -22,7 +22,8 @@ inline double footprint_radius_m(const core::NavigatorConfig& navigator) {
   return 0.5 * static_cast<double>(navigator.nd.vehicle_diameter_m);
 }
 
-/// Vehicle parameters (the footprint is the navigator's: footprint_radius_m()).
+/// Vehicle parameters (the footprint is the navigator's: footprint_radius_m()); ranges and
+/// docs: kVehicleParams (sim/sim_params.hpp), a scenario file's `vehicle:` section.
 struct VehicleConfig {
   double speed_m_s = 0.5;           ///< [m/s] forward speed the pilot holds, >= 0
   double neutral_us = 1500.0;       ///< [us] yaw pulse with no turn
@@ -31,6 +32,9 @@ struct VehicleConfig {
   double yaw_lag_s = 0.2;           ///< [s] time constant of the yaw-rate response, >= 0
   double drift_sigma_m_s = 0.0;     ///< [m/s] standard deviation of the lateral drift, >= 0
   double drift_tau_s = 2.0;         ///< [s] correlation time of the drift, > 0
+
+  /// ok, or the first member out of its range: kVehicleParams' check.
+  core::ConfigCheck validate() const;
 };
 
 /// What the vehicle is doing.

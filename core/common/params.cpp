@@ -102,7 +102,7 @@ void write_bounds(const ParamEntry& e, Writer* w, bool with_in) {
   const ParamRange& r = e.range;
   const bool lo = r.lo_kind != Bound::kNone;
   const bool hi = r.hi_kind != Bound::kNone;
-  if (e.type == ParamType::kFloat) {
+  if (e.type == ParamType::kFloat || e.type == ParamType::kDouble) {
     if (lo && hi) {
       if (with_in) w->text("in ");
       w->put(r.lo_kind == Bound::kOpen ? '(' : '[');
@@ -153,6 +153,17 @@ bool float_in_range(const ParamRange& r, float v) {
   return true;
 }
 
+// A double against the float bounds, widened (never narrows the value).
+bool double_in_range(const ParamRange& r, double v) {
+  const double lo = static_cast<double>(r.lo);
+  const double hi = static_cast<double>(r.hi);
+  if (r.lo_kind == Bound::kClosed && !(v >= lo)) return false;
+  if (r.lo_kind == Bound::kOpen && !(v > lo)) return false;
+  if (r.hi_kind == Bound::kClosed && !(v <= hi)) return false;
+  if (r.hi_kind == Bound::kOpen && !(v < hi)) return false;
+  return true;
+}
+
 bool integer_in_range(const ParamRange& r, uint64_t v) {
   if (r.lo_kind != Bound::kNone && v < r.ilo) return false;
   if (r.hi_kind != Bound::kNone && v > r.ihi) return false;
@@ -178,6 +189,12 @@ bool entry_in_range(const ParamEntry& e, const uint8_t* member) {
       float v;
       __builtin_memcpy(&v, member, sizeof v);
       return is_finite(v) && ((zero_off && v == 0.0f) || float_in_range(e.range, v));
+    }
+    case ParamType::kDouble: {
+      double v;
+      __builtin_memcpy(&v, member, sizeof v);
+      const bool finite = __builtin_isnan(v) == 0 && __builtin_isinf(v) == 0;
+      return finite && ((zero_off && v == 0.0) || double_in_range(e.range, v));
     }
     case ParamType::kU8:
     case ParamType::kU16:
@@ -344,6 +361,7 @@ size_t format_real(float value, char* out, size_t capacity) {
 const char* param_type_name(ParamType type) {
   switch (type) {
     case ParamType::kFloat: return "float";
+    case ParamType::kDouble: return "double";
     case ParamType::kBool: return "bool";
     case ParamType::kU8: return "uint8";
     case ParamType::kU16: return "uint16";
@@ -424,7 +442,13 @@ void param_load(const ParamEntry& e, const void* member, ParamValue* out) {
   out->real = 0.0f;
   out->integer = 0u;
   switch (e.type) {
-    case ParamType::kFloat: __builtin_memcpy(&out->real, member, sizeof(float)); break;
+    case ParamType::kFloat: {
+      float f;
+      __builtin_memcpy(&f, member, sizeof f);
+      out->real = static_cast<double>(f);
+      break;
+    }
+    case ParamType::kDouble: __builtin_memcpy(&out->real, member, sizeof(double)); break;
     case ParamType::kBool: {
       bool b;
       __builtin_memcpy(&b, member, sizeof(bool));
@@ -457,7 +481,12 @@ Status param_store(const ParamTable& table, void* object, const char* path, Para
   if (e == nullptr || e->type == ParamType::kText) return Status::kInvalidArgument;
   uint8_t* member = static_cast<uint8_t*>(object) + offset;
   if (e->type == ParamType::kFloat) {
-    __builtin_memcpy(member, &value.real, sizeof(float));
+    const float f = static_cast<float>(value.real);
+    __builtin_memcpy(member, &f, sizeof f);
+    return Status::kOk;
+  }
+  if (e->type == ParamType::kDouble) {
+    __builtin_memcpy(member, &value.real, sizeof(double));
     return Status::kOk;
   }
   if (e->type == ParamType::kBool) {
@@ -480,7 +509,8 @@ void params_visit(const ParamTable& table, ParamVisitor visit, void* context) {
 size_t param_format_value(const ParamEntry& e, const ParamValue& v, char* out, size_t capacity) {
   Writer w(out, capacity);
   switch (e.type) {
-    case ParamType::kFloat: w.real(v.real); break;
+    case ParamType::kFloat:
+    case ParamType::kDouble: w.real(static_cast<float>(v.real)); break;
     case ParamType::kBool: w.text(v.integer != 0u ? "true" : "false"); break;
     case ParamType::kEnum: {
       const char* name = v.integer <= 0xFFFFFFFFull
@@ -516,6 +546,7 @@ size_t param_format_range(const ParamEntry& e, char* out, size_t capacity) {
     case ParamType::kText: w.text("text"); break;
     case ParamType::kGroup: break;
     case ParamType::kFloat:
+    case ParamType::kDouble:
     case ParamType::kU8:
     case ParamType::kU16:
     case ParamType::kU32:

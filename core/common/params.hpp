@@ -21,6 +21,7 @@ namespace core {
 /// Storage type of a parameter.
 enum class ParamType : uint8_t {
   kFloat = 0,  ///< float
+  kDouble,     ///< double (host configs: the simulator's, the viewer's; bounds are float)
   kBool,       ///< bool
   kU8,         ///< uint8_t
   kU16,        ///< uint16_t
@@ -42,7 +43,8 @@ enum class Bound : uint8_t {
 constexpr uint8_t kParamHex = 1u;      ///< listed in hexadecimal (addresses)
 constexpr uint8_t kParamZeroOff = 2u;  ///< 0 is allowed outside the range ("0 = off")
 
-/// Range of a number: floats use lo/hi, integers ilo/ihi.
+/// Range of a number: floats (and doubles, compared against the widened bounds) use
+/// lo/hi, integers ilo/ihi.
 struct ParamRange {
   Bound lo_kind;  ///< lower bound kind
   Bound hi_kind;  ///< upper bound kind
@@ -124,6 +126,10 @@ struct ParamTypeOf<float, false> {
   static constexpr ParamType value = ParamType::kFloat;
 };
 template <>
+struct ParamTypeOf<double, false> {
+  static constexpr ParamType value = ParamType::kDouble;
+};
+template <>
 struct ParamTypeOf<bool, false> {
   static constexpr ParamType value = ParamType::kBool;
 };
@@ -178,10 +184,10 @@ constexpr ParamEntry param_text(const char* key, const char* doc, const char* sp
                     unranged(), nullptr,          0u, nullptr, special, doc};
 }
 
-/// A value read or written by key path: real for kFloat, integer for the others
-/// (bool 0/1, an enum's stored value).
+/// A value read or written by key path: real for kFloat and kDouble, integer for the
+/// others (bool 0/1, an enum's stored value).
 struct ParamValue {
-  float real;        ///< kFloat value
+  double real;       ///< kFloat and kDouble value
   uint64_t integer;  ///< bool, integer and enum value
 };
 

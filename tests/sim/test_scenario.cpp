@@ -7,9 +7,12 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "sim/expression.hpp"
 #include "sim/scenario.hpp"
+#include "sim/sim_params.hpp"
 #include "sim/vehicle.hpp"
 
 namespace pasillo {
@@ -141,6 +144,70 @@ TEST(Scenario, CorridorShapeBuildsMitredWallsAndTheCentreLine) {
   EXPECT_NEAR(s.centre_offset({10, 5}), 0.0, 1e-12);
 }
 
+// The vehicle: and sensor: sections are read through kSimModelParams: every key of the
+// tables is accepted with its exact value (expressions too), others are rejected, and an
+// out-of-range value names file, line and key with the table's range.
+TEST(Scenario, ModelSectionsReadThroughTheirTables) {
+  // Every key of the tables, each at an end of its range: accepted, stored exactly.
+  std::string text = kMinimal;
+  std::vector<std::pair<std::string, double>> written;  // key path, value
+  for (size_t g = 0; g < kSimModelParams.count; ++g) {
+    const core::ParamEntry& group = kSimModelParams.entries[g];
+    text += std::string(group.key) + ":\n";
+    for (size_t i = 0; i < group.group->count; ++i) {
+      const core::ParamEntry& entry = group.group->entries[i];
+      const float end =
+          entry.range.lo_kind == core::Bound::kClosed ? entry.range.lo : entry.range.hi;
+      char value[32];
+      core::format_real(end, value, sizeof value);
+      text += std::string("  ") + entry.key + ": " + value + "\n";
+      written.emplace_back(std::string(group.key) + "." + entry.key, std::stod(value));
+    }
+  }
+  {
+    TempFile all(text);
+    const Scenario sc = ScenarioFamily::load(all.path()).instantiate(1);
+    const SimModelConfig m{sc.vehicle, sc.sensor};
+    for (const auto& w : written) {
+      core::ParamValue v;
+      ASSERT_EQ(core::param_get(kSimModelParams, &m, w.first.c_str(), &v), core::Status::kOk);
+      EXPECT_EQ(v.real, w.second) << w.first;
+    }
+  }
+
+  TempFile f(std::string(kMinimal) +
+             "vehicle:\n  speed_m_s: \"w / 4\"\n  drift_sigma_m_s: 0.05\n  neutral_us: 1520\n"
+             "sensor:\n  spurious_rate: 0.002\n  error_rate: 0.003\n  near_limit_m: 1.5\n");
+  const ScenarioFamily family = ScenarioFamily::load(f.path());
+  for (uint64_t seed : {1u, 2u, 3u}) {
+    const Scenario sc = family.instantiate(seed);
+    EXPECT_EQ(sc.vehicle.speed_m_s, sc.parameters.at("w") / 4);  // the expression, exactly
+    EXPECT_EQ(sc.vehicle.drift_sigma_m_s, 0.05);
+    EXPECT_EQ(sc.vehicle.neutral_us, 1520.0);
+    EXPECT_EQ(sc.vehicle.yaw_lag_s, VehicleConfig().yaw_lag_s);  // absent: the default
+    EXPECT_EQ(sc.sensor.spurious_rate, 0.002);
+    EXPECT_EQ(sc.sensor.error_rate, 0.003);
+    EXPECT_EQ(sc.sensor.near_limit_m, 1.5);
+    EXPECT_EQ(sc.sensor.sigma_near_m, UrgSensorConfig().sigma_near_m);
+  }
+
+  std::string path;
+  std::string e = load_error(std::string(kMinimal) + "vehicle:\n  speed: 1\n", &path);
+  EXPECT_EQ(e, path + ":10: key 'vehicle.speed': unknown key");
+  e = load_error(std::string(kMinimal) + "sensor:\n  error_rate: 0.1\n  start_step: 0\n", &path);
+  EXPECT_EQ(e, path + ":11: key 'sensor.start_step': unknown key");
+  e = load_error(std::string(kMinimal) + "sensor:\n  error_rate: 1.5\n", &path);
+  EXPECT_EQ(e, path + ":10: key 'sensor.error_rate': must be in [0, 1], got '1.5'");
+  e = load_error(std::string(kMinimal) + "vehicle:\n  max_yaw_rate_rad_s: \"w * 10\"\n", &path);
+  EXPECT_EQ(e, path +
+                   ":10: key 'vehicle.max_yaw_rate_rad_s': must be in [0.01, 20] rad/s, got "
+                   "'w * 10'");
+  e = load_error(std::string(kMinimal) + "vehicle:\n  drift_tau_s: q\n", &path);
+  EXPECT_EQ(e, path + ":10: key 'vehicle.drift_tau_s': 'q': unknown parameter 'q'");
+  e = load_error(std::string(kMinimal) + "vehicle: 3\n", &path);
+  EXPECT_EQ(e, path + ":9: key 'vehicle': expected a mapping");
+}
+
 TEST(Scenario, BadFilesNameFileLineAndKey) {
   std::string path;
   std::string e = load_error(std::string(kMinimal) + "colour: red\n", &path);
@@ -174,7 +241,7 @@ TEST(Scenario, BadFilesNameFileLineAndKey) {
   EXPECT_EQ(e, path + ":3: key 'start.y_m': missing value");
 
   e = load_error(std::string(kMinimal) + "vehicle: {speed_m_s: -1}\n", &path);
-  EXPECT_EQ(e.rfind(path + ":9: key 'vehicle.speed_m_s': expected a value in", 0), 0u) << e;
+  EXPECT_EQ(e, path + ":9: key 'vehicle.speed_m_s': must be in [0, 10] m/s, got '-1'");
 
   e = load_error("family: t\nparameters:\n  w: [3, 2]\nstart: {x_m: 0, y_m: 0}\n", &path);
   EXPECT_EQ(e, path + ":3: key 'parameters.w': range [lo, hi] needs lo <= hi");

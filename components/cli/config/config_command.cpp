@@ -13,6 +13,7 @@
 #include "core/nav/navigator.hpp"
 #include "firmware/app/firmware_config.hpp"
 #include "gateway/gateway_config.hpp"
+#include "sim/sim_params.hpp"
 
 namespace pasillo {
 namespace cli {
@@ -34,6 +35,7 @@ const std::vector<Component>& components() {
   static const core::NavigatorConfig navigator;
   static const gateway::GatewayConfig gateway_config;
   static const firmware::FirmwareConfig firmware_config;
+  static const sim::SimModelConfig sim_model;
   static const std::vector<Component> all = {
       {"laser", "deploy/config/laser.yaml", "pasillo-laser: the URG-04LX driver",
        &config::kLaserSettingsParams, &laser},
@@ -48,6 +50,11 @@ const std::vector<Component>& components() {
        "the F28335 firmware (pasillo-firmware-host reads the file; the F28335 build flies the "
        "defaults)",
        &firmware::kFirmwareParams, &firmware_config},
+      {"sim", "sim/scenarios/*.yaml",
+       "the simulator's vehicle and URG-04LX models (`pasillo sim batch`, pasillo-sim): a "
+       "scenario file's `vehicle:` and `sensor:` sections, each value a number or an expression "
+       "of the file's parameters (docs/SIMULATION.md)",
+       &sim::kSimModelParams, &sim_model},
   };
   return all;
 }

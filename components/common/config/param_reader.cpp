@@ -95,15 +95,20 @@ void read_entry(YamlSection& section, const core::ParamEntry& e, uint8_t* base,
         }
       }
       section.fail(node, e.key, range_reason(e) + ", got '" + s + "'");
-    case core::ParamType::kFloat: {
+    case core::ParamType::kFloat:
+    case core::ParamType::kDouble: {
       double value = 0.0;
       try {
         value = node.as<double>();
       } catch (const YAML::Exception&) {
         section.fail(node, e.key, "expected a number, " + range_reason(e) + ", got '" + s + "'");
       }
-      const float f = static_cast<float>(value);
-      std::memcpy(member, &f, sizeof f);
+      if (e.type == core::ParamType::kDouble) {
+        std::memcpy(member, &value, sizeof value);
+      } else {
+        const float f = static_cast<float>(value);
+        std::memcpy(member, &f, sizeof f);
+      }
       check_entry(section, e, member, node, s);
       return;
     }

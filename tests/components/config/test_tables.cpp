@@ -10,6 +10,7 @@
 #include "core/common/params.hpp"
 #include "firmware/app/firmware_config.hpp"
 #include "gateway/gateway_config.hpp"
+#include "sim/sim_params.hpp"
 #include "tests/core/common/param_leaves.hpp"
 
 namespace pasillo {
@@ -56,6 +57,7 @@ TEST(ParamTables, EveryComponentTableIsSound) {
   expect_sound<core::MedianFilterConfig>(config::kFilterFileParams);
   expect_sound<firmware::FirmwareConfig>(firmware::kFirmwareParams);
   expect_sound<gateway::GatewayConfig>(gateway::kGatewayParams);
+  expect_sound<sim::SimModelConfig>(sim::kSimModelParams);
 }
 
 TEST(ParamTables, LaserSettingsTableIsSound) {

@@ -123,7 +123,7 @@ TEST(Params, GetAndSetByKeyPath) {
   core::ParamValue v;
   ASSERT_EQ(core::param_get(core::kNavigatorParams, &c, "nd.security_distance_m", &v),
             core::Status::kOk);
-  EXPECT_FLOAT_EQ(v.real, 1.0f);
+  EXPECT_EQ(v.real, 1.0);  // the float 1.0f, widened
   ASSERT_EQ(core::param_get(core::kNavigatorParams, &c, "method", &v), core::Status::kOk);
   EXPECT_EQ(v.integer, static_cast<uint64_t>(core::Method::kNd));
   EXPECT_EQ(core::param_get(core::kNavigatorParams, &c, "nd", &v), core::Status::kInvalidArgument);
@@ -196,6 +196,55 @@ TEST(Params, ConfigCheckCopiesAndPrefixes) {
   ok.prefixed("nav.");
   EXPECT_TRUE(ok.is_ok());
   EXPECT_STREQ(ok.reason, "");
+}
+
+// A double member (the host's simulator and viewer configs): stored and checked in double
+// precision against the widened float bounds; get/set carry the double unrounded.
+struct DoubleConfig {
+  double rate = 0.25;     // [0, 1]
+  double period_s = 0.1;  // (0, 10]; 0 = off
+};
+const core::ParamEntry kDoubleEntries[] = {
+    core::param(PASILLO_PARAM_SLOT(DoubleConfig, rate), "", core::closed(0.0f, 1.0f), "a rate"),
+    core::param(PASILLO_PARAM_SLOT(DoubleConfig, period_s), "s", core::open_closed(0.0f, 10.0f),
+                "a period", "0 = off", core::kParamZeroOff),
+};
+const core::ParamTable kDoubleParams = {"DoubleConfig", kDoubleEntries, 2u, nullptr};
+
+TEST(Params, DoubleMembers) {
+  const core::ParamEntry* e = core::param_find(kDoubleParams, "rate", nullptr);
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ(e->type, core::ParamType::kDouble);
+  EXPECT_EQ(e->size, sizeof(double));
+  EXPECT_STREQ(core::param_type_name(e->type), "double");
+  DoubleConfig c;
+  EXPECT_TRUE(core::params_check(kDoubleParams, &c).is_ok());
+  c.rate = 1.0000001;  // above 1 by less than a float step at 1: still out of range
+  core::ConfigCheck check = core::params_check(kDoubleParams, &c);
+  EXPECT_STREQ(check.field, "rate");
+  EXPECT_STREQ(check.reason, "must be in [0, 1]");
+  c = DoubleConfig{};
+  c.period_s = 0.0;  // the zero-off value
+  EXPECT_TRUE(core::params_check(kDoubleParams, &c).is_ok());
+  c.period_s = -1e-9;
+  EXPECT_STREQ(core::params_check(kDoubleParams, &c).reason, "must be 0 or in (0, 10] s");
+  c.period_s = INFINITY;
+  EXPECT_FALSE(core::params_check(kDoubleParams, &c).is_ok());
+
+  c = DoubleConfig{};
+  const double precise = 0.1234567890123;  // not a float
+  ASSERT_TRUE(core::param_set(kDoubleParams, &c, "rate", core::ParamValue{precise, 0u}).is_ok());
+  EXPECT_EQ(c.rate, precise);
+  core::ParamValue v;
+  ASSERT_EQ(core::param_get(kDoubleParams, &c, "rate", &v), core::Status::kOk);
+  EXPECT_EQ(v.real, precise);
+  EXPECT_FALSE(core::param_set(kDoubleParams, &c, "rate", core::ParamValue{2.0, 0u}).is_ok());
+  EXPECT_EQ(c.rate, precise);
+  char buf[64];
+  core::param_format_range(*core::param_find(kDoubleParams, "period_s", nullptr), buf, sizeof buf);
+  EXPECT_STREQ(buf, "0 or (0, 10]");
+  core::param_format_value(*e, v, buf, sizeof buf);
+  EXPECT_STREQ(buf, "0.123457");
 }
 
 }  // namespace
