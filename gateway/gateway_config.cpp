@@ -67,20 +67,13 @@ const core::ParamTable kReconnectParams = {"GatewayConfig reconnect", kReconnect
                                            nullptr};
 
 const ParamEntry kSigningEntries[] = {
-    core::param(PASILLO_PARAM_SLOT(core::link::SigningConfig, enabled), "", core::unranged(),
-                "sign every message; act only on the firmware's authentic, fresh ones"),
-    core::param_text("key_file", "per-vehicle key: 64 hex digits, chmod 600, relative to this file",
-                     "required when enabled (--link-key wins)"),
-    core::param(PASILLO_PARAM_SLOT(core::link::SigningConfig, link_id), "", core::counts(0u, 255u),
-                "link id the gateway signs with"),
-    core::param(PASILLO_PARAM_SLOT(core::link::SigningConfig, peer_link_id), "",
-                core::counts(0u, 255u), "the firmware's link id, the only one accepted"),
+    core::param_include(0u, core::link::kSigningParams, "the keys of both ends"),
     core::param_text("state_file", "timestamps reserved ahead across restarts (--signing-state)",
                      "optional"),
 };
-const core::ParamTable kSigningParams = {"SigningConfig (gateway)", kSigningEntries,
-                                         sizeof kSigningEntries / sizeof kSigningEntries[0],
-                                         nullptr};
+const core::ParamTable kGatewaySigningParams = {"GatewayConfig signing", kSigningEntries,
+                                                sizeof kSigningEntries / sizeof kSigningEntries[0],
+                                                nullptr};
 
 core::ConfigCheck gateway_rules(const void* object) {
   const GatewayConfig& c = *static_cast<const GatewayConfig*>(object);
@@ -98,8 +91,8 @@ const ParamEntry kGatewayEntries[] = {
     core::param_group("xbee", 0u, kXbeeParams, "XBee addressing and retries"),
     core::param_group("timing", 0u, kTimingParams, "set-point, heartbeat and deadline timing"),
     core::param_group("reconnect", 0u, kReconnectParams, "reconnect back-off"),
-    core::param_group("signing", offsetof(GatewayConfig, signing), kSigningParams,
-                      "link signing (docs/LINK.md)"),
+    core::param_group("signing", offsetof(GatewayConfig, signing), kGatewaySigningParams,
+                      "link signing (docs/LINK.md): core::link::kSigningParams + state_file"),
 };
 
 }  // namespace

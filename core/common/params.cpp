@@ -176,9 +176,29 @@ size_t append_key(char* path, size_t n, const char* key, bool dot) {
     if (n + 2 >= kParamPathCapacity) return 0;
     path[n++] = *k;
   }
-  if (dot) path[n++] = '.';
+  if (dot && key[0] != '\0') path[n++] = '.';  // an included table adds no segment
   path[n] = '\0';
   return n;
+}
+
+// The entry named by seg[0..len) in table, its included tables searched too; its
+// offset from the table's struct added to *at.
+const ParamEntry* find_key(const ParamTable& table, const char* seg, size_t len, size_t* at) {
+  for (size_t i = 0; i < table.count; ++i) {
+    const ParamEntry& e = table.entries[i];
+    if (e.type == ParamType::kGroup && e.key[0] == '\0') {
+      size_t inner = 0;
+      const ParamEntry* found = find_key(*e.group, seg, len, &inner);
+      if (found != nullptr) {
+        *at += e.offset + inner;
+        return found;
+      }
+    } else if (same_key(e.key, seg, len)) {
+      *at += e.offset;
+      return &e;
+    }
+  }
+  return nullptr;
 }
 
 // The lean pass: no texts, no paths (validate() runs on every scan in some kernels).
@@ -417,15 +437,8 @@ const ParamEntry* param_find(const ParamTable& table, const char* path, size_t* 
     size_t len = 0;
     while (seg[len] != '\0' && seg[len] != '.') ++len;
     const bool last = seg[len] == '\0';
-    const ParamEntry* found = nullptr;
-    for (size_t i = 0; i < t->count; ++i) {
-      if (same_key(t->entries[i].key, seg, len)) {
-        found = &t->entries[i];
-        break;
-      }
-    }
+    const ParamEntry* found = find_key(*t, seg, len, &at);
     if (found == nullptr) return nullptr;
-    at += found->offset;
     if (found->type == ParamType::kGroup) {
       if (last) return nullptr;
       t = found->group;

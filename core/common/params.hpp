@@ -29,7 +29,7 @@ enum class ParamType : uint8_t {
   kU64,        ///< uint64_t
   kEnum,       ///< an enum (or an integer restricted to named values), `size` bytes
   kText,       ///< text handled by the host's loader (no storage in the struct)
-  kGroup,      ///< a nested table
+  kGroup,      ///< a nested table (key "": its entries are this section's, see param_include)
 };
 
 /// How a range bound compares.
@@ -177,6 +177,11 @@ constexpr ParamEntry param_group(const char* key, size_t offset, const ParamTabl
                                  const char* doc) {
   return ParamEntry{key,        ParamType::kGroup, 0u, 0u,     offset, "",
                     unranged(), nullptr,           0u, &table, "",     doc};
+}
+/// A nested table whose entries are this section's own keys (no key of its own): one
+/// description shared by two sections, e.g. both ends' `signing:` (offsetof the member).
+constexpr ParamEntry param_include(size_t offset, const ParamTable& table, const char* doc) {
+  return param_group("", offset, table, doc);
 }
 /// A text key the host's loader reads itself (a file path, a frame id): no storage here.
 constexpr ParamEntry param_text(const char* key, const char* doc, const char* special = "") {

@@ -12,6 +12,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "core/common/params.hpp"
 #include "core/common/status.hpp"
 #include "core/link/hmac_sha256.hpp"
 #include "core/link/messages.hpp"
@@ -30,7 +31,7 @@ constexpr uint64_t kMaxSignatureTimestamp = 0xFFFFFFFFFFFFull;
 /// The signing epoch, 2015-01-01T00:00:00Z, in Unix time [s].
 constexpr uint64_t kSigningEpochUnixS = 1420070400ull;
 
-/// Signing of one end of the link.
+/// Signing of one end of the link. Ranges and docs: kSigningParams (a `signing:` section).
 struct SigningConfig {
   bool enabled = false;            ///< sign what is sent; act only on authentic, fresh messages
   uint8_t key[kLinkKeySize] = {};  ///< per-vehicle secret (32 random bytes)
@@ -40,6 +41,10 @@ struct SigningConfig {
   /// Ok, or "signing.key" (all zero) / "signing.peer_link_id" (equal to link_id) when enabled.
   ConfigCheck validate() const;
 };
+
+/// The description of SigningConfig, shared by the firmware's and the gateway's `signing:`
+/// (signing_params.cpp); its key_file is a text key the host's loader reads.
+extern const ParamTable kSigningParams;
 
 /// The signature block of a signed message.
 struct SignatureFields {

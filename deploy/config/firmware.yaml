@@ -17,10 +17,10 @@ link:
   frame_timeout_ms: 100         # [ms] inter-byte timeout of a partial frame
   telemetry_period_ms: 200      # [ms] FirmwareTelemetry period (5 Hz)
 signing:                        # link signing (docs/LINK.md "Signing"); off: the demo and tests run unsigned
-  enabled: false                # true: act only on authentic, fresh messages; sign what is sent
-  # key_file: link.key          # 64 hex digits (head -c 32 /dev/urandom | xxd -p -c 64), chmod 600; relative to this file
-  link_id: 1                    # link id the firmware signs with
-  peer_link_id: 0               # the only link id accepted (the gateway's)
+  enabled: false                # true: sign every message sent; act only on the other end's authentic, fresh ones
+  # key_file: link.key          # 64 hex digits (head -c 32 /dev/urandom | xxd -p -c 64), chmod 600; relative to this file (--link-key wins)
+  link_id: 1                    # link id this end signs with (gateway 0, firmware 1)
+  peer_link_id: 0               # the other end's link id, the only one accepted
 laser:                          # standalone mode only: core::scip::SessionConfig, as laser.yaml's session:
   start_step: 44                # [step] first step of MS/MD (URG-04LX: AMIN 44)
   end_step: 725                 # [step] last step (AMAX 725)

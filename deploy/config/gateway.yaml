@@ -19,8 +19,8 @@ reconnect:
   backoff_min_ms: 200         # [ms] first delay before re-opening a lost device
   backoff_max_ms: 5000        # [ms] longest delay (doubles each failed attempt)
 signing:                      # link signing (docs/LINK.md "Signing"); off: the demo and tests run unsigned
-  enabled: false              # true: sign every message; act only on the firmware's authentic, fresh ones
+  enabled: false              # true: sign every message sent; act only on the other end's authentic, fresh ones
   # key_file: link.key        # per-vehicle key: 64 hex digits, chmod 600, relative to this file (--link-key wins)
-  link_id: 0                  # link id the gateway signs with
-  peer_link_id: 1             # the firmware's link id, the only one accepted
+  link_id: 0                  # link id this end signs with (gateway 0, firmware 1)
+  peer_link_id: 1             # the other end's link id, the only one accepted
   # state_file: /var/lib/pasillo/link-signing.state  # timestamps reserved ahead across restarts (--signing-state)

@@ -1,5 +1,5 @@
-// The firmware's parameter tables (link, signing, laser and the whole
-// FirmwareConfig nesting the core ones) and FirmwareConfig::validate: the
+// The firmware's parameter tables (link and the whole FirmwareConfig nesting the
+// core ones: signing, laser session, median, navigator) and FirmwareConfig::validate: the
 // table check plus the cross-field rules.
 #include "firmware/app/firmware_config.hpp"
 
@@ -34,18 +34,6 @@ const ParamEntry kLinkEntries[] = {
                 core::counts(20u, 10000u), "FirmwareTelemetry period"),
 };
 
-const ParamEntry kSigningEntries[] = {
-    core::param(PASILLO_PARAM_SLOT(core::link::SigningConfig, enabled), "", core::unranged(),
-                "sign what is sent; act only on authentic, fresh messages"),
-    core::param_text("key_file",
-                     "host: file of 64 hex digits (chmod 600), relative to the config file",
-                     "required when enabled (or --link-key)"),
-    core::param(PASILLO_PARAM_SLOT(core::link::SigningConfig, link_id), "", core::counts(0u, 255u),
-                "link id the firmware signs with"),
-    core::param(PASILLO_PARAM_SLOT(core::link::SigningConfig, peer_link_id), "",
-                core::counts(0u, 255u), "the only link id accepted (the gateway's)"),
-};
-
 core::ConfigCheck firmware_rules(const void* object) {
   using core::ConfigCheck;
   const FirmwareConfig& c = *static_cast<const FirmwareConfig*>(object);
@@ -60,9 +48,6 @@ core::ConfigCheck firmware_rules(const void* object) {
 
 const core::ParamTable kLinkParams = {"LinkConfig", kLinkEntries,
                                       sizeof kLinkEntries / sizeof kLinkEntries[0], nullptr};
-const core::ParamTable kFirmwareSigningParams = {"SigningConfig (firmware)", kSigningEntries,
-                                                 sizeof kSigningEntries / sizeof kSigningEntries[0],
-                                                 nullptr};
 
 namespace {
 
@@ -75,8 +60,8 @@ const ParamEntry kFirmwareEntries[] = {
     core::param_group("failsafe", offsetof(FirmwareConfig, failsafe), kFailsafeParams,
                       "set-point timeout"),
     core::param_group("link", offsetof(FirmwareConfig, link), kLinkParams, "XBee link"),
-    core::param_group("signing", offsetof(FirmwareConfig, signing), kFirmwareSigningParams,
-                      "link signing (docs/LINK.md)"),
+    core::param_group("signing", offsetof(FirmwareConfig, signing), core::link::kSigningParams,
+                      "link signing (docs/LINK.md), the gateway's keys"),
     core::param_group("laser", offsetof(FirmwareConfig, laser), core::scip::kSessionParams,
                       "standalone: URG-04LX session (the laser process's session: keys)"),
     core::param_group("median", offsetof(FirmwareConfig, median), core::kMedianFilterParams,

@@ -49,8 +49,6 @@ struct FirmwareConfig {
 
 /// The description of FirmwareConfig (firmware_config.cpp); deploy/config/firmware.yaml.
 extern const core::ParamTable kFirmwareParams;
-/// Its `signing` section (the key file is the host's: a text entry).
-extern const core::ParamTable kFirmwareSigningParams;
 
 }  // namespace firmware
 }  // namespace pasillo

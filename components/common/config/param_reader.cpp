@@ -64,6 +64,11 @@ void check_entry(const YamlSection& section, const core::ParamEntry& e, const vo
 void read_entry(YamlSection& section, const core::ParamEntry& e, uint8_t* base,
                 const TextHandler& text) {
   uint8_t* member = base + e.offset;
+  if (e.type == core::ParamType::kGroup && e.key[0] == '\0') {  // included: this section's keys
+    for (size_t i = 0; i < e.group->count; ++i)
+      read_entry(section, e.group->entries[i], member, text);
+    return;
+  }
   if (e.type == core::ParamType::kGroup) {
     YamlSection child = section.child(e.key);
     read_params(child, *e.group, member, text);

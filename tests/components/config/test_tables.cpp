@@ -2,12 +2,14 @@
 // its member, a doc on each, and each struct's default inside its own ranges.
 #include <gtest/gtest.h>
 
+#include <cstddef>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "components/common/config/config.hpp"
 #include "core/common/params.hpp"
+#include "core/link/message_signing.hpp"
 #include "firmware/app/firmware_config.hpp"
 #include "gateway/gateway_config.hpp"
 #include "sim/sim_params.hpp"
@@ -58,6 +60,35 @@ TEST(ParamTables, EveryComponentTableIsSound) {
   expect_sound<firmware::FirmwareConfig>(firmware::kFirmwareParams);
   expect_sound<gateway::GatewayConfig>(gateway::kGatewayParams);
   expect_sound<sim::SimModelConfig>(sim::kSimModelParams);
+}
+
+TEST(ParamTables, BothEndsSigningIsOneDescription) {
+  // The firmware's and the gateway's signing.* keys are core::link::kSigningParams' own
+  // entries (the gateway adds its state_file), found and listed under signing.
+  std::set<std::string> gateway_signing;
+  for (const Leaf& l : leaves(gateway::kGatewayParams)) {
+    if (l.path.rfind("signing.", 0) == 0) gateway_signing.insert(l.path);
+  }
+  std::set<std::string> shared;
+  for (const Leaf& l : leaves(core::link::kSigningParams)) {
+    const std::string path = "signing." + l.path;
+    shared.insert(path);
+    size_t fw_offset = 0, gw_offset = 0;
+    EXPECT_EQ(core::param_find(firmware::kFirmwareParams, path.c_str(), &fw_offset), l.entry)
+        << path;
+    EXPECT_EQ(core::param_find(gateway::kGatewayParams, path.c_str(), &gw_offset), l.entry) << path;
+    if (l.entry->type == core::ParamType::kText) continue;
+    EXPECT_EQ(fw_offset, offsetof(firmware::FirmwareConfig, signing) + l.offset) << path;
+    EXPECT_EQ(gw_offset, offsetof(gateway::GatewayConfig, signing) + l.offset) << path;
+  }
+  shared.insert("signing.state_file");
+  EXPECT_EQ(gateway_signing, shared);
+  // Each end keeps its own defaults (the struct's): the firmware signs as 1, the gateway as 0.
+  core::ParamValue v;
+  const firmware::FirmwareConfig fw;
+  ASSERT_EQ(core::param_get(firmware::kFirmwareParams, &fw, "signing.link_id", &v),
+            core::Status::kOk);
+  EXPECT_EQ(v.integer, 1u);
 }
 
 TEST(ParamTables, LaserSettingsTableIsSound) {
