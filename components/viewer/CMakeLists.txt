@@ -4,6 +4,13 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio highgui)
 find_package(CLI11 CONFIG REQUIRED)
 
+# The settings and their parameter tables: no OpenCV, no DDS (`pasillo config describe`).
+add_library(pasillo_viewer_params STATIC viewer_params.cpp)
+target_include_directories(pasillo_viewer_params PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pasillo_viewer_params PUBLIC pasillo::core pasillo_config)
+pasillo_target_warnings(pasillo_viewer_params)
+pasillo_forbid_dependency(pasillo_viewer_params fastrtps fastcdr pasillo_idl pasillo_dds)
+
 add_library(pasillo_viewer_render STATIC
   render.cpp
   render_status.cpp
@@ -13,7 +20,8 @@ add_library(pasillo_viewer_render STATIC
   field_estimate.cpp)
 target_include_directories(pasillo_viewer_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(pasillo_viewer_render SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(pasillo_viewer_render PUBLIC pasillo::dds opencv_core opencv_imgproc)
+target_link_libraries(pasillo_viewer_render PUBLIC pasillo::dds pasillo_viewer_params opencv_core
+  opencv_imgproc)
 pasillo_target_warnings(pasillo_viewer_render)
 
 add_library(pasillo_viewer_node STATIC viewer_node.cpp viewer_app.cpp frame_output.cpp)

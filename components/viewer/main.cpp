@@ -2,15 +2,20 @@
 // navigators compute (potential heat map and gradient, principal axis, ND gaps,
 // yaw set-point), the laser, firmware and link state and, in simulation, the
 // world with the trajectory; keys send rt/nav_select and rt/laser_cmd.
+// Settings: kViewerParams (viewer_params.hpp), from --config FILE and the options,
+// which win; the options' help and checks come from the same table.
 // Exit status: 0 after a signal or a stop condition, 2 for a bad option, configuration or
 // profile, 1 otherwise.
 #include <filesystem>
 #include <string>
+#include <vector>
 
+#include "components/common/config/config.hpp"
 #include "components/common/dds/component_main.hpp"
 #include "components/common/dds/logging.hpp"
 #include "components/viewer/keys.hpp"
 #include "components/viewer/viewer_app.hpp"
+#include "components/viewer/viewer_params.hpp"
 
 namespace {
 constexpr const char* kName = "pasillo-viewer";
@@ -29,61 +34,100 @@ std::string check_output_path(const char* option, const std::string& path) {
   }
   return "";
 }
+
+// A command-line option that sets one number of kViewerParams.
+struct NumberOption {
+  const char* option;  // "--video-fps"
+  const char* key;     // "video_fps"
+};
+const NumberOption kNumberOptions[] = {
+    {"--snapshot-after", "snapshot_after"},
+    {"--video-fps", "video_fps"},
+    {"--frames", "max_frames"},
+    {"--duration-s", "duration_s"},
+    {"--max-fps", "max_fps"},
+    {"--view-radius-m", "render.view_radius_m"},
+};
 }  // namespace
 
 int main(int argc, char** argv) {
+  namespace viewer = pasillo::viewer;
   std::string keys = "Keys (window):";
-  for (const std::string& line : pasillo::viewer::key_help()) keys += "\n  " + line;
+  for (const std::string& line : viewer::key_help()) keys += "\n  " + line;
   CLI::App app{"Ground-station viewer of the pasillo topics; a window when $DISPLAY is set.",
                kName};
   app.footer(keys);
-  pasillo::viewer::ViewerSettings settings;
+  // The options land in `given`; the file's settings are read first, then the options given.
+  viewer::ViewerSettings given;
   pasillo::dds::NodeOptions options;
   options.name = kName;
-  std::string navigator_config;
-  std::string world = "auto";
+  std::string config_path;
+  std::string world;
   bool headless = false;
+  app.add_option("--config", config_path,
+                 "YAML file (deploy/config/viewer.yaml); options on the command line win");
   app.add_flag("--headless", headless, "no window even when $DISPLAY is set");
-  app.add_option("--snapshot", settings.snapshot_path,
-                 "PNG written at exit, after --snapshot-after frames, on 'p' and on SIGUSR1");
-  app.add_option("--snapshot-after", settings.snapshot_after,
-                 "write the snapshot after N frames too (0: only at exit)");
-  app.add_option("--video", settings.video_path, "MJPG video (.avi) of every frame drawn");
-  app.add_option("--video-fps", settings.video_fps, "playback rate of the video [Hz]")
-      ->check(CLI::Range(0.5, 120.0));
-  app.add_option("--frames", settings.max_frames, "stop after N frames (0: no limit)");
-  app.add_option("--duration-s", settings.duration_s, "stop after T seconds (0: no limit)")
-      ->check(CLI::Range(0.0, 1e7));
-  app.add_option("--max-fps", settings.max_fps, "frames drawn per second at most [Hz]")
-      ->check(CLI::Range(1.0, 240.0));
-  app.add_option("--world", world, "world panel: auto (once simulation data arrives), on, off")
-      ->check(CLI::IsMember({"auto", "on", "off"}));
-  app.add_option("--navigator-config", navigator_config,
-                 "the navigators' YAML (radii, field evaluated when no grid is sent)");
-  app.add_option("--view-radius-m", settings.render.view_radius_m,
-                 "half the side of the robot view [m]")
-      ->check(CLI::Range(0.5, 50.0));
+  app.add_option("--snapshot", given.snapshot_path, viewer::option_help("snapshot"));
+  app.add_option("--video", given.video_path, viewer::option_help("video"));
+  app.add_option("--snapshot-after", given.snapshot_after, viewer::option_help("snapshot_after"));
+  app.add_option("--video-fps", given.video_fps, viewer::option_help("video_fps"));
+  app.add_option("--frames", given.max_frames, viewer::option_help("max_frames"));
+  app.add_option("--duration-s", given.duration_s, viewer::option_help("duration_s"));
+  app.add_option("--max-fps", given.max_fps, viewer::option_help("max_fps"));
+  app.add_option("--world", world, viewer::option_help("world"));
+  app.add_option("--navigator-config", given.navigator_config,
+                 viewer::option_help("navigator_config"));
+  app.add_option("--view-radius-m", given.render.view_radius_m,
+                 viewer::option_help("render.view_radius_m"));
   pasillo::dds::add_dds_options(app, options);
   if (auto status = pasillo::dds::parse_options(app, argc, argv, kName)) return *status;
-  settings.window = !headless;
-  settings.world = world == "on"    ? pasillo::viewer::WorldPanel::kOn
-                   : world == "off" ? pasillo::viewer::WorldPanel::kOff
-                                    : pasillo::viewer::WorldPanel::kAuto;
-  for (const std::string& e : {check_output_path("--snapshot", settings.snapshot_path),
-                               check_output_path("--video", settings.video_path)}) {
-    if (!e.empty()) return usage_error(e, false);
-  }
+
+  viewer::ViewerSettings settings;
   try {
-    if (!navigator_config.empty()) {
-      settings.navigator = pasillo::config::load_navigator_config(navigator_config);
+    if (!config_path.empty()) viewer::load_viewer_config(config_path, &settings);
+    if (!given.navigator_config.empty()) {
+      settings.navigator = pasillo::config::load_navigator_config(given.navigator_config);
+      settings.navigator_config = given.navigator_config;
     }
   } catch (const pasillo::config::ConfigError& e) {
     return usage_error(e.what(), false);
   }
-  const pasillo::core::ConfigCheck check = settings.navigator.validate();
+  if (headless) settings.window = false;
+  if (app.count("--snapshot") > 0) settings.snapshot_path = given.snapshot_path;
+  if (app.count("--video") > 0) settings.video_path = given.video_path;
+  if (!world.empty() && !viewer::parse_world(world, &settings.world)) {
+    char choices[64];
+    pasillo::core::param_format_range(
+        *pasillo::core::param_find(viewer::kViewerParams, "world", nullptr), choices,
+        sizeof choices);
+    return usage_error("--world " + world + ": must be " + choices, true);
+  }
+  // Each number given: copied through the table, then checked with the rest.
+  std::vector<const NumberOption*> used;
+  for (const NumberOption& o : kNumberOptions) {
+    if (app.count(o.option) == 0) continue;
+    pasillo::core::ParamValue v;
+    pasillo::core::param_get(viewer::kViewerParams, &given, o.key, &v);
+    pasillo::core::param_store(viewer::kViewerParams, &settings, o.key, v);
+    used.push_back(&o);
+  }
+  const pasillo::core::ConfigCheck check = settings.validate();
   if (!check.is_ok()) {
-    return usage_error(std::string("config: ") + check.field + ": " + check.reason, false);
+    for (const NumberOption* o : used) {
+      if (std::string(check.field) == o->key) {
+        return usage_error(std::string(o->option) + " " +
+                               app.get_option(o->option)->as<std::string>() + ": " + check.reason,
+                           true);
+      }
+    }
+    return usage_error(std::string(config_path.empty() ? "config" : config_path) + ": key '" +
+                           check.field + "': " + check.reason,
+                       false);
+  }
+  for (const std::string& e : {check_output_path("--snapshot", settings.snapshot_path),
+                               check_output_path("--video", settings.video_path)}) {
+    if (!e.empty()) return usage_error(e, false);
   }
   auto log = pasillo::dds::make_logger("viewer");
-  return pasillo::viewer::run_viewer(settings, options, log);
+  return viewer::run_viewer(settings, options, log);
 }

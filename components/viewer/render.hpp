@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "components/viewer/view_model.hpp"
+#include "components/viewer/viewer_settings.hpp"
 
 namespace pasillo {
 namespace viewer {
@@ -28,29 +29,6 @@ const cv::Scalar kGradient(200, 200, 200);   ///< descent arrows of the potentia
 const cv::Scalar kText(235, 235, 235);       ///< panel text
 const cv::Scalar kObstacle(60, 20, 220);     ///< obstacles a navigator reported (firmware): crimson
 }  // namespace colour
-
-/// Layout and layers of a frame.
-struct RenderOptions {
-  int view_px = 720;           ///< [px] side of the square robot view
-  float view_radius_m = 4.5f;  ///< [m] half the side of the robot view
-  int panel_px = 360;          ///< [px] width of the status panel
-  int world_px = 480;          ///< [px] width of the world panel
-  bool world_panel = false;    ///< draw the simulated world panel
-  int arrow_every_cells = 6;   ///< [cells] spacing of the descent arrows
-  float yaw_arrow_m = 1.6f;    ///< [m] length of the yaw set-point arrow
-  // Layers, all on by default (tests switch them off to isolate one).
-  bool heat_map = true;
-  bool contours = true;  ///< iso-potential lines over the heat map
-  bool rings = true;     ///< range rings every metre
-  bool gradient = true;
-  bool scan = true;
-  bool safety_radius = true;
-  bool axis = true;
-  bool gaps = true;
-  bool yaw_arrow = true;
-  bool footprint = true;
-  bool obstacles = true;  ///< NavTelemetry.obstacles (the firmware's, in standalone mode)
-};
 
 /// Robot frame (REP-103: x forward = up on screen, y left = left) to robot-view pixels.
 class ViewTransform {

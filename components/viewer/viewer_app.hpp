@@ -14,29 +14,11 @@
 
 #include "components/common/dds/node.hpp"
 #include "components/viewer/render.hpp"
+#include "components/viewer/viewer_settings.hpp"
 #include "core/nav/navigator.hpp"
 
 namespace pasillo {
 namespace viewer {
-
-/// When the world panel is drawn.
-enum class WorldPanel : uint8_t { kAuto = 0, kOn, kOff };
-
-/// The viewer's settings (its command-line options).
-struct ViewerSettings {
-  bool window = true;           ///< open a window when $DISPLAY is set
-  std::string snapshot_path;    ///< PNG written on 'p', SIGUSR1, after N frames and at exit
-  uint64_t snapshot_after = 0;  ///< write the snapshot after this many frames, 0 = only at exit
-  std::string video_path;       ///< MJPG .avi of every frame, empty = none
-  double video_fps = 10.0;      ///< [Hz] playback rate of the video
-  uint64_t max_frames = 0;      ///< stop after this many frames, 0 = no limit
-  double duration_s = 0.0;      ///< [s] stop after this long, 0 = no limit
-  double max_fps = 30.0;        ///< [Hz] frames drawn at most per second
-  double min_fps = 4.0;         ///< [Hz] frames drawn at least per second (status refresh)
-  WorldPanel world = WorldPanel::kAuto;  ///< auto: once rt/sim_state or rt/sim_world arrives
-  core::NavigatorConfig navigator;  ///< the navigators' config: radii and the field to evaluate
-  RenderOptions render;             ///< layout and layers
-};
 
 /// Runs the viewer until a stop condition; the exit status (0 clean, 2 bad option or
 /// DDS set-up, 1 failure while running).

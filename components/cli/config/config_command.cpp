@@ -9,6 +9,7 @@
 
 #include "components/cli/commands.hpp"
 #include "components/common/config/config.hpp"
+#include "components/viewer/viewer_params.hpp"
 #include "core/common/params.hpp"
 #include "core/nav/navigator.hpp"
 #include "firmware/app/firmware_config.hpp"
@@ -36,6 +37,7 @@ const std::vector<Component>& components() {
   static const gateway::GatewayConfig gateway_config;
   static const firmware::FirmwareConfig firmware_config;
   static const sim::SimModelConfig sim_model;
+  static const viewer::ViewerSettings viewer_settings;
   static const std::vector<Component> all = {
       {"laser", "deploy/config/laser.yaml", "pasillo-laser: the URG-04LX driver",
        &config::kLaserSettingsParams, &laser},
@@ -55,6 +57,10 @@ const std::vector<Component>& components() {
        "scenario file's `vehicle:` and `sensor:` sections, each value a number or an expression "
        "of the file's parameters (docs/SIMULATION.md)",
        &sim::kSimModelParams, &sim_model},
+      {"viewer", "deploy/config/viewer.yaml",
+       "pasillo-viewer: the ground station (--config FILE; its options, which win, take their "
+       "help and checks from this table; the navigator from navigator_config)",
+       &viewer::kViewerParams, &viewer_settings},
   };
   return all;
 }

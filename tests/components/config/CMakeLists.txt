@@ -6,7 +6,8 @@ pasillo_add_test(test_config_params
     ${CMAKE_CURRENT_SOURCE_DIR}/test_tables.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_param_reader.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_deployed_files.cpp
-  LIBS pasillo_config pasillo_gateway_link pasillo_firmware_host_port pasillo_sim)
+  LIBS pasillo_config pasillo_gateway_link pasillo_firmware_host_port pasillo_sim
+    pasillo_viewer_params)
 target_compile_definitions(test_config_params PRIVATE PASILLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_test(NAME parameters_doc

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "components/common/config/config.hpp"
+#include "components/viewer/viewer_params.hpp"
 #include "core/common/params.hpp"
 #include "firmware/app/firmware_config.hpp"
 #include "firmware/port/host/firmware_config_loader.hpp"
@@ -66,6 +67,31 @@ TEST(DeployedFiles, ListExactlyTheDescribedKeys) {
   expect_file_lists_the_table("laser.yaml", config::kLaserSettingsParams);
   expect_file_lists_the_table("gateway.yaml", gateway::kGatewayParams);
   expect_file_lists_the_table("firmware.yaml", firmware::kFirmwareParams);
+  expect_file_lists_the_table("viewer.yaml", viewer::kViewerParams);
+}
+
+TEST(DeployedFiles, ViewerFileHoldsTheDefaultsAndTheDeployedNavigator) {
+  viewer::ViewerSettings file;
+  viewer::load_viewer_config(kDir + "viewer.yaml", &file);
+  const viewer::ViewerSettings defaults;
+  const void* objects[2] = {&defaults, &file};
+  core::params_visit(
+      viewer::kViewerParams,
+      [](const char* path, const core::ParamEntry& e, size_t offset, void* context) {
+        if (e.type == core::ParamType::kText) return;
+        const void* const* all = static_cast<const void* const*>(context);
+        core::ParamValue want, got;
+        core::param_load(e, static_cast<const uint8_t*>(all[0]) + offset, &want);
+        core::param_load(e, static_cast<const uint8_t*>(all[1]) + offset, &got);
+        EXPECT_EQ(got.integer, want.integer) << path;
+        EXPECT_EQ(got.real, want.real) << path;
+      },
+      objects);
+  EXPECT_EQ(file.navigator_config, kDir + "navigator.yaml");
+  EXPECT_EQ(file.navigator.safety_radius_m,
+            config::load_navigator_config(kDir + "navigator.yaml").safety_radius_m);
+  EXPECT_TRUE(file.snapshot_path.empty());
+  EXPECT_TRUE(file.validate().is_ok());
 }
 
 TEST(DeployedFiles, FirmwareNavIsTheNavigatorFileAndBothHoldTheDefaults) {

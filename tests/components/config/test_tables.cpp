@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "components/common/config/config.hpp"
+#include "components/viewer/viewer_params.hpp"
 #include "core/common/params.hpp"
 #include "core/link/message_signing.hpp"
 #include "firmware/app/firmware_config.hpp"
@@ -60,6 +61,7 @@ TEST(ParamTables, EveryComponentTableIsSound) {
   expect_sound<firmware::FirmwareConfig>(firmware::kFirmwareParams);
   expect_sound<gateway::GatewayConfig>(gateway::kGatewayParams);
   expect_sound<sim::SimModelConfig>(sim::kSimModelParams);
+  expect_sound<viewer::ViewerSettings>(viewer::kViewerParams);
 }
 
 TEST(ParamTables, BothEndsSigningIsOneDescription) {

@@ -59,8 +59,8 @@ int nearest_heat_index(const cv::Vec3b& p, int* distance2 = nullptr) {
 std::vector<cv::Point> pixels_of(const cv::Mat& img, const cv::Scalar& c) {
   const RenderOptions o;
   std::vector<cv::Point> out;
-  for (int y = 0; y < std::min(img.rows, o.view_px); ++y) {
-    for (int x = 0; x < std::min(img.cols, o.view_px); ++x) {
+  for (int y = 0; y < std::min(img.rows, static_cast<int>(o.view_px)); ++y) {
+    for (int x = 0; x < std::min(img.cols, static_cast<int>(o.view_px)); ++x) {
       if (same(img.at<cv::Vec3b>(y, x), c)) out.emplace_back(x, y);
     }
   }

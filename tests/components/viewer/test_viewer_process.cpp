@@ -13,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -22,6 +23,7 @@
 #include <set>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "components/viewer/render.hpp"
@@ -256,6 +258,8 @@ TEST_F(ViewerProcess, BadOptionsExitTwoWithOneLine) {
       {"--navigator-config", "/nonexistent-folder/navigator.yaml"},
       {"--world", "sometimes"},
       {"--frames", "many"},
+      {"--video-fps", "0.1"},  // the table's range [0.5, 120] Hz
+      {"--max-fps", "500"},
   };
   for (const auto& args : cases) {
     std::vector<std::string> with = args;
@@ -269,6 +273,40 @@ TEST_F(ViewerProcess, BadOptionsExitTwoWithOneLine) {
     EXPECT_NE(err.find(args[0] == "--navigator-config" ? "navigator.yaml" : args[0]),
               std::string::npos)
         << err;
+  }
+}
+
+// The settings file (kViewerParams): its values are flown, paths are relative to it, the
+// options win, and a bad key or value is one line naming file, line and key.
+TEST_F(ViewerProcess, ConfigFileIsReadThroughTheTableAndOptionsWin) {
+  const std::string config = dir_ + "/viewer.yaml";
+  std::ofstream(config) << "window: false\nsnapshot: from_file.png\nsnapshot_after: 3\n"
+                           "max_frames: 9\nmax_fps: 20\nrender:\n  view_radius_m: 6\n"
+                           "  rings: false\n";
+  kit::ChildProcess& viewer = start({"--config", config, "--frames", "5"});
+  const std::optional<int> status = viewer.wait_exit(kTimeoutS);
+  ASSERT_TRUE(status.has_value()) << "the viewer did not stop after --frames";
+  EXPECT_EQ(exit_code(status), 0) << viewer.stderr_text();
+  const std::string log = viewer.stderr_text();
+  EXPECT_NE(log.find("frame=3 why=after"), std::string::npos) << log;
+  EXPECT_NE(log.find("summary frames=5"), std::string::npos) << log;  // --frames won
+  EXPECT_TRUE(exists(dir_ + "/from_file.png"));
+
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"max_fps: 20\nrender:\n  colour: red\n", ":3: key 'render.colour': unknown key"},
+      {"video_fps: 500\n", ":1: key 'video_fps': must be in [0.5, 120] Hz, got '500'"},
+      {"min_fps: 10\nmax_fps: 5\n", ":1: key 'min_fps': must be <= max_fps"},
+      {"world: sometimes\n", ":1: key 'world': must be one of auto, on, off, got 'sometimes'"},
+  };
+  for (const auto& b : bad) {
+    std::ofstream(config) << b.first;
+    kit::ChildProcess& p = start({"--config", config});
+    const std::optional<int> st = p.wait_exit(kTimeoutS);
+    ASSERT_TRUE(st.has_value()) << b.first;
+    EXPECT_EQ(exit_code(st), 2) << b.first;
+    const std::string err = p.stderr_text();
+    EXPECT_NE(err.find("pasillo-viewer: " + config + b.second), std::string::npos) << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   }
 }
 
