@@ -21,6 +21,7 @@ namespace core {
 /// Storage type of a parameter.
 enum class ParamType : uint8_t {
   kFloat = 0,  ///< float
+  kDouble,     ///< double (host configs: the simulator's, the viewer's; bounds are float)
   kBool,       ///< bool
   kU8,         ///< uint8_t
   kU16,        ///< uint16_t
@@ -28,7 +29,7 @@ enum class ParamType : uint8_t {
   kU64,        ///< uint64_t
   kEnum,       ///< an enum (or an integer restricted to named values), `size` bytes
   kText,       ///< text handled by the host's loader (no storage in the struct)
-  kGroup,      ///< a nested table
+  kGroup,      ///< a nested table (key "": its entries are this section's, see param_include)
 };
 
 /// How a range bound compares.
@@ -42,7 +43,8 @@ enum class Bound : uint8_t {
 constexpr uint8_t kParamHex = 1u;      ///< listed in hexadecimal (addresses)
 constexpr uint8_t kParamZeroOff = 2u;  ///< 0 is allowed outside the range ("0 = off")
 
-/// Range of a number: floats use lo/hi, integers ilo/ihi.
+/// Range of a number: floats (and doubles, compared against the widened bounds) use
+/// lo/hi, integers ilo/ihi.
 struct ParamRange {
   Bound lo_kind;  ///< lower bound kind
   Bound hi_kind;  ///< upper bound kind
@@ -124,6 +126,10 @@ struct ParamTypeOf<float, false> {
   static constexpr ParamType value = ParamType::kFloat;
 };
 template <>
+struct ParamTypeOf<double, false> {
+  static constexpr ParamType value = ParamType::kDouble;
+};
+template <>
 struct ParamTypeOf<bool, false> {
   static constexpr ParamType value = ParamType::kBool;
 };
@@ -172,16 +178,21 @@ constexpr ParamEntry param_group(const char* key, size_t offset, const ParamTabl
   return ParamEntry{key,        ParamType::kGroup, 0u, 0u,     offset, "",
                     unranged(), nullptr,           0u, &table, "",     doc};
 }
+/// A nested table whose entries are this section's own keys (no key of its own): one
+/// description shared by two sections, e.g. both ends' `signing:` (offsetof the member).
+constexpr ParamEntry param_include(size_t offset, const ParamTable& table, const char* doc) {
+  return param_group("", offset, table, doc);
+}
 /// A text key the host's loader reads itself (a file path, a frame id): no storage here.
 constexpr ParamEntry param_text(const char* key, const char* doc, const char* special = "") {
   return ParamEntry{key,        ParamType::kText, 0u, 0u,      0u,      "",
                     unranged(), nullptr,          0u, nullptr, special, doc};
 }
 
-/// A value read or written by key path: real for kFloat, integer for the others
-/// (bool 0/1, an enum's stored value).
+/// A value read or written by key path: real for kFloat and kDouble, integer for the
+/// others (bool 0/1, an enum's stored value).
 struct ParamValue {
-  float real;        ///< kFloat value
+  double real;       ///< kFloat and kDouble value
   uint64_t integer;  ///< bool, integer and enum value
 };
 

@@ -64,6 +64,11 @@ void check_entry(const YamlSection& section, const core::ParamEntry& e, const vo
 void read_entry(YamlSection& section, const core::ParamEntry& e, uint8_t* base,
                 const TextHandler& text) {
   uint8_t* member = base + e.offset;
+  if (e.type == core::ParamType::kGroup && e.key[0] == '\0') {  // included: this section's keys
+    for (size_t i = 0; i < e.group->count; ++i)
+      read_entry(section, e.group->entries[i], member, text);
+    return;
+  }
   if (e.type == core::ParamType::kGroup) {
     YamlSection child = section.child(e.key);
     read_params(child, *e.group, member, text);
@@ -95,15 +100,20 @@ void read_entry(YamlSection& section, const core::ParamEntry& e, uint8_t* base,
         }
       }
       section.fail(node, e.key, range_reason(e) + ", got '" + s + "'");
-    case core::ParamType::kFloat: {
+    case core::ParamType::kFloat:
+    case core::ParamType::kDouble: {
       double value = 0.0;
       try {
         value = node.as<double>();
       } catch (const YAML::Exception&) {
         section.fail(node, e.key, "expected a number, " + range_reason(e) + ", got '" + s + "'");
       }
-      const float f = static_cast<float>(value);
-      std::memcpy(member, &f, sizeof f);
+      if (e.type == core::ParamType::kDouble) {
+        std::memcpy(member, &value, sizeof value);
+      } else {
+        const float f = static_cast<float>(value);
+        std::memcpy(member, &f, sizeof f);
+      }
       check_entry(section, e, member, node, s);
       return;
     }
