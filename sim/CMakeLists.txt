@@ -11,7 +11,6 @@ add_library(pasillo_sim STATIC
   closed_loop.cpp
   batch_runner.cpp
   pulse_epwm.cpp
-  urg_responder.cpp
   firmware_loop.cpp)
 add_library(pasillo::sim ALIAS pasillo_sim)
 # The yaw set-point -> pulse mapping is the firmware's (firmware/app/yaw_pwm).

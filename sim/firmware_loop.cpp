@@ -1,8 +1,12 @@
-// FirmwareNavigator: the virtual board (clock, laser SCI to the UrgResponder,
-// link sink) and the app's task loop in 1 ms ticks.
+// FirmwareNavigator: the virtual board (clock, laser SCI to a core::scip::Responder
+// whose revolutions the simulator drives, link sink) and the app's task loop in 1 ms ticks.
 #include "sim/firmware_loop.hpp"
 
+#include <algorithm>
+#include <deque>
 #include <stdexcept>
+
+#include "core/scip/responder.hpp"
 
 namespace pasillo {
 namespace sim {
@@ -20,18 +24,57 @@ class VirtualClock : public firmware::hal::Clock {
   uint64_t us_ = 0;
 };
 
+// The sensor's side of the laser line: its replies wait in `out` for the app to read;
+// the scan of the next revolution is the simulator's. Every rate is heard (no wire).
+class SensorLine : public core::scip::ResponderPort, public core::scip::ResponderScanSource {
+ public:
+  void write(const uint8_t* reply, size_t n, const core::scip::ReplyInfo&) override {
+    out.insert(out.end(), reply, reply + n);
+  }
+  void set_baud(uint32_t) override {}
+  bool next_scan(uint32_t* raw, size_t count) override {
+    if (next.size() != count) return false;
+    std::copy(next.begin(), next.end(), raw);
+    return true;
+  }
+  std::deque<uint8_t> out;
+  std::vector<uint32_t> next;  // raw values of the next revolution, one per step
+};
+
+// The simulated URG-04LX: at the firmware's operating rate from the start, revolutions when
+// the simulator has a scan, steps as the firmware's MS command asks.
+core::scip::ResponderConfig sensor_config(const firmware::FirmwareConfig& config) {
+  core::scip::ResponderConfig c;
+  c.power_on_baud = config.laser.baud;
+  c.scan_period_ms = 0u;
+  c.first_step = config.laser.start_step;
+  c.last_step = config.laser.end_step;
+  c.serial = "H0000000(simulated)";
+  return c;
+}
+
 // The laser SCI: what the app writes goes to the sensor, what the sensor sends is read.
 class LaserSci : public firmware::hal::SciPort {
  public:
-  explicit LaserSci(UrgResponder& urg) : urg_(urg) {}
-  size_t read(uint8_t* out, size_t capacity) override { return urg_.read(out, capacity); }
+  LaserSci(core::scip::Responder& urg, SensorLine& line, VirtualClock& clock)
+      : urg_(urg), line_(line), clock_(clock) {}
+  size_t read(uint8_t* out, size_t capacity) override {
+    size_t n = 0;
+    for (; n < capacity && !line_.out.empty(); ++n) {
+      out[n] = line_.out.front();
+      line_.out.pop_front();
+    }
+    return n;
+  }
   size_t write(const uint8_t* data, size_t n) override {
-    urg_.receive(data, n);
+    urg_.receive(data, n, clock_.ms());
     return n;
   }
 
  private:
-  UrgResponder& urg_;
+  core::scip::Responder& urg_;
+  SensorLine& line_;
+  VirtualClock& clock_;
 };
 
 // The link SCI: nothing arrives, everything sent is dropped.
@@ -44,9 +87,12 @@ class SinkSci : public firmware::hal::SciPort {
 }  // namespace
 
 struct FirmwareNavigator::Board {
+  explicit Board(const firmware::FirmwareConfig& config)
+      : urg(sensor_config(config), line, line), laser(urg, line, clock) {}
   VirtualClock clock;
-  UrgResponder urg;
-  LaserSci laser{urg};
+  SensorLine line;
+  core::scip::Responder urg;
+  LaserSci laser;
   SinkSci link;
 };
 
@@ -64,9 +110,15 @@ firmware::FirmwareConfig standalone_firmware_config(const firmware::FirmwareConf
   return c;
 }
 
-FirmwareNavigator::FirmwareNavigator(const firmware::FirmwareConfig& config) : board_(new Board()) {
+FirmwareNavigator::FirmwareNavigator(const firmware::FirmwareConfig& config)
+    : board_(new Board(config)) {
   if (config.mode != core::link::FirmwareMode::kStandalone) {
     throw std::invalid_argument("firmware config: mode must be standalone");
+  }
+  const core::ConfigCheck sensor = sensor_config(config).validate();
+  if (!sensor.is_ok()) {
+    throw std::invalid_argument(std::string("firmware config: laser: ") + sensor.field + ": " +
+                                sensor.reason);
   }
   firmware::PwmTiming timing{};
   if (firmware::compute_pwm_timing(config.pwm.sysclkout_hz, config.pwm.frequency_hz, &timing) !=
@@ -107,7 +159,10 @@ bool FirmwareNavigator::connect(uint32_t timeout_ms) {
 }
 
 bool FirmwareNavigator::scan(const std::vector<uint32_t>& raw, uint32_t sensor_ms) {
-  if (!board_->urg.put_scan(raw, sensor_ms)) return false;
+  if (!board_->urg.streaming()) return false;
+  const uint32_t sent = board_->urg.stats().scans_sent;
+  board_->line.next = raw;
+  if (!board_->urg.revolve(sensor_ms) || board_->urg.stats().scans_sent == sent) return false;
   const uint32_t before = app_->status().scans_navigated;
   app_->step();  // the scan's bytes are all there: reception, decode, navigation in one pass
   for (int i = 0; i < 50 && app_->status().scans_navigated == before; ++i) tick();

@@ -1,6 +1,6 @@
 // The firmware app itself as the closed loop's navigator: firmware::App in
 // standalone mode on a virtual-time HAL, its laser SCI wired to a simulated
-// URG-04LX (UrgResponder: its own SCIP session, handshake to MS stream), its
+// URG-04LX (core::scip::Responder: its own SCIP session, handshake to MS stream), its
 // own median filter and navigator (core::ScanPipeline), its yaw ePWM read as
 // the pulse the vehicle flies. The link SCI is a sink (telemetry is dropped).
 #ifndef PASILLO_SIM_FIRMWARE_LOOP_HPP
@@ -15,7 +15,6 @@
 #include "firmware/app/app.hpp"
 #include "firmware/app/firmware_config.hpp"
 #include "sim/pulse_epwm.hpp"
-#include "sim/urg_responder.hpp"
 
 namespace pasillo {
 namespace sim {
@@ -40,7 +39,8 @@ class FirmwareNavigator {
   /// Runs the app (1 ms ticks) until the laser streams, at most timeout_ms [ms] of
   /// virtual time; false if it did not (the session's error is in laser_state()).
   bool connect(uint32_t timeout_ms);
-  /// The sensor sends one scan (raw values as on the wire) stamped sensor_ms; the app runs
+  /// The sensor makes one revolution (raw values per step, start..end) stamped sensor_ms and
+  /// streams it (values the encoding cannot carry as 0, no return); the app runs
   /// until it has navigated it (at most 50 ms virtual). False if the sensor was not
   /// streaming or the app did not navigate it.
   bool scan(const std::vector<uint32_t>& raw, uint32_t sensor_ms);

@@ -1,5 +1,6 @@
-// The virtual URG-04LX: SCIP 2.0 command handling, scan streaming, wire pacing
-// and fault injection over one poll loop.
+// The virtual URG-04LX: core::scip::Responder answers the commands and streams
+// the scans; this file adds the device, wire pacing, fault injection and the
+// timing log over one poll loop.
 #include "components/urg_emulator/urg_emulator.hpp"
 
 #include <poll.h>
@@ -12,41 +13,13 @@
 #include <cstring>
 #include <utility>
 
-#include "core/scip/command_check.hpp"
-#include "core/scip/encoding.hpp"
-#include "core/scip/reply_encoder.hpp"
-
 namespace pasillo {
 namespace urg {
 namespace {
 
 namespace scip = core::scip;
-using scip::CommandId;
-using scip::StatusCode;
 
-constexpr std::size_t kMaxLine = 256;             // longest command line handled [bytes]
 constexpr std::size_t kMaxQueued = 256u * 1024u;  // output kept while nobody reads [bytes]
-constexpr const char* kModel = "MODL:URG-04LX(Hokuyo Automatic Corporation)";
-
-// The two characters of a status code this emulator sends.
-const char* status_chars(StatusCode code) {
-  switch (code) {
-    case StatusCode::kOk: return "00";
-    case StatusCode::kCode01: return "01";
-    case StatusCode::kCode02: return "02";
-    case StatusCode::kCode03: return "03";
-    case StatusCode::kCode04: return "04";
-    case StatusCode::kCode05: return "05";
-    case StatusCode::kCode06: return "06";
-    case StatusCode::kCode07: return "07";
-    case StatusCode::kMissingParameters1: return "0C";
-    case StatusCode::kUndefinedCommand1: return "0D";
-    case StatusCode::kMissingParameters2: return "0F";
-    case StatusCode::kTagTooLong: return "0G";
-    case StatusCode::kTagInvalid: return "0H";
-    default: return "0E";
-  }
-}
 
 // The line with control and non-ASCII bytes as \xNN, for logs.
 std::string printable(const std::string& line) {
@@ -64,12 +37,17 @@ std::string printable(const std::string& line) {
   return out;
 }
 
-}  // namespace
-
-bool urg_supports_baud(uint32_t baud) {
-  return baud == 19200 || baud == 57600 || baud == 115200 || baud == 250000 || baud == 500000 ||
-         baud == 750000;
+scip::ResponderConfig responder_config(const UrgEmulatorOptions& options) {
+  scip::ResponderConfig c;
+  c.power_on_baud = options.baud;
+  c.scan_period_ms = static_cast<uint32_t>(options.scan_period_ms < 1 ? 1 : options.scan_period_ms);
+  c.first_step = static_cast<uint16_t>(kFirstStep);
+  c.last_step = static_cast<uint16_t>(kLastStep);
+  c.firmware = "3.3.00(pasillo urg emulator)";
+  return c;
 }
+
+}  // namespace
 
 UrgEmulator::UrgEmulator(UrgEmulatorOptions options, std::unique_ptr<ScanSource> source)
     : options_(std::move(options)),
@@ -77,14 +55,21 @@ UrgEmulator::UrgEmulator(UrgEmulatorOptions options, std::unique_ptr<ScanSource>
       baud_(options_.baud),
       rng_(options_.seed),
       start_(Clock::now()),
-      latest_(kScanReadings, 0u) {}
+      responder_(new scip::Responder(responder_config(options_), *this, *this)) {}
 
 UrgEmulator::~UrgEmulator() {
   if (timing_log_ != nullptr) std::fclose(timing_log_);
 }
 
+UrgEmulatorStats UrgEmulator::stats() const {
+  UrgEmulatorStats s = stats_;
+  s.commands = responder_->stats().commands;
+  s.lines_too_long = responder_->stats().lines_too_long;
+  return s;
+}
+
 bool UrgEmulator::open(std::string* error) {
-  if (!serial::is_supported_baud(options_.baud)) {
+  if (!serial::is_supported_baud(options_.baud) || !responder_->config().validate().is_ok()) {
     if (error != nullptr) *error = "unsupported baud rate " + std::to_string(options_.baud);
     return false;
   }
@@ -139,7 +124,7 @@ bool UrgEmulator::apply_baud(uint32_t baud, std::string* error) {
 
 uint32_t UrgEmulator::now_ms(Clock::time_point now) const {
   const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now - start_).count();
-  return static_cast<uint32_t>(static_cast<uint64_t>(ms) & 0xFFFFFFu);
+  return static_cast<uint32_t>(static_cast<uint64_t>(ms));  // the responder keeps 24 bits
 }
 
 bool UrgEmulator::chance(double p) {
@@ -162,12 +147,7 @@ int UrgEmulator::run(int stop_fd) {
       close_device();
       return 0;
     }
-    if (laser_on_ && now >= next_tick_) {
-      on_tick(now);
-      const std::chrono::milliseconds period(options_.scan_period_ms);
-      next_tick_ += period;
-      if (next_tick_ <= now) next_tick_ = now + period;
-    }
+    responder_->poll(now_ms(now));
     if (!flush(now, &error)) {
       std::fprintf(stderr, "pasillo-urg-emulator: error: %s\n", error.c_str());
       close_device();
@@ -175,7 +155,12 @@ int UrgEmulator::run(int stop_fd) {
     }
 
     Clock::time_point wake = now + std::chrono::seconds(1);
-    if (laser_on_) wake = std::min(wake, next_tick_);
+    const uint32_t responder_wait = responder_->wait_ms(now_ms(now));
+    if (responder_wait < 1000u) {
+      // to the start of the millisecond the responder is due in
+      wake = std::min(wake, start_ + std::chrono::milliseconds(static_cast<int64_t>(now_ms(now)) +
+                                                               responder_wait));
+    }
     if (has_hangup) wake = std::min(wake, hangup_at);
     const bool paced_wait = options_.realtime_wire && queued() > 0 && next_byte_time_ > now;
     if (paced_wait) wake = std::min(wake, next_byte_time_);
@@ -201,7 +186,7 @@ int UrgEmulator::run(int stop_fd) {
     if ((fds[1].revents & POLLIN) != 0) {
       const ssize_t got = ::read(io_fd(), buf, sizeof(buf));
       if (got > 0) {
-        on_bytes(buf, static_cast<std::size_t>(got), Clock::now());
+        responder_->receive(buf, static_cast<std::size_t>(got), now_ms(Clock::now()));
       } else if (got == 0 || (errno != EAGAIN && errno != EINTR)) {
         std::fprintf(stderr, "pasillo-urg-emulator: error: %s: device lost (%s)\n",
                      client_path_.c_str(), got == 0 ? "end of file" : std::strerror(errno));
@@ -217,279 +202,64 @@ int UrgEmulator::run(int stop_fd) {
   }
 }
 
-void UrgEmulator::on_bytes(const uint8_t* data, std::size_t n, Clock::time_point now) {
-  for (std::size_t i = 0; i < n; ++i) {
-    const uint8_t c = data[i];
-    if (c == '\n' || c == '\r') {
-      if (rx_overflow_) {
-        ++stats_.lines_too_long;
-        if (options_.verbose) {
-          std::fprintf(stderr, "pasillo-urg-emulator: debug: ignored a line over %zu bytes\n",
-                       kMaxLine);
-        }
-      } else if (!rx_line_.empty()) {
-        on_line(rx_line_, now);
-      }
-      rx_line_.clear();
-      rx_overflow_ = false;
-    } else if (rx_line_.size() < kMaxLine) {
-      rx_line_.push_back(static_cast<char>(c));
-    } else {
-      rx_overflow_ = true;
-    }
+void UrgEmulator::write(const uint8_t* reply, std::size_t n, const scip::ReplyInfo& info) {
+  if (options_.verbose && info.to_command) {
+    const uint8_t* lf = std::find(reply, reply + n, static_cast<uint8_t>('\n'));
+    const std::string echo(reinterpret_cast<const char*>(reply),
+                           static_cast<std::size_t>(lf - reply));
+    std::fprintf(stderr, "pasillo-urg-emulator: debug: command '%s' -> %c%c\n",
+                 printable(echo).c_str(), info.status[0], info.status[1]);
   }
-}
-
-void UrgEmulator::on_line(const std::string& line, Clock::time_point now) {
-  ++stats_.commands;
-  const scip::CommandCheck check =
-      scip::parse_command_detailed(reinterpret_cast<const uint8_t*>(line.data()), line.size());
-  std::string answer;
-  const scip::Command& cmd = check.command;
-  const auto status = [&](const char* s) {
-    answer = s;
-    reply_status(cmd, s);
-  };
-  if (check.status != StatusCode::kOk) {
-    answer = status_chars(check.status);
-    reply_status(line, check.status);
-  } else {
-    switch (cmd.id) {
-      case CommandId::kScip20: status("0E"); break;  // already speaking SCIP 2.0
-      case CommandId::kQt:
-        streaming_ = false;
-        stop_laser();
-        status("00");
-        break;
-      case CommandId::kRs:
-        streaming_ = false;
-        stop_laser();
-        status("00");
-        if (baud_ != options_.baud || pending_baud_ != 0) {
-          pending_baud_ = options_.baud;
-          pending_baud_mark_ = tx_queued_total_;
-        }
-        break;
-      case CommandId::kBm:
-        if (laser_on_) {
-          status("02");
-        } else {
-          start_laser(now);
-          measure(now);
-          status("00");
-        }
-        break;
-      case CommandId::kSs: {
-        const uint32_t target = pending_baud_ != 0 ? pending_baud_ : baud_;
-        if (cmd.baud == target) {
-          status("03");
-        } else if (cmd.baud == 38400) {
-          status("04");  // in the SCIP list, not on the URG-04LX
-        } else if (!urg_supports_baud(cmd.baud)) {
-          status("02");
-        } else {
-          status("00");
-          pending_baud_ = cmd.baud;
-          pending_baud_mark_ = tx_queued_total_;
-        }
-        break;
-      }
-      case CommandId::kVv:
-        answer = "00";
-        reply_params(cmd, {"VEND:Hokuyo Automatic Co.,Ltd.", "PROD:SOKUIKI Sensor URG-04LX",
-                           "FIRM:3.3.00(pasillo urg emulator)", "PROT:SCIP 2.0", "SERI:H0000000"});
-        break;
-      case CommandId::kPp:
-        answer = "00";
-        reply_params(cmd, {kModel, "DMIN:20", "DMAX:5600", "ARES:1024", "AMIN:44", "AMAX:725",
-                           "AFRT:384", "SCAN:600"});
-        break;
-      case CommandId::kIi: {
-        answer = "00";
-        char time_line[32];
-        std::snprintf(time_line, sizeof(time_line), "TIME:%06X", now_ms(now));
-        reply_params(
-            cmd, {kModel, laser_on_ ? "LASR:ON" : "LASR:OFF", "SCSP:Initial(600)[rpm]",
-                  streaming_ ? "MESM:Measuring by Normal Mode" : "MESM:Idle",
-                  "SBPS:" + std::to_string(baud_) + "[bps]", time_line, "STAT:Sensor works well."});
-        break;
-      }
-      case CommandId::kMs:
-      case CommandId::kMd:
-      case CommandId::kGs:
-      case CommandId::kGd:
-        if (cmd.end_step > kMaxStep) {
-          status("04");
-        } else if (cmd.end_step < cmd.start_step) {
-          status("05");
-        } else if (scip::is_streaming_command(cmd.id)) {
-          status("00");
-          streaming_ = true;
-          stream_ = cmd;
-          remaining_ = cmd.scans;
-          skip_left_ = 0;
-          scan_waiting_ = false;
-          if (!laser_on_) start_laser(now);
-        } else if (!laser_on_) {
-          status("10");  // GD/GS: laser is off
-        } else {
-          answer = "00";
-          reply_scan(cmd);
-        }
-        break;
-      default: status("0E"); break;
-    }
-  }
-  if (options_.verbose) {
-    std::fprintf(stderr, "pasillo-urg-emulator: debug: command '%s' -> %s\n",
-                 printable(line).c_str(), answer.c_str());
-  }
-}
-
-void UrgEmulator::reply_status(const std::string& echo, StatusCode code) {
-  const char* s = status_chars(code);
-  std::string out = echo;
-  out.push_back('\n');
-  out.push_back(s[0]);
-  out.push_back(s[1]);
-  const uint8_t pair[2] = {static_cast<uint8_t>(s[0]), static_cast<uint8_t>(s[1])};
-  out.push_back(static_cast<char>(scip::checksum(pair, 2)));
-  out += "\n\n";
-  enqueue(reinterpret_cast<const uint8_t*>(out.data()), out.size());
-}
-
-void UrgEmulator::reply_status(const scip::Command& echo, const char* status) {
-  uint8_t buf[scip::kMaxCommandLength + 8];
-  std::size_t n = 0;
-  if (scip::encode_status_reply(echo, static_cast<uint8_t>(status[0]),
-                                static_cast<uint8_t>(status[1]), buf, sizeof(buf),
-                                &n) == core::Status::kOk) {
-    enqueue(buf, n);
-  }
-}
-
-void UrgEmulator::reply_params(const scip::Command& echo, const std::vector<std::string>& lines) {
-  std::vector<const char*> texts;
-  std::size_t size = scip::kMaxCommandLength + 8;
-  for (const std::string& l : lines) {
-    texts.push_back(l.c_str());
-    size += l.size() + 3;
-  }
-  std::vector<uint8_t> buf(size);
-  std::size_t n = 0;
-  if (scip::encode_param_reply(echo, texts.data(), texts.size(), buf.data(), buf.size(), &n) ==
-      core::Status::kOk) {
-    enqueue(buf.data(), n);
-  }
-}
-
-std::vector<uint32_t> UrgEmulator::scan_values(const scip::Command& command) const {
-  const uint32_t cluster = command.cluster == 0 ? 1u : command.cluster;
-  const uint32_t limit = scip::max_encodable(scip::encoding_width(command.id));
-  std::vector<uint32_t> values;
-  for (uint32_t s = command.start_step; s <= command.end_step; s += cluster) {
-    const uint32_t last = std::min<uint32_t>(s + cluster - 1u, command.end_step);
-    uint32_t best = 0;
-    bool have_valid = false;
-    uint32_t first = 0;
-    for (uint32_t step = s; step <= last; ++step) {
-      const uint32_t v = step >= kFirstStep && step <= kLastStep ? latest_[step - kFirstStep] : 0u;
-      if (step == s) first = v;
-      if (v >= 20u && (!have_valid || v < best)) {
-        best = v;
-        have_valid = true;
-      }
-    }
-    uint32_t out = have_valid ? best : first;
-    if (out > limit) out = 0;  // beyond what the encoding can say: no return
-    values.push_back(out);
-  }
-  return values;
-}
-
-void UrgEmulator::reply_scan(const scip::Command& echo) {
-  const std::vector<uint32_t> values = scan_values(echo);
-  std::vector<uint8_t> buf(scip::scan_reply_size(echo, values.size()) + 8);
-  std::size_t n = 0;
-  if (scip::encode_scan_reply(echo, latest_ms_, values.data(), values.size(), buf.data(),
-                              buf.size(), &n) != core::Status::kOk) {
-    return;
-  }
-  ++stats_.scans_sent;
-  if (chance(options_.corrupt_rate)) {
-    // Lines: echo, status, timestamp, data..., empty. Spoil one data line's checksum.
-    std::vector<std::size_t> line_ends;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (buf[i] == '\n') line_ends.push_back(i);
-    }
-    if (line_ends.size() >= 5) {
-      const std::size_t data_lines = line_ends.size() - 4;
-      const std::size_t k = 3 + static_cast<std::size_t>(rng_() % data_lines);
-      uint8_t& sum = buf[line_ends[k] - 1];
-      const uint32_t shift = 1u + static_cast<uint32_t>(rng_() % 63u);
-      sum = static_cast<uint8_t>(0x30u + ((static_cast<uint32_t>(sum) - 0x30u + shift) & 0x3Fu));
-      ++stats_.frames_corrupted;
-    }
+  std::vector<uint8_t> bytes(reply, reply + n);
+  if (info.scan) {
+    ++stats_.scans_sent;
+    if (chance(options_.corrupt_rate)) corrupt_one_checksum(&bytes);
   }
   const uint64_t overflowed = stats_.frames_overflowed;
-  enqueue(buf.data(), n);
-  if (timing_log_ != nullptr && stats_.frames_overflowed == overflowed) {
-    frame_ends_.push_back(FrameEnd{tx_queued_total_, latest_ms_});
+  enqueue(bytes.data(), bytes.size());
+  if (info.scan && timing_log_ != nullptr && stats_.frames_overflowed == overflowed) {
+    frame_ends_.push_back(FrameEnd{tx_queued_total_, info.sensor_ms});
   }
 }
 
-void UrgEmulator::start_laser(Clock::time_point now) {
-  laser_on_ = true;
-  next_tick_ = now + std::chrono::milliseconds(options_.scan_period_ms);
+void UrgEmulator::set_baud(uint32_t baud) {
+  // The device follows once the bytes queued so far (the SS or RS reply) have left.
+  pending_baud_ = baud;
+  pending_baud_mark_ = tx_queued_total_;
 }
 
-void UrgEmulator::stop_laser() {
-  laser_on_ = false;
-  scan_waiting_ = false;
+bool UrgEmulator::busy() const {
+  return options_.realtime_wire && queued() > 0;
 }
 
-bool UrgEmulator::measure(Clock::time_point now) {
+bool UrgEmulator::next_scan(uint32_t* raw, std::size_t count) {
   std::vector<uint32_t> scan;
   std::string error;
-  if (!source_->next_scan(&scan, &error) || scan.size() != kScanReadings) {
+  if (!source_->next_scan(&scan, &error) || scan.size() != count) {
     if (options_.verbose) {
       std::fprintf(stderr, "pasillo-urg-emulator: debug: no scan from the source: %s\n",
                    error.empty() ? "wrong size" : error.c_str());
     }
     return false;
   }
-  latest_ = std::move(scan);
-  latest_ms_ = now_ms(now);
+  std::copy(scan.begin(), scan.end(), raw);
   return true;
 }
 
-void UrgEmulator::on_tick(Clock::time_point now) {
-  measure(now);
-  if (!streaming_) return;
-  if (skip_left_ > 0) {
-    --skip_left_;
-    return;
+void UrgEmulator::corrupt_one_checksum(std::vector<uint8_t>* reply) {
+  // Lines: echo, status, timestamp, data..., empty. Spoil one data line's checksum.
+  std::vector<uint8_t>& buf = *reply;
+  std::vector<std::size_t> line_ends;
+  for (std::size_t i = 0; i < buf.size(); ++i) {
+    if (buf[i] == '\n') line_ends.push_back(i);
   }
-  skip_left_ = stream_.skip;
-  if (options_.realtime_wire && queued() > 0) {
-    scan_waiting_ = true;  // sent as soon as the wire is free
-    return;
-  }
-  send_stream_scan();
-}
-
-void UrgEmulator::send_stream_scan() {
-  scan_waiting_ = false;
-  scip::Command echo = stream_;
-  if (stream_.scans > 0) {
-    if (remaining_ > 0) --remaining_;
-    echo.scans = static_cast<uint8_t>(remaining_);
-  }
-  reply_scan(echo);
-  if (stream_.scans > 0 && remaining_ == 0) {
-    streaming_ = false;
-    stop_laser();
-  }
+  if (line_ends.size() < 5) return;
+  const std::size_t data_lines = line_ends.size() - 4;
+  const std::size_t k = 3 + static_cast<std::size_t>(rng_() % data_lines);
+  uint8_t& sum = buf[line_ends[k] - 1];
+  const uint32_t shift = 1u + static_cast<uint32_t>(rng_() % 63u);
+  sum = static_cast<uint8_t>(0x30u + ((static_cast<uint32_t>(sum) - 0x30u + shift) & 0x3Fu));
+  ++stats_.frames_corrupted;
 }
 
 void UrgEmulator::enqueue(const uint8_t* data, std::size_t n) {
@@ -529,13 +299,7 @@ bool UrgEmulator::flush(Clock::time_point now, std::string* error) {
         std::fprintf(stderr, "pasillo-urg-emulator: debug: now at %u baud\n", target);
       }
     }
-    if (queued() == 0) {
-      if (scan_waiting_ && streaming_) {
-        send_stream_scan();
-        continue;
-      }
-      return true;
-    }
+    if (queued() == 0) return true;
     std::size_t allowed = queued();
     const uint64_t mark_left = pending_baud_ != 0 ? pending_baud_mark_ - tx_sent_total_ : 0;
     if (pending_baud_ != 0) allowed = std::min<std::size_t>(allowed, mark_left);

@@ -1,6 +1,7 @@
-// A virtual Hokuyo URG-04LX: speaks SCIP 2.0 on a pseudo-terminal (or a given
-// serial device) with scans from a ScanSource, with optional wire-time pacing
-// and fault injection.
+// A virtual Hokuyo URG-04LX: the one SCIP 2.0 sensor end (core::scip::Responder)
+// on a pseudo-terminal (or a given serial device) with scans from a ScanSource,
+// plus what the wire adds: baud changes on the device, optional wire-time
+// pacing, fault injection and a timing log.
 #ifndef PASILLO_COMPONENTS_URG_EMULATOR_URG_EMULATOR_HPP
 #define PASILLO_COMPONENTS_URG_EMULATOR_URG_EMULATOR_HPP
 
@@ -17,22 +18,15 @@
 #include "components/common/serial/pseudo_terminal.hpp"
 #include "components/common/serial/serial_port.hpp"
 #include "components/urg_emulator/scan_source.hpp"
-#include "core/scip/command.hpp"
-#include "core/scip/status_code.hpp"
+#include "core/scip/responder.hpp"
 
 namespace pasillo {
 namespace urg {
 
-/// Last step a scan command may ask for (the URG-04LX's step range is 0..768) [step].
-constexpr uint32_t kMaxStep = 768;
 /// Time between scans: SCAN 600 rpm [ms].
 constexpr int kScanPeriodMs = 100;
 /// Longest scan period --scan-period-ms accepts [ms].
 constexpr int kMaxScanPeriodMs = 10000;
-
-/// True for the bit rates SS accepts on an URG-04LX [bit/s] (38400 is answered 04, rates
-/// outside the SCIP list 02).
-bool urg_supports_baud(uint32_t baud);
 
 /// How the emulator runs.
 struct UrgEmulatorOptions {
@@ -64,7 +58,7 @@ struct UrgEmulatorStats {
 };
 
 /// The emulated sensor; run() serves it until told to stop.
-class UrgEmulator {
+class UrgEmulator : private core::scip::ResponderPort, private core::scip::ResponderScanSource {
  public:
   /// An emulator with `options` and scans from `source`.
   UrgEmulator(UrgEmulatorOptions options, std::unique_ptr<ScanSource> source);
@@ -85,7 +79,7 @@ class UrgEmulator {
   /// The current bit rate [bit/s].
   uint32_t baud() const { return baud_; }
   /// Counters.
-  const UrgEmulatorStats& stats() const { return stats_; }
+  UrgEmulatorStats stats() const;
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -95,19 +89,14 @@ class UrgEmulator {
   bool apply_baud(uint32_t baud, std::string* error);
   uint32_t now_ms(Clock::time_point now) const;
 
-  void on_bytes(const uint8_t* data, std::size_t n, Clock::time_point now);
-  void on_line(const std::string& line, Clock::time_point now);
-  void reply_status(const std::string& echo, core::scip::StatusCode code);
-  void reply_status(const core::scip::Command& echo, const char* status);
-  void reply_params(const core::scip::Command& echo, const std::vector<std::string>& lines);
-  void reply_scan(const core::scip::Command& echo);
-  void start_laser(Clock::time_point now);
-  void stop_laser();
-  bool measure(Clock::time_point now);
-  void on_tick(Clock::time_point now);
-  void send_stream_scan();
-  std::vector<uint32_t> scan_values(const core::scip::Command& command) const;
+  // core::scip::ResponderPort: the replies go to the wire queue.
+  void write(const uint8_t* reply, std::size_t n, const core::scip::ReplyInfo& info) override;
+  void set_baud(uint32_t baud) override;
+  bool busy() const override;
+  // core::scip::ResponderScanSource: one revolution from the ScanSource.
+  bool next_scan(uint32_t* raw, std::size_t count) override;
 
+  void corrupt_one_checksum(std::vector<uint8_t>* reply);
   void enqueue(const uint8_t* data, std::size_t n);
   bool flush(Clock::time_point now, std::string* error);
   void log_sent_frames();
@@ -123,19 +112,7 @@ class UrgEmulator {
   std::mt19937_64 rng_;
   Clock::time_point start_;
   UrgEmulatorStats stats_;
-
-  std::string rx_line_;
-  bool rx_overflow_ = false;
-
-  bool laser_on_ = false;
-  Clock::time_point next_tick_;
-  std::vector<uint32_t> latest_;
-  uint32_t latest_ms_ = 0;
-  bool streaming_ = false;
-  core::scip::Command stream_{};
-  uint32_t remaining_ = 0;
-  uint32_t skip_left_ = 0;
-  bool scan_waiting_ = false;
+  std::unique_ptr<core::scip::Responder> responder_;
 
   std::vector<uint8_t> tx_;
   std::size_t tx_head_ = 0;

@@ -1,9 +1,10 @@
-// The app in standalone mode over a fake HAL: an in-process URG-04LX answers
-// the SCIP 2.0 session on the fake laser SCI and streams scans of a recorded
-// log (exp1.dat) as SCIP bytes; the app's ND pulses and NavSummary messages
-// must equal core::Navigator (method nd) run on the same median-filtered scans.
+// The app in standalone mode over a fake HAL: the in-process URG-04LX
+// (core::scip::Responder) answers the SCIP 2.0 session on the fake laser SCI
+// and streams scans of a recorded log (exp1.dat) as SCIP bytes; the app's ND pulses and NavSummary
+// messages must equal core::Navigator (method nd) run on the same median-filtered scans.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,9 +14,8 @@
 #include "core/nav/navigator.hpp"
 #include "core/nav/obstacle_sectors.hpp"
 #include "core/scip/angle_model.hpp"
-#include "core/scip/command.hpp"
 #include "core/scip/ranges.hpp"
-#include "core/scip/reply_encoder.hpp"
+#include "core/scip/responder.hpp"
 #include "fake_hal.hpp"
 #include "firmware/app/app.hpp"
 #include "link_frames.hpp"
@@ -27,109 +27,67 @@ namespace {
 namespace link = core::link;
 namespace scip = core::scip;
 
-// Answers commands written to `sci.tx`, streams a scan every 100 ms while MS runs.
-class FakeUrg {
+// The URG-04LX on the fake laser SCI: core::scip::Responder, heard only at its own rate (at
+// another rate the sensor sees garbage), a scan of the recorded log every 100 ms while MS runs.
+class FakeUrg : public scip::ResponderPort, public scip::ResponderScanSource {
  public:
-  FakeUrg(test::FakeSci& sci, test::FakeClock& clock, const std::string& log)
-      : sci_(sci), clock_(clock) {
+  FakeUrg(test::FakeSci& sci, test::FakeClock& clock, const std::string& log,
+          uint32_t power_on_baud = 115200u)
+      : sci_(sci), clock_(clock), responder_(config(power_on_baud), *this, *this) {
     std::string error;
     source_ = urg::LogScanSource::open(log, &error);
     EXPECT_TRUE(source_ != nullptr) << error;
   }
   void step() {
-    const bool heard = sci_.baud == rate;  // at another rate the sensor sees garbage
-    for (uint8_t b : sci_.take_tx()) {
-      if (!heard) continue;
-      if (b != '\n') {
-        line_.push_back(b);
-        continue;
+    const std::vector<uint8_t> bytes = sci_.take_tx();
+    if (sci_.baud == responder_.baud()) {
+      for (uint8_t b : bytes) {
+        if (b != '\n') {
+          line_.push_back(static_cast<char>(b));
+        } else {
+          commands.push_back(line_);
+          line_.clear();
+        }
       }
-      answer();
-      line_.clear();
+      responder_.receive(bytes.data(), bytes.size(), clock_.now_ms());
     }
-    if (streaming_ && clock_.now_ms() - last_scan_ms_ >= 100u) {
-      last_scan_ms_ = clock_.now_ms();
-      std::vector<uint32_t> raw;
-      std::string error;
-      ASSERT_TRUE(source_->next_scan(&raw, &error)) << error;
-      for (auto& v : raw) {
-        if (v > 4095u) v = 0u;  // beyond the 2-character encoding: no return (as the emulator)
-      }
-      const uint32_t stamp = static_cast<uint32_t>(sent_.size() * 100u + 5000u);
-      put_scan(raw, stamp);
-      sent_.push_back(raw);
-      stamps_.push_back(stamp);
-    }
+    responder_.poll(clock_.now_ms());
   }
-  std::vector<std::string> commands;
-  std::vector<std::vector<uint32_t>> sent_;
-  std::vector<uint32_t> stamps_;
-  bool streaming_ = false;
-  uint32_t rate = 115200u;  // the sensor's bit rate [bit/s]
+  size_t bad_commands() const { return responder_.stats().bad_commands; }
+
+  std::vector<std::string> commands;         // command lines heard, in order
+  std::vector<std::vector<uint32_t>> sent_;  // the scans streamed, as encoded
+  std::vector<uint32_t> stamps_;             // and their timestamps [ms]
 
  private:
-  void put(const uint8_t* b, size_t n) { sci_.inject(std::vector<uint8_t>(b, b + n)); }
-  void put_scan(const std::vector<uint32_t>& raw, uint32_t stamp) {
-    std::vector<uint8_t> out(scip::scan_reply_size(ms_, raw.size()) + 16);
-    size_t n = 0;
-    ASSERT_EQ(
-        scip::encode_scan_reply(ms_, stamp, raw.data(), raw.size(), out.data(), out.size(), &n),
-        core::Status::kOk);
-    put(out.data(), n);
+  static scip::ResponderConfig config(uint32_t power_on_baud) {
+    scip::ResponderConfig c;
+    c.power_on_baud = power_on_baud;
+    return c;
   }
-  void answer() {
-    scip::Command c;
-    commands.emplace_back(line_.begin(), line_.end());
-    ASSERT_EQ(scip::parse_command(line_.data(), line_.size(), &c), core::Status::kOk);
-    uint8_t out[512];
-    size_t n = 0;
-    switch (c.id) {
-      case scip::CommandId::kQt:
-        streaming_ = false;
-        scip::encode_status_reply(c, '0', '0', out, sizeof(out), &n);
-        break;
-      case scip::CommandId::kSs:
-        scip::encode_status_reply(c, '0', c.baud == rate ? '3' : '0', out, sizeof(out), &n);
-        put(out, n);
-        rate = c.baud;  // after the reply
-        return;
-      case scip::CommandId::kScip20:
-        scip::encode_status_reply(c, '0', 'E', out, sizeof(out), &n);
-        break;
-      case scip::CommandId::kVv: {
-        const char* lines[] = {"VEND:Hokuyo Automatic Co.,Ltd.", "PROD:SOKUIKI Sensor URG-04LX",
-                               "FIRM:3.3.00", "PROT:SCIP 2.0", "SERI:H0000000"};
-        scip::encode_param_reply(c, lines, 5, out, sizeof(out), &n);
-        break;
-      }
-      case scip::CommandId::kPp: {
-        const char* lines[] = {"MODL:URG-04LX(Hokuyo Automatic Co.,Ltd.)",
-                               "DMIN:20",
-                               "DMAX:5600",
-                               "ARES:1024",
-                               "AMIN:44",
-                               "AMAX:725",
-                               "AFRT:384",
-                               "SCAN:600"};
-        scip::encode_param_reply(c, lines, 8, out, sizeof(out), &n);
-        break;
-      }
-      case scip::CommandId::kMs:
-        ms_ = c;
-        scip::encode_status_reply(c, '0', '0', out, sizeof(out), &n);
-        streaming_ = true;
-        last_scan_ms_ = clock_.now_ms();
-        break;
-      default: ADD_FAILURE() << "unexpected command";
+  void write(const uint8_t* reply, size_t n, const scip::ReplyInfo& info) override {
+    sci_.inject(std::vector<uint8_t>(reply, reply + n));
+    if (info.scan) stamps_.push_back(info.sensor_ms);
+  }
+  void set_baud(uint32_t) override {}  // responder_.baud() is the rate it hears at
+  bool next_scan(uint32_t* raw, size_t count) override {
+    std::vector<uint32_t> scan;
+    std::string error;
+    EXPECT_TRUE(source_->next_scan(&scan, &error)) << error;
+    if (scan.size() != count) return false;
+    for (auto& v : scan) {
+      if (v > 4095u) v = 0u;  // beyond the 2-character encoding: no return (as the responder)
     }
-    put(out, n);
+    std::copy(scan.begin(), scan.end(), raw);
+    sent_.push_back(scan);
+    return true;
   }
+
   test::FakeSci& sci_;
   test::FakeClock& clock_;
+  scip::Responder responder_;
   std::unique_ptr<urg::LogScanSource> source_;
-  std::vector<uint8_t> line_;
-  scip::Command ms_{};
-  uint32_t last_scan_ms_ = 0;
+  std::string line_;
 };
 
 const std::string kLog = std::string(PASILLO_SHARED_DIR) + "/data/real/urg04lx-breezyslam/exp1.dat";
@@ -249,6 +207,8 @@ TEST_F(StandaloneApp, SessionScansAndNdPulsesEqualTheReferenceNavigator) {
   EXPECT_EQ(board_.pwm.cmpa, expected_cmpa);
   EXPECT_EQ(s.flags, 0u);
   EXPECT_EQ(app_->laser_stats().frames_rejected, 0u);
+  EXPECT_EQ(urg_->bad_commands(), 0u);
+  EXPECT_EQ(urg_->stamps_.size(), urg_->sent_.size());
   std::printf(
       "standalone: %zu scans sent, %u navigated, %zu NavSummary, %d turning, %zu pulse changes\n",
       urg_->sent_.size(), s.scans_navigated, summaries.size(), turning, board_.pwm.cmpa.size());
@@ -317,7 +277,7 @@ TEST(StandaloneProbe, OnlyTheConfiguredRates) {
 }
 
 TEST_F(StandaloneApp, SensorAtPowerOnRateIsSwitchedWithSs) {
-  urg_->rate = 19200u;  // fresh from power-on
+  urg_.reset(new FakeUrg(board_.laser, board_.clock, kLog, 19200u));  // fresh from power-on
   command(link::LaserAction::kInit);
   command(link::LaserAction::kStart);
   run_ms(3000);

@@ -1,6 +1,7 @@
 // pasillo-firmware-task-costs: measures on this host what each firmware task
 // costs per activation, running the app in standalone mode over an in-process
-// URG-04LX that replays a recorded log as SCIP bytes, and prints the table
+// URG-04LX (core::scip::Responder) that replays a recorded log as SCIP bytes,
+// one revolution per scan stamped k*100 ms, and prints the table
 // `name,priority,C_ms,T_ms,D_ms,B_ms` that `pasillo rta` reads.
 //   C_ms: the longest activation seen (laser: the bytes of one scan; decode,
 //         navigation: one scan; xbee: one YawSetpoint frame in + telemetry and
@@ -21,8 +22,7 @@
 #include "core/link/messages.hpp"
 #include "core/link/xbee_api.hpp"
 #include "core/link/xbee_frame.hpp"
-#include "core/scip/command.hpp"
-#include "core/scip/reply_encoder.hpp"
+#include "core/scip/responder.hpp"
 #include "firmware/app/app.hpp"
 
 namespace {
@@ -85,38 +85,27 @@ class TimingGate : public hal::Gate {
   double entered_ = 0.0;
 };
 
-// Answers the SCIP session (QT, SCIP2.0, VV, PP, MS) the laser task starts.
-void answer_commands(BufferSci& laser, core::scip::Command* ms) {
-  std::string line;
-  for (uint8_t b : laser.tx) {
-    if (b != '\n') {
-      line.push_back(static_cast<char>(b));
-      continue;
-    }
-    core::scip::Command c;
-    if (core::scip::parse_command(reinterpret_cast<const uint8_t*>(line.data()), line.size(), &c) ==
-        core::Status::kOk) {
-      uint8_t out[512];
-      size_t n = 0;
-      if (c.id == core::scip::CommandId::kPp) {
-        const char* lines[] = {"DMIN:20",  "DMAX:5600", "ARES:1024", "AMIN:44",
-                               "AMAX:725", "AFRT:384",  "SCAN:600"};
-        core::scip::encode_param_reply(c, lines, 7, out, sizeof(out), &n);
-      } else if (c.id == core::scip::CommandId::kVv) {
-        const char* lines[] = {"VEND:Hokuyo Automatic Co.,Ltd.", "PROD:SOKUIKI Sensor URG-04LX",
-                               "FIRM:3.3.00", "PROT:SCIP 2.0", "SERI:H0000000"};
-        core::scip::encode_param_reply(c, lines, 5, out, sizeof(out), &n);
-      } else {
-        const uint8_t s1 = c.id == core::scip::CommandId::kScip20 ? 'E' : '0';
-        core::scip::encode_status_reply(c, '0', s1, out, sizeof(out), &n);
-        if (c.id == core::scip::CommandId::kMs) *ms = c;
-      }
-      laser.rx.insert(laser.rx.end(), out, out + n);
-    }
-    line.clear();
+// The sensor's side of the laser line: replies collected in `out`, the next revolution
+// from the recorded log. Every rate is heard (no wire).
+class SensorLine : public core::scip::ResponderPort, public core::scip::ResponderScanSource {
+ public:
+  explicit SensorLine(urg::LogScanSource& source) : source_(source) {}
+  void write(const uint8_t* reply, size_t n, const core::scip::ReplyInfo&) override {
+    out.insert(out.end(), reply, reply + n);
   }
-  laser.tx.clear();
-}
+  void set_baud(uint32_t) override {}
+  bool next_scan(uint32_t* raw, size_t count) override {
+    std::vector<uint32_t> scan;
+    std::string error;
+    if (!source_.next_scan(&scan, &error) || scan.size() != count) return false;
+    std::copy(scan.begin(), scan.end(), raw);
+    return true;
+  }
+  std::vector<uint8_t> out;
+
+ private:
+  urg::LogScanSource& source_;
+};
 
 std::vector<uint8_t> setpoint_frame(float yaw) {
   core::link::Message m{};
@@ -187,11 +176,18 @@ int main(int argc, char** argv) {
   std::unique_ptr<App> app(
       new App(config, hal::Hal{&clock, &link, &laser, &pwm, &gate, nullptr, nullptr}));
   if (!app->start().is_ok()) return 1;
-  core::scip::Command ms{};
+  SensorLine line(*source);
+  core::scip::ResponderConfig sensor;
+  sensor.power_on_baud = config.laser.baud;
+  sensor.scan_period_ms = 0u;  // one revolution per scan of the loop below
+  core::scip::Responder urg(sensor, line, line);
   for (int i = 0; i < 20 && app->status().laser_state != core::link::LaserStateCode::kSending;
        ++i) {
     app->laser_task();
-    answer_commands(laser, &ms);
+    urg.receive(laser.tx.data(), laser.tx.size(), 0u);
+    laser.tx.clear();
+    laser.rx.insert(laser.rx.end(), line.out.begin(), line.out.end());
+    line.out.clear();
   }
   app->laser_task();
   if (app->status().laser_state != core::link::LaserStateCode::kSending) {
@@ -206,13 +202,11 @@ int main(int argc, char** argv) {
   size_t bytes_total = 0;
   const std::vector<uint8_t> frame = setpoint_frame(0.1f);
   for (int k = 0; k < scans; ++k) {
-    std::vector<uint32_t> raw;
-    if (!source->next_scan(&raw, &error)) break;
-    for (auto& v : raw) v = v > 4095u ? 0u : v;
-    std::vector<uint8_t> bytes(core::scip::scan_reply_size(ms, raw.size()) + 16);
-    size_t n = 0;
-    core::scip::encode_scan_reply(ms, static_cast<uint32_t>(k * 100), raw.data(), raw.size(),
-                                  bytes.data(), bytes.size(), &n);
+    const uint32_t sent = urg.stats().scans_sent;
+    if (!urg.revolve(static_cast<uint32_t>(k * 100)) || urg.stats().scans_sent == sent) break;
+    const std::vector<uint8_t> bytes = line.out;
+    line.out.clear();
+    const size_t n = bytes.size();
     bytes_total += n;
     gate.running = 0;
     // One laser activation per clock period, with the bytes the line brings in that time.

@@ -131,9 +131,8 @@ TEST(UrgEmulator, VersionParametersAndStateParse) {
   EXPECT_EQ(model.dmin_mm, 20u);
   EXPECT_EQ(model.dmax_mm, 5600u);
   EXPECT_EQ(model.scan_rpm, 600u);
-  EXPECT_NE(
-      std::find(f.params.begin(), f.params.end(), "MODL:URG-04LX(Hokuyo Automatic Corporation)"),
-      f.params.end());
+  EXPECT_NE(std::find(f.params.begin(), f.params.end(), "MODL:URG-04LX(Hokuyo Automatic Co.,Ltd.)"),
+            f.params.end());
 
   ASSERT_TRUE(s.client.send("II"));
   ASSERT_TRUE(frame_for(s.client, CommandId::kIi, &f));

@@ -9,5 +9,6 @@ pasillo_add_test(test_scip SOURCES
   test_fuzz_regressions.cpp
   test_command_check.cpp
   test_scan_timing.cpp
-  test_session.cpp)
+  test_session.cpp
+  test_responder.cpp)
 target_compile_definitions(test_scip PRIVATE PASILLO_SCIP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
