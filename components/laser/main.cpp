@@ -59,9 +59,8 @@ int main(int argc, char** argv) {
     }
   }
   if (!pasillo::serial::is_supported_baud(session.baud)) {
-    return usage_error("--baud " + std::to_string(session.baud) +
-                           ": not a URG rate (19200, 38400, 57600, 115200, 230400, 250000, "
-                           "500000, 750000)",
+    return usage_error("--baud " + std::to_string(session.baud) + ": not a URG rate (" +
+                           pasillo::serial::supported_bauds_text() + ")",
                        false);
   }
   if (session.end_step < session.start_step) {

@@ -108,7 +108,8 @@ uint32_t Session::probe_rate(size_t index) const {
   size_t n = 0;
   const uint32_t first[2] = {config_.baud, config_.power_on_baud};
   for (size_t k = 0; k < 2u + kUrgRateCount; ++k) {
-    const uint32_t rate = k < 2u ? first[k] : (config_.probe_all_rates ? kUrgRates[k - 2u] : 0u);
+    const uint32_t rate =
+        k < 2u ? first[k] : (config_.probe_all_rates ? kUrgRateChoices[k - 2u].value : 0u);
     if (rate == 0u) continue;
     bool dup = false;
     for (size_t j = 0; j < n; ++j) dup = dup || seen[j] == rate;

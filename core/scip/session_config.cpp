@@ -5,9 +5,13 @@ namespace pasillo {
 namespace core {
 namespace scip {
 
+const ParamChoice kUrgRateChoices[kUrgRateCount] = {
+    {"19200", 19200u},   {"38400", 38400u},   {"57600", 57600u},   {"115200", 115200u},
+    {"230400", 230400u}, {"250000", 250000u}, {"500000", 500000u}, {"750000", 750000u}};
+
 bool is_urg_rate(uint32_t baud) {
   for (size_t i = 0; i < kUrgRateCount; ++i) {
-    if (kUrgRates[i] == baud) return true;
+    if (kUrgRateChoices[i].value == baud) return true;
   }
   return false;
 }
@@ -17,10 +21,6 @@ size_t SessionConfig::readings() const {
   const size_t per = cluster == 0u ? 1u : cluster;
   return (static_cast<size_t>(end_step - start_step) + per) / per;
 }
-
-const ParamChoice kUrgRateChoices[8] = {
-    {"19200", 19200u},   {"38400", 38400u},   {"57600", 57600u},   {"115200", 115200u},
-    {"230400", 230400u}, {"250000", 250000u}, {"500000", 500000u}, {"750000", 750000u}};
 
 namespace {
 

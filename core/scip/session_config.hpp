@@ -14,18 +14,16 @@ namespace pasillo {
 namespace core {
 namespace scip {
 
-/// The rates of the URG family in the order they are probed (after baud and power_on_baud)
-/// [bit/s].
-constexpr uint32_t kUrgRates[] = {19200u,  115200u, 38400u,  57600u,
-                                  230400u, 250000u, 500000u, 750000u};
-/// Entries of kUrgRates.
-constexpr size_t kUrgRateCount = sizeof(kUrgRates) / sizeof(kUrgRates[0]);
+/// Entries of kUrgRateChoices.
+constexpr size_t kUrgRateCount = 8u;
 
-/// True when `baud` is one of kUrgRates.
+/// The one list of serial rates: the URG family's, in increasing order, as named choices
+/// (a session's `baud`, the probe sequence after baud and power_on_baud, the serial layer's
+/// termios rates, the gateway's and firmware's link `baud`) [bit/s].
+extern const ParamChoice kUrgRateChoices[kUrgRateCount];
+
+/// True when `baud` is one of kUrgRateChoices.
 bool is_urg_rate(uint32_t baud);
-
-/// The URG rates as named choices, in increasing order (a `baud` is one of them) [bit/s].
-extern const ParamChoice kUrgRateChoices[8];
 
 /// How a session talks to the sensor.
 struct SessionConfig {
@@ -35,7 +33,7 @@ struct SessionConfig {
   bool three_char = false;           ///< MD (3-character, to 5.6 m) instead of MS (to 4.095 m)
   uint32_t baud = 115200u;           ///< operating rate, probed first, set with SS [bit/s]
   uint32_t power_on_baud = 19200u;   ///< the sensor's rate after power-on, probed second (0 = none)
-  bool probe_all_rates = true;       ///< then every other URG rate (kUrgRates)
+  bool probe_all_rates = true;       ///< then every other URG rate (kUrgRateChoices, increasing)
   uint32_t reply_timeout_ms = 400u;  ///< wait for a command reply [ms], 10..10000
   uint8_t attempts = 3u;             ///< sends of a command (probe: rounds of rates), 1..10
   uint32_t scan_timeout_ms = 1000u;  ///< no scan this long while sending: lost [ms], 100..60000

@@ -8,10 +8,6 @@
 namespace pasillo {
 namespace config {
 
-const core::ParamChoice kSerialBaudChoices[8] = {
-    {"19200", 19200u},   {"38400", 38400u},   {"57600", 57600u},   {"115200", 115200u},
-    {"230400", 230400u}, {"250000", 250000u}, {"500000", 500000u}, {"750000", 750000u}};
-
 namespace {
 
 core::ConfigCheck laser_rules(const void* object) {

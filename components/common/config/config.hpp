@@ -17,8 +17,9 @@
 namespace pasillo {
 namespace config {
 
-/// The serial rates of the URG-04LX and the XBee ports [bit/s], as choices.
-extern const core::ParamChoice kSerialBaudChoices[8];
+/// The serial rates of the URG-04LX and the XBee ports [bit/s], as choices: core's one list.
+inline constexpr const core::ParamChoice (&kSerialBaudChoices)[core::scip::kUrgRateCount] =
+    core::scip::kUrgRateChoices;
 
 /// Laser driver settings (deploy/config/laser.yaml): the SCIP session (described once, by
 /// core::scip::kSessionParams) and the frame id. Ranges and docs: kLaserSettingsParams.

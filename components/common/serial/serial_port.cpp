@@ -10,11 +10,11 @@
 #include <cstring>
 #include <utility>
 
+#include "core/scip/session_config.hpp"
+
 namespace pasillo {
 namespace serial {
 namespace {
-
-constexpr uint32_t kBauds[] = {19200, 38400, 57600, 115200, 230400, 250000, 500000, 750000};
 
 // Remaining milliseconds until `deadline`, -1 for no deadline.
 int remaining_ms(bool has_deadline, std::chrono::steady_clock::time_point deadline) {
@@ -27,10 +27,16 @@ int remaining_ms(bool has_deadline, std::chrono::steady_clock::time_point deadli
 }  // namespace
 
 bool is_supported_baud(uint32_t baud) {
-  for (uint32_t b : kBauds) {
-    if (b == baud) return true;
+  return core::scip::is_urg_rate(baud);
+}
+
+std::string supported_bauds_text() {
+  std::string text;
+  for (const core::ParamChoice& c : core::scip::kUrgRateChoices) {
+    if (!text.empty()) text += ", ";
+    text += c.name;
   }
-  return false;
+  return text;
 }
 
 long read_some(int fd, uint8_t* out, std::size_t n, int timeout_ms, const std::string& name,

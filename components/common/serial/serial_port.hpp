@@ -11,9 +11,11 @@
 namespace pasillo {
 namespace serial {
 
-/// True for the rates SerialPort accepts: 19200, 38400, 57600, 115200, 230400, 250000,
-/// 500000, 750000 [bit/s].
+/// True for the rates SerialPort accepts: the URG rates (core::scip::kUrgRateChoices: 19200,
+/// 38400, 57600, 115200, 230400, 250000, 500000, 750000) [bit/s].
 bool is_supported_baud(uint32_t baud);
+/// The supported rates as text for messages: "19200, 38400, ..., 750000".
+std::string supported_bauds_text();
 
 /// Puts the terminal `fd` in raw 8N1 mode, no flow control, at `baud` [bit/s] (termios2,
 /// BOTHER). `name` names the device in the one-line *error. `drain` waits for pending output.

@@ -14,8 +14,8 @@ namespace serial {
 bool configure_raw(int fd, uint32_t baud, const std::string& name, bool drain, std::string* error) {
   if (!is_supported_baud(baud)) {
     if (error != nullptr) {
-      *error = name + ": unsupported baud rate " + std::to_string(baud) +
-               " (19200, 38400, 57600, 115200, 230400, 250000, 500000, 750000)";
+      *error = name + ": unsupported baud rate " + std::to_string(baud) + " (" +
+               supported_bauds_text() + ")";
     }
     return false;
   }

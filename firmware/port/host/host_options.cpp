@@ -59,10 +59,8 @@ bool parse_host_options(int argc, char** argv, HostOptions* options, std::string
       }
       if (used == 0 || used != value.size() ||
           !serial::is_supported_baud(static_cast<uint32_t>(baud))) {
-        *error =
-            "option --baud: expected one of 19200, 38400, 57600, 115200, 230400, 250000, "
-            "500000, 750000, got '" +
-            value + "'";
+        *error = "option --baud: expected one of " + serial::supported_bauds_text() + ", got '" +
+                 value + "'";
         return false;
       }
       options->baud = static_cast<uint32_t>(baud);

@@ -48,6 +48,9 @@ TEST(SerialPort, SupportedBaudRates) {
   EXPECT_FALSE(serial::is_supported_baud(9600));
   EXPECT_FALSE(serial::is_supported_baud(0));
   EXPECT_FALSE(serial::is_supported_baud(1000000));
+  // core's one list, as the messages name it
+  EXPECT_EQ(serial::supported_bauds_text(),
+            "19200, 38400, 57600, 115200, 230400, 250000, 500000, 750000");
 }
 
 TEST(SerialPort, MasterToSlaveAndBackAtNonStandardBaud) {
