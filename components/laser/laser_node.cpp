@@ -13,13 +13,14 @@ namespace laser {
 namespace {
 
 namespace cmd = pasillo::msg::LaserCommand_Constants;
+using core::link::LaserStateCode;
 constexpr int kPollMs = 50;  // driver thread wake-up while streaming [ms]
 
-const char* state_name(LaserStateKind s) {
+const char* state_name(LaserStateCode s) {
   switch (s) {
-    case LaserStateKind::kUninitialised: return "uninitialised";
-    case LaserStateKind::kStopped: return "stopped";
-    case LaserStateKind::kSending: return "sending";
+    case LaserStateCode::kUninitialised: return "uninitialised";
+    case LaserStateCode::kStopped: return "stopped";
+    case LaserStateCode::kSending: return "sending";
   }
   return "unknown";
 }
@@ -84,7 +85,7 @@ void LaserNode::publish_state(const std::string& error) {
   last_state_ = std::chrono::steady_clock::now();
   pasillo::msg::LaserState msg;
   msg.stamp(dds::now_time());
-  msg.state(static_cast<uint8_t>(state_.load()));
+  msg.state(dds::to_laser_state(state_.load()));
   msg.frames_good(static_cast<uint32_t>(published_.load()));
   msg.frames_bad(static_cast<uint32_t>(rejected_.load()));
   msg.device(options_.device);
@@ -92,7 +93,17 @@ void LaserNode::publish_state(const std::string& error) {
   state_writer_->write(msg);
 }
 
-void LaserNode::enter(LaserStateKind state, const std::string& error) {
+LaserStateCode LaserNode::session_state() const {
+  return session_ ? session_->core().state() : LaserStateCode::kUninitialised;
+}
+
+void LaserNode::drop_session() {
+  session_.reset();
+  link_.close();
+}
+
+void LaserNode::report(const std::string& error) {
+  const LaserStateCode state = session_state();
   if (state_.load() != state) {
     log_->info("state from={} to={}{}{}", state_name(state_.load()), state_name(state),
                error.empty() ? "" : " error=", error);
@@ -103,8 +114,7 @@ void LaserNode::enter(LaserStateKind state, const std::string& error) {
 }
 
 bool LaserNode::initialise(std::string* error) {
-  link_.close();
-  session_.reset();
+  drop_session();
   if (!link_.open(options_.device, session_config_.baud, error)) return false;
   session_ = std::make_unique<ScipSession>(link_, session_config_);
   rejected_base_ = rejected_.load();
@@ -140,7 +150,7 @@ void LaserNode::run() {
   double backoff = options_.backoff_min_s;
   bool want_sending = false;
   while (!stop_.load()) {
-    // rt/laser_state on every change (enter) and once per second, with the counters.
+    // rt/laser_state on every change (report) and once per second, with the counters.
     if (std::chrono::steady_clock::now() - last_state_ >= kStatePeriod) publish_state(last_error_);
     uint8_t command = 0;
     {
@@ -151,48 +161,59 @@ void LaserNode::run() {
       }
     }
     std::string error;
+    const LaserStateCode state = session_state();
     if (command == cmd::INIT ||
-        (command == cmd::START && state_.load() == LaserStateKind::kUninitialised)) {
+        (command == cmd::START && state == LaserStateCode::kUninitialised)) {
       if (!initialise(&error)) {
-        enter(LaserStateKind::kUninitialised, error);
+        drop_session();
+        report(error);
         log_->warn("init_failed error=\"{}\" retry_in_s={}", error, backoff);
         // Keep the command: retry after the back-off.
-        std::lock_guard<std::mutex> lock(mutex_);
-        commands_.push_front(command);
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          commands_.push_front(command);
+        }
+        if (wait_or_stop(backoff)) break;
+        backoff = std::min(backoff * 2.0, options_.backoff_max_s);
       } else {
         backoff = options_.backoff_min_s;
-        enter(LaserStateKind::kStopped, "");
+        report("");
         if (command == cmd::START) {
           std::lock_guard<std::mutex> lock(mutex_);
           commands_.push_front(cmd::START);
         }
       }
-      if (state_.load() == LaserStateKind::kUninitialised) {
-        if (wait_or_stop(backoff)) break;
-        backoff = std::min(backoff * 2.0, options_.backoff_max_s);
-      }
       continue;
     }
-    if (command == cmd::START && state_.load() == LaserStateKind::kStopped) {
+    if (command == cmd::START && state == LaserStateCode::kStopped) {
       want_sending = true;
       if (session_->start_streaming(&error)) {
-        enter(LaserStateKind::kSending, "");
-      } else {
-        enter(LaserStateKind::kUninitialised, error);
+        report("");
+        continue;
+      }
+      drop_session();  // START again brings the session up from the start
+      report(error);
+      log_->warn("start_failed error=\"{}\" retry_in_s={}", error, backoff);
+      {
         std::lock_guard<std::mutex> lock(mutex_);
         commands_.push_front(cmd::START);
       }
+      if (wait_or_stop(backoff)) break;
+      backoff = std::min(backoff * 2.0, options_.backoff_max_s);
       continue;
     }
     if (command == cmd::STOP) {
       want_sending = false;
-      if (state_.load() == LaserStateKind::kSending) {
-        if (!session_->stop_streaming(&error)) log_->warn("stop_failed error=\"{}\"", error);
-        enter(LaserStateKind::kStopped, error);
+      if (state == LaserStateCode::kSending) {
+        if (!session_->stop_streaming(&error)) {
+          log_->warn("stop_failed error=\"{}\"", error);
+          drop_session();  // the sensor's state is unknown: the next START inits
+        }
+        report(error);
       }
       continue;
     }
-    if (state_.load() == LaserStateKind::kSending) {
+    if (state == LaserStateCode::kSending) {
       const bool ok = session_->poll(
           kPollMs, [this](const ScanSample& s) { publish_scan(s); }, &error);
       const uint64_t rejected = rejected_base_ + session_->stats().frames_rejected;
@@ -209,8 +230,8 @@ void LaserNode::run() {
       if (!ok) {
         ++reconnects_;
         log_->warn("stream_lost error=\"{}\" reconnect_in_s={}", error, backoff);
-        enter(LaserStateKind::kUninitialised, error);
-        link_.close();
+        drop_session();
+        report(error);
         if (wait_or_stop(backoff)) break;
         backoff = std::min(backoff * 2.0, options_.backoff_max_s);
         std::lock_guard<std::mutex> lock(mutex_);
@@ -220,7 +241,7 @@ void LaserNode::run() {
     }
     if (wait_or_stop(0.05)) break;
   }
-  if (state_.load() == LaserStateKind::kSending && session_) {
+  if (session_state() == LaserStateCode::kSending) {
     std::string error;
     session_->stop_streaming(&error);  // leave the sensor quiet for the next driver
   }

@@ -1,7 +1,9 @@
-// LaserNode: the URG-04LX driver process' node. A driver thread runs the
-// thesis' states (uninitialised -> stopped -> sending) over a ScipSession,
-// publishes rt/scan and rt/laser_state, obeys rt/laser_cmd, and reconnects
-// with back-off after a device loss or repeated bad frames.
+// LaserNode: the URG-04LX driver process' node. A driver thread drives a
+// ScipSession through INIT, START and STOP, publishes rt/scan and
+// rt/laser_state, obeys rt/laser_cmd, and reconnects with back-off after a
+// device loss or repeated bad frames. The state it reports (uninitialised ->
+// stopped -> sending) is core::scip::Session's: the node keeps no state
+// machine of its own; without a session (device closed) it is uninitialised.
 #ifndef PASILLO_COMPONENTS_LASER_LASER_NODE_HPP
 #define PASILLO_COMPONENTS_LASER_LASER_NODE_HPP
 
@@ -20,6 +22,7 @@
 #include "components/common/dds/node.hpp"
 #include "components/laser/scip_session.hpp"
 #include "components/laser/serial_link.hpp"
+#include "core/link/messages.hpp"
 #include "pasillo/msg/LaserCommandPubSubTypes.h"
 #include "pasillo/msg/LaserStatePubSubTypes.h"
 #include "sensor_msgs/msg/LaserScanPubSubTypes.h"
@@ -34,9 +37,6 @@ struct LaserOptions {
   double backoff_min_s = 0.2;      ///< first reconnect delay [s]
   double backoff_max_s = 5.0;      ///< longest reconnect delay [s]
 };
-
-/// The thesis' laser states (LaserState_Constants).
-enum class LaserStateKind : uint8_t { kUninitialised = 0, kStopped = 1, kSending = 2 };
 
 /// What the driver has done [counts].
 struct LaserCounters {
@@ -55,13 +55,16 @@ class LaserNode {
   LaserNode(const LaserNode&) = delete;
   LaserNode& operator=(const LaserNode&) = delete;
 
-  LaserStateKind state() const { return state_.load(); }
+  /// The session's state as last reported on rt/laser_state.
+  core::link::LaserStateCode state() const { return state_.load(); }
   LaserCounters counters() const;
 
  private:
   void run();
   bool initialise(std::string* error);
-  void enter(LaserStateKind state, const std::string& error);
+  core::link::LaserStateCode session_state() const;
+  void drop_session();
+  void report(const std::string& error);
   void publish_state(const std::string& error);
   void publish_scan(const ScanSample& sample);
   void on_command(const pasillo::msg::LaserCommand& msg);
@@ -70,7 +73,7 @@ class LaserNode {
   LaserOptions options_;
   core::scip::SessionConfig session_config_;  // autostart: init and start at launch
   std::shared_ptr<spdlog::logger> log_;
-  std::atomic<LaserStateKind> state_{LaserStateKind::kUninitialised};
+  std::atomic<core::link::LaserStateCode> state_{core::link::LaserStateCode::kUninitialised};
   std::atomic<bool> stop_{false};
   std::mutex mutex_;
   std::condition_variable wake_;

@@ -1,6 +1,6 @@
 // The one place that converts between the IDL topic types and the core types:
 // LaserScan <-> core::ScanView (REP-117 values kept as they are), NavResult ->
-// YawCommand / NavTelemetry, and time stamps: clock time or seconds <->
+// YawCommand / NavTelemetry, the laser state code, and time stamps: clock time or seconds <->
 // builtin_interfaces Time.
 #ifndef PASILLO_COMPONENTS_COMMON_DDS_CONVERSIONS_HPP
 #define PASILLO_COMPONENTS_COMMON_DDS_CONVERSIONS_HPP
@@ -11,8 +11,10 @@
 
 #include "builtin_interfaces/msg/Time.h"
 #include "core/common/scan.hpp"
+#include "core/link/messages.hpp"
 #include "core/nav/navigator.hpp"
 #include "core/nav/potential_field.hpp"
+#include "pasillo/msg/LaserState.h"
 #include "pasillo/msg/NavTelemetry.h"
 #include "pasillo/msg/YawCommand.h"
 #include "sensor_msgs/msg/LaserScan.h"
@@ -39,6 +41,23 @@ ScanCheck to_scan_view(const sensor_msgs::msg::LaserScan& msg, core::ScanView* v
 /// Writes view's angles [rad], range limits [m] and ranges [m] into msg (angle_max from the
 /// readings); header, time_increment, scan_time and intensities are left untouched.
 void to_laser_scan(const core::ScanView& view, sensor_msgs::msg::LaserScan* msg);
+
+static_assert(pasillo::msg::LaserState_Constants::UNINITIALISED ==
+                  static_cast<uint8_t>(core::link::LaserStateCode::kUninitialised),
+              "laser state codes");
+static_assert(pasillo::msg::LaserState_Constants::STOPPED ==
+                  static_cast<uint8_t>(core::link::LaserStateCode::kStopped),
+              "laser state codes");
+static_assert(pasillo::msg::LaserState_Constants::SENDING ==
+                  static_cast<uint8_t>(core::link::LaserStateCode::kSending),
+              "laser state codes");
+
+/// A laser state as LaserState.state (LaserState_Constants: UNINITIALISED, STOPPED, SENDING);
+/// also FirmwareTelemetry.laser_state, which carries the same codes. Header-only, so that the
+/// gateway's link conversions use it without the DDS library.
+inline uint8_t to_laser_state(core::link::LaserStateCode state) {
+  return static_cast<uint8_t>(state);
+}
 
 /// A clock time as a ROS 2 Time (seconds and nanoseconds since the epoch).
 builtin_interfaces::msg::Time to_time(std::chrono::system_clock::time_point t);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "components/common/dds/conversions.hpp"
+
 namespace pasillo {
 namespace dds {
 
@@ -62,7 +64,7 @@ void to_firmware_telemetry(const core::link::FirmwareTelemetry& in, uint16_t seq
                            uint32_t sequence_gaps, pasillo::msg::FirmwareTelemetry* out) {
   out->stamp(received_at);
   out->mode(static_cast<uint8_t>(in.mode));
-  out->laser_state(static_cast<uint8_t>(in.laser_state));
+  out->laser_state(to_laser_state(in.laser_state));
   out->flags(in.flags);
   out->failsafe((in.flags & core::link::kTelemetryFailsafe) != 0);
   out->pulse_us(in.pulse_us);
