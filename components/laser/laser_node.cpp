@@ -7,6 +7,7 @@
 
 #include "components/common/dds/conversions.hpp"
 #include "components/common/dds/topics.hpp"
+#include "components/common/serial/serial_port.hpp"
 
 namespace pasillo {
 namespace laser {
@@ -55,12 +56,13 @@ LaserNode::~LaserNode() {
   wake_.notify_all();
   if (thread_.joinable()) thread_.join();
   node_.reset();
-  log_->info("stopped published={} rejected={} reconnects={}", published_.load(), rejected_.load(),
-             reconnects_.load());
+  log_->info("stopped published={} rejected={} reconnects={} open_failures={}", published_.load(),
+             rejected_.load(), reconnects_.load(), open_failures_.load());
 }
 
 LaserCounters LaserNode::counters() const {
-  return LaserCounters{published_.load(), rejected_.load(), reconnects_.load()};
+  return LaserCounters{published_.load(), rejected_.load(), reconnects_.load(),
+                       open_failures_.load()};
 }
 
 void LaserNode::on_command(const pasillo::msg::LaserCommand& msg) {
@@ -88,6 +90,7 @@ void LaserNode::publish_state(const std::string& error) {
   msg.state(dds::to_laser_state(state_.load()));
   msg.frames_good(static_cast<uint32_t>(published_.load()));
   msg.frames_bad(static_cast<uint32_t>(rejected_.load()));
+  msg.open_failures(static_cast<uint32_t>(open_failures_.load()));
   msg.device(options_.device);
   msg.error(error);
   state_writer_->write(msg);
@@ -115,7 +118,22 @@ void LaserNode::report(const std::string& error) {
 
 bool LaserNode::initialise(std::string* error) {
   drop_session();
-  if (!link_.open(options_.device, session_config_.baud, error)) return false;
+  if (!link_.open(options_.device, session_config_.baud, error)) {
+    // A device that is not (yet) a serial port is retried for ever, as a daemon under
+    // systemd should be, but said once, in one line, and counted on rt/laser_state.
+    ++open_failures_;
+    if (*error != open_error_said_) {
+      open_error_said_ = *error;
+      const std::string why = serial::why_not_a_serial_port(options_.device);
+      log_->error(
+          "cannot open laser device {}: {} ({}); retrying with back-off up to {} s until it "
+          "opens; failed opens are counted in rt/laser_state open_failures",
+          options_.device, why.empty() ? "open failed" : why, *error, options_.backoff_max_s);
+    }
+    return false;
+  }
+  if (!open_error_said_.empty()) log_->info("opened laser device {}", options_.device);
+  open_error_said_.clear();
   session_ = std::make_unique<ScipSession>(link_, session_config_);
   rejected_base_ = rejected_.load();
   if (!session_->connect(error)) return false;
@@ -164,10 +182,15 @@ void LaserNode::run() {
     const LaserStateCode state = session_state();
     if (command == cmd::INIT ||
         (command == cmd::START && state == LaserStateCode::kUninitialised)) {
+      const uint64_t open_failures = open_failures_.load();
       if (!initialise(&error)) {
         drop_session();
         report(error);
-        log_->warn("init_failed error=\"{}\" retry_in_s={}", error, backoff);
+        if (open_failures_.load() == open_failures) {  // an open failure was told once
+          log_->warn("init_failed error=\"{}\" retry_in_s={}", error, backoff);
+        } else {
+          log_->debug("open_failed error=\"{}\" retry_in_s={}", error, backoff);
+        }
         // Keep the command: retry after the back-off.
         {
           std::lock_guard<std::mutex> lock(mutex_);

@@ -40,9 +40,10 @@ struct LaserOptions {
 
 /// What the driver has done [counts].
 struct LaserCounters {
-  uint64_t published;   ///< scans written to rt/scan
-  uint64_t rejected;    ///< frames the parser rejected
-  uint64_t reconnects;  ///< reconnections after an error
+  uint64_t published;      ///< scans written to rt/scan
+  uint64_t rejected;       ///< frames the parser rejected
+  uint64_t reconnects;     ///< reconnections after an error
+  uint64_t open_failures;  ///< failed opens of the device (retried with back-off)
 };
 
 class LaserNode {
@@ -85,7 +86,9 @@ class LaserNode {
   std::atomic<uint64_t> published_{0};
   std::atomic<uint64_t> rejected_{0};
   std::atomic<uint64_t> reconnects_{0};
-  std::string last_error_;                              // error of the current state
+  std::atomic<uint64_t> open_failures_{0};
+  std::string open_error_said_;  // the open failure already told on stderr ("" after an open)
+  std::string last_error_;       // error of the current state
   std::chrono::steady_clock::time_point last_state_{};  // last rt/laser_state sample
   std::unique_ptr<dds::Node> node_;
   dds::Writer<sensor_msgs::msg::LaserScanPubSubType>* scan_writer_ = nullptr;

@@ -129,7 +129,10 @@ void draw_status_panel(cv::Mat roi, const ViewModel& m, const HeatRange& range) 
   if (m.laser) {
     lines.row("state", laser_state_label(m.laser->state()) + "  " + m.laser->device());
     lines.row("frames", "good " + std::to_string(m.laser->frames_good()) + "  bad " +
-                            std::to_string(m.laser->frames_bad()));
+                            std::to_string(m.laser->frames_bad()) +
+                            (m.laser->open_failures() > 0
+                                 ? "  failed opens " + std::to_string(m.laser->open_failures())
+                                 : std::string()));
     if (!m.laser->error().empty()) lines.row("error", m.laser->error());
   } else {
     lines.row("state", "none (rt/laser_state)", false);

@@ -156,6 +156,7 @@ struct Fields<pasillo::msg::LaserState> {
     v("state", m.state());
     v("frames_good", m.frames_good());
     v("frames_bad", m.frames_bad());
+    v("open_failures", m.open_failures());
     v("device", m.device());
     v("error", m.error());
   }

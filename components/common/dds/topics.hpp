@@ -80,7 +80,7 @@ struct LaserCmdTopic : TopicOf<pasillo::msg::LaserCommandPubSubType> {
   static constexpr const char* writers = "pasillo laser, pasillo-viewer";   ///< who writes it
   static constexpr const char* readers = "pasillo-laser, pasillo-gateway";  ///< who reads it
 };
-/// rt/laser_state: the laser driver's state and frame counters; transient local.
+/// rt/laser_state: the laser driver's state, frame counters and failed opens; transient local.
 struct LaserStateTopic : TopicOf<pasillo::msg::LaserStatePubSubType> {
   static constexpr const char* name = "rt/laser_state";               ///< DDS topic name
   static constexpr const char* type_name = "pasillo/msg/LaserState";  ///< ROS type name

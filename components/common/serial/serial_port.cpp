@@ -3,6 +3,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -28,6 +29,23 @@ int remaining_ms(bool has_deadline, std::chrono::steady_clock::time_point deadli
 
 bool is_supported_baud(uint32_t baud) {
   return core::scip::is_urg_rate(baud);
+}
+
+std::string why_not_a_serial_port(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    if (errno == ENOENT || errno == ENOTDIR) return "missing";
+    if (errno == EACCES) return "permission denied";
+    return std::strerror(errno);
+  }
+  if (S_ISREG(st.st_mode)) return "not a tty (a regular file)";
+  if (S_ISDIR(st.st_mode)) return "not a tty (a directory)";
+  if (::access(path.c_str(), R_OK | W_OK) != 0) return "permission denied";
+  const int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return errno == EACCES ? "permission denied" : std::strerror(errno);
+  const bool tty = ::isatty(fd) == 1;
+  ::close(fd);
+  return tty ? "" : "not a tty";
 }
 
 std::string supported_bauds_text() {

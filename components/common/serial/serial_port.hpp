@@ -17,6 +17,11 @@ bool is_supported_baud(uint32_t baud);
 /// The supported rates as text for messages: "19200, 38400, ..., 750000".
 std::string supported_bauds_text();
 
+/// Why `path` cannot be a serial port, for a one-line message: "missing", "permission denied",
+/// "not a tty (a regular file)", "not a tty (a directory)", "not a tty"; "" when it is a
+/// terminal that could be opened (the failure was something else).
+std::string why_not_a_serial_port(const std::string& path);
+
 /// Puts the terminal `fd` in raw 8N1 mode, no flow control, at `baud` [bit/s] (termios2,
 /// BOTHER). `name` names the device in the one-line *error. `drain` waits for pending output.
 bool configure_raw(int fd, uint32_t baud, const std::string& name, bool drain, std::string* error);

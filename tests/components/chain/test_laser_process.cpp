@@ -9,6 +9,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <mutex>
 #include <sstream>
@@ -78,6 +79,12 @@ class LaserProcess : public ::testing::Test {
         "rt/laser_state", "state",
         [this](const pasillo::msg::LaserState& m, const eprosima::fastdds::dds::SampleInfo&) {
           state_ = m.state();
+          open_failures_ = m.open_failures();
+          {
+            std::lock_guard<std::mutex> lock(mutex_);
+            state_device_ = m.device();
+            state_error_ = m.error();
+          }
           if (m.state() == 0 && !m.error().empty()) ++errors_seen_;
           if (m.state() == 2) {
             ++sending_samples_;
@@ -112,6 +119,9 @@ class LaserProcess : public ::testing::Test {
   std::atomic<int> errors_seen_{0};
   std::atomic<int> sending_samples_{0};           // rt/laser_state samples in SENDING
   std::atomic<uint32_t> sending_frames_good_{0};  // frames_good of the last of them
+  std::atomic<uint32_t> open_failures_{0};        // open_failures of the last sample
+  std::string state_device_;                      // device and error of the last sample
+  std::string state_error_;
 };
 
 TEST_F(LaserProcess, ScansOnDdsEqualTheLog) {
@@ -172,6 +182,46 @@ TEST_F(LaserProcess, BadFramesAreCountedAndLogged) {
       << laser.stderr_text();
   EXPECT_NE(laser.stderr_text().find("rejected="), std::string::npos);
   EXPECT_EQ(emu->terminate(), 0);
+}
+
+// A --port that never becomes a serial port: the daemon keeps retrying (systemd would restart
+// it anyway), says why once, in one line naming the device, and counts the failed opens on
+// rt/laser_state; SIGTERM still ends it cleanly.
+TEST_F(LaserProcess, PortThatIsNeverASerialPortIsSaidOnceAndCounted) {
+  const std::string regular = ::testing::TempDir() + "laser-not-a-tty-" + std::to_string(getpid());
+  std::ofstream(regular) << "not a serial port\n";
+  struct Case {
+    std::string port;
+    std::string why;
+  };
+  for (const Case& c : {Case{"/dev/null", "not a tty"}, Case{regular, "not a tty (a regular file)"},
+                        Case{"/nonexistent/ttyACM9", "missing"}}) {
+    open_failures_ = 0;
+    state_ = -1;
+    kit::ChildProcess laser({PASILLO_LASER, "--port", c.port}, env_);
+    // Back-off 0.2, 0.4, 0.8 s: the fourth failed open comes about 1.4 s after the first.
+    ASSERT_TRUE(kit::wait_until([&] { return open_failures_.load() >= 4; }, 20.0))
+        << c.port << ": " << laser.stderr_text();
+    EXPECT_EQ(state_.load(), 0) << c.port;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      EXPECT_EQ(state_device_, c.port);
+      EXPECT_NE(state_error_.find(c.port), std::string::npos) << state_error_;
+    }
+    EXPECT_EQ(laser.terminate(), 0) << c.port << ": " << laser.stderr_text();
+    const std::string err = laser.stderr_text();
+    std::istringstream lines(err);
+    std::string line;
+    std::vector<std::string> told;
+    while (std::getline(lines, line)) {
+      if (line.find("cannot open laser device") != std::string::npos) told.push_back(line);
+    }
+    ASSERT_EQ(told.size(), 1u) << err;  // once, not every retry
+    EXPECT_NE(told[0].find(c.port + ": " + c.why + " ("), std::string::npos) << told[0];
+    EXPECT_NE(told[0].find("open_failures"), std::string::npos) << told[0];
+    EXPECT_EQ(err.find("init_failed"), std::string::npos) << err;
+  }
+  std::remove(regular.c_str());
 }
 
 TEST(ComponentOptions, BadInputExitsTwoWithOneLine) {

@@ -172,7 +172,7 @@ const RoundTrip kRoundTrips[] = {
     {"rt/laser_cmd", R"({"stamp":{"sec":3,"nanosec":4},"command":3})", false},
     {"rt/laser_state",
      R"({"stamp":{"sec":5,"nanosec":6},"state":2,"frames_good":100,"frames_bad":2,
-         "device":"/dev/ttyACM0","error":"checksum ü"})",
+         "open_failures":3,"device":"/dev/ttyACM0","error":"checksum ü"})",
      false},
     {"rt/firmware_telemetry",
      R"({"stamp":{"sec":1700000000,"nanosec":5},"mode":1,"laser_state":2,"flags":3,
