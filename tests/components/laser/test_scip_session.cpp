@@ -1,6 +1,7 @@
-// The laser driver's SCIP session against an in-process fake URG: baud
-// detection and SS, SCIP 1.1 switch, a stream left running, streaming with
-// rejections, and the give-up conditions that trigger a reconnect. The state
+// The laser driver's SCIP session against an in-process fake URG (core::scip::Responder
+// behind a fault-injecting ByteLink): baud detection and SS, SCIP 1.1 switch, a
+// stream left running, streaming with rejections, and the give-up conditions
+// that trigger a reconnect. The state
 // machine is core::scip::Session (tested alone in tests/core/scip); these
 // tests prove the host's layer: ByteLink rates, reads, error texts, stamps.
 #include <gtest/gtest.h>
@@ -53,7 +54,7 @@ TEST(ScipSession, DetectsTheBaudRateAndSwitchesWithSs) {
   EXPECT_EQ(session.angle_model().afrt, 384u);
   EXPECT_EQ(session.angle_model().ares, 1024u);
   EXPECT_STREQ(session.identity().vendor, "Hokuyo Automatic Co.,Ltd.");
-  EXPECT_STREQ(session.identity().product, "fake URG");
+  EXPECT_STREQ(session.identity().product, "SOKUIKI Sensor URG-04LX");
   EXPECT_STREQ(session.identity().serial, "F0000001");
 }
 
