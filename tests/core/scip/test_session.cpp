@@ -1,8 +1,9 @@
 // core::scip::Session against a scripted sensor: every phase of the bring-up,
 // reply timeouts and retries, baud fallback and SS, the SCIP 1.1 switch, a
 // stream left running, bad replies, the scan timeout, garbage and rejected
-// frames while sending, and commands in the middle of a stream. Replies are
-// built with the SCIP encoder; the VV reply is a real URG-04LX-UG01's
+// frames while sending, and commands in the middle of a stream. Replies come
+// from core::scip::Responder, scripted faults and scans are built with the
+// SCIP encoder; the VV reply is a real URG-04LX-UG01's
 // (shared/data/scip/vv_bm_urg04lx_ug01.txt).
 #include <gtest/gtest.h>
 
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "core/scip/reply_encoder.hpp"
+#include "core/scip/responder.hpp"
 #include "core/scip/session.hpp"
 #include "tests/core/scip/scip_test_util.hpp"
 
@@ -35,13 +37,23 @@ std::string real_vv_reply() {
   return text.substr(at, end + 2 - at);
 }
 
-const std::vector<std::string> kPp = {"MODL:URG-04LX", "DMIN:20",  "DMAX:5600", "ARES:1024",
-                                      "AMIN:44",       "AMAX:725", "AFRT:384",  "SCAN:600"};
+// A URG on the other end of the port: core::scip::Responder answers (the real VV reply's
+// bytes for VV), heard only at its own rate; the test scripts the rest (SCIP 1.1 form,
+// swallowed or replaced replies, scans built with the encoder). Replies go to `out`, which
+// the test feeds back at the next step.
+// The responder's side of the line: replies to `out`; scans come from Sensor::scan().
+struct ResponderEnd : scip::ResponderPort, scip::ResponderScanSource {
+  explicit ResponderEnd(std::string* o) : out(o) {}
+  void write(const uint8_t* reply, size_t n, const scip::ReplyInfo&) override {
+    out->append(reinterpret_cast<const char*>(reply), n);
+  }
+  void set_baud(uint32_t) override {}
+  bool next_scan(uint32_t*, size_t) override { return false; }
+  std::string* out;
+};
 
-// A URG on the other end of the port: hears lines only at its own rate, answers
-// through `out`, which the test feeds back at the next step.
 struct Sensor : scip::SessionPort {
-  uint32_t rate = 115200u;                       // the sensor's rate [bit/s]
+  uint32_t rate = 115200u;                       // the sensor's rate; set before use [bit/s]
   uint32_t port_rate = 0u;                       // the port's rate [bit/s]
   bool scip11 = false;                           // answers in SCIP 1.1 form until SCIP2.0
   bool streaming = false;                        // a stream is running
@@ -54,6 +66,8 @@ struct Sensor : scip::SessionPort {
   std::function<std::string(const std::string&)> answer;  // non-empty: the reply to send
   scip::Command stream{};
   std::string line;
+  ResponderEnd end{&out};
+  std::unique_ptr<scip::Responder> responder;  // made at the first line heard, at `rate`
 
   size_t write(const uint8_t* data, size_t n) override {
     const size_t take = std::min(n, write_limit);
@@ -104,37 +118,26 @@ struct Sensor : scip::SessionPort {
         return;
       }
     }
-    scip::Command c{};
-    if (scip::parse_command(reinterpret_cast<const uint8_t*>(l.data()), l.size(), &c) !=
-        core::Status::kOk) {
-      out += l + "\n0Ee\n\n";
-      return;
-    }
     if (scip11) {
-      if (c.id == scip::CommandId::kScip20) scip11 = false;
+      if (l == "SCIP2.0") scip11 = false;
       out += l + "\n0\n\n";
       return;
     }
-    switch (c.id) {
-      case scip::CommandId::kQt:
-        streaming = false;
-        out += status(c, "00");
-        break;
-      case scip::CommandId::kScip20: out += status(c, "0E"); break;
-      case scip::CommandId::kSs:
-        out += status(c, c.baud == rate ? "03" : "00");
-        rate = c.baud;
-        break;
-      case scip::CommandId::kVv: out += real_vv_reply(); break;
-      case scip::CommandId::kPp: out += params(c, kPp); break;
-      case scip::CommandId::kMs:
-      case scip::CommandId::kMd:
-        out += status(c, "00");
-        stream = c;
-        streaming = true;
-        break;
-      default: out += status(c, "0D"); break;
+    if (l == "VV") {
+      out += real_vv_reply();
+      return;
     }
+    if (!responder) {
+      scip::ResponderConfig c;
+      c.power_on_baud = rate;
+      c.scan_period_ms = 0u;  // the test sends the scans (scan())
+      responder.reset(new scip::Responder(c, end, end));
+    }
+    const std::string bytes = l + "\n";
+    responder->receive(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), 0u);
+    rate = responder->baud();
+    if (scip::is_streaming_command(responder->stream().id)) stream = responder->stream();
+    streaming = responder->streaming();
   }
 };
 
