@@ -1,7 +1,9 @@
-// LaserNode: the URG-04LX driver process' node. A driver thread runs the
-// thesis' states (uninitialised -> stopped -> sending) over a ScipSession,
-// publishes rt/scan and rt/laser_state, obeys rt/laser_cmd, and reconnects
-// with back-off after a device loss or repeated bad frames.
+// LaserNode: the URG-04LX driver process' node. A driver thread drives a
+// ScipSession through INIT, START and STOP, publishes rt/scan and
+// rt/laser_state, obeys rt/laser_cmd, and reconnects with back-off after a
+// device loss or repeated bad frames. The state it reports (uninitialised ->
+// stopped -> sending) is core::scip::Session's: the node keeps no state
+// machine of its own; without a session (device closed) it is uninitialised.
 #ifndef PASILLO_COMPONENTS_LASER_LASER_NODE_HPP
 #define PASILLO_COMPONENTS_LASER_LASER_NODE_HPP
 
@@ -20,6 +22,7 @@
 #include "components/common/dds/node.hpp"
 #include "components/laser/scip_session.hpp"
 #include "components/laser/serial_link.hpp"
+#include "core/link/messages.hpp"
 #include "pasillo/msg/LaserCommandPubSubTypes.h"
 #include "pasillo/msg/LaserStatePubSubTypes.h"
 #include "sensor_msgs/msg/LaserScanPubSubTypes.h"
@@ -35,14 +38,12 @@ struct LaserOptions {
   double backoff_max_s = 5.0;      ///< longest reconnect delay [s]
 };
 
-/// The thesis' laser states (LaserState_Constants).
-enum class LaserStateKind : uint8_t { kUninitialised = 0, kStopped = 1, kSending = 2 };
-
 /// What the driver has done [counts].
 struct LaserCounters {
-  uint64_t published;   ///< scans written to rt/scan
-  uint64_t rejected;    ///< frames the parser rejected
-  uint64_t reconnects;  ///< reconnections after an error
+  uint64_t published;      ///< scans written to rt/scan
+  uint64_t rejected;       ///< frames the parser rejected
+  uint64_t reconnects;     ///< reconnections after an error
+  uint64_t open_failures;  ///< failed opens of the device (retried with back-off)
 };
 
 class LaserNode {
@@ -55,13 +56,16 @@ class LaserNode {
   LaserNode(const LaserNode&) = delete;
   LaserNode& operator=(const LaserNode&) = delete;
 
-  LaserStateKind state() const { return state_.load(); }
+  /// The session's state as last reported on rt/laser_state.
+  core::link::LaserStateCode state() const { return state_.load(); }
   LaserCounters counters() const;
 
  private:
   void run();
   bool initialise(std::string* error);
-  void enter(LaserStateKind state, const std::string& error);
+  core::link::LaserStateCode session_state() const;
+  void drop_session();
+  void report(const std::string& error);
   void publish_state(const std::string& error);
   void publish_scan(const ScanSample& sample);
   void on_command(const pasillo::msg::LaserCommand& msg);
@@ -70,7 +74,7 @@ class LaserNode {
   LaserOptions options_;
   core::scip::SessionConfig session_config_;  // autostart: init and start at launch
   std::shared_ptr<spdlog::logger> log_;
-  std::atomic<LaserStateKind> state_{LaserStateKind::kUninitialised};
+  std::atomic<core::link::LaserStateCode> state_{core::link::LaserStateCode::kUninitialised};
   std::atomic<bool> stop_{false};
   std::mutex mutex_;
   std::condition_variable wake_;
@@ -82,7 +86,9 @@ class LaserNode {
   std::atomic<uint64_t> published_{0};
   std::atomic<uint64_t> rejected_{0};
   std::atomic<uint64_t> reconnects_{0};
-  std::string last_error_;                              // error of the current state
+  std::atomic<uint64_t> open_failures_{0};
+  std::string open_error_said_;  // the open failure already told on stderr ("" after an open)
+  std::string last_error_;       // error of the current state
   std::chrono::steady_clock::time_point last_state_{};  // last rt/laser_state sample
   std::unique_ptr<dds::Node> node_;
   dds::Writer<sensor_msgs::msg::LaserScanPubSubType>* scan_writer_ = nullptr;
