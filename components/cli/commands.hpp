@@ -3,6 +3,7 @@
 #ifndef PASILLO_COMPONENTS_CLI_COMMANDS_HPP
 #define PASILLO_COMPONENTS_CLI_COMMANDS_HPP
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -98,18 +99,18 @@ struct RtaOptions {
 struct SimBatchOptions {
   std::string method = "nd";  ///< axis | potential | nd (overrides the config's method)
   std::string navigator =
-      "pipeline";                  ///< pipeline (core in process) | firmware (the app, standalone)
-  std::string family;              ///< family name: <scenarios_dir>/<family>.yaml
-  std::string scenario;            ///< or a single scenario file
-  std::size_t runs = 20;           ///< variants (family) or noise seeds (scenario)
-  std::uint64_t seed = 1;          ///< first seed
-  std::string format = "summary";  ///< summary | json
-  std::string trajectory;          ///< write the first run as CSV here ("" = none)
-  std::string scenarios_dir;       ///< "": $PASILLO_SIM_SCENARIOS_DIR, else sim/scenarios
-  std::string navigator_config;    ///< "": deploy/config/navigator.yaml of the source tree
-  std::string filter_config;       ///< "": deploy/config/filter.yaml of the source tree
-  double speed_m_s = -1.0;         ///< [m/s] forward speed override, < 0 keeps the scenario's
-  double max_yaw_rate_rad_s = -1.0;  ///< [rad/s] full-pulse yaw rate override, < 0 keeps it
+      "pipeline";                   ///< pipeline (core in process) | firmware (the app, standalone)
+  std::string family;               ///< family name: <scenarios_dir>/<family>.yaml
+  std::string scenario;             ///< or a single scenario file
+  std::size_t runs = 20;            ///< variants (family) or noise seeds (scenario)
+  std::uint64_t seed = 1;           ///< first seed
+  std::string format = "summary";   ///< summary | json
+  std::string trajectory;           ///< write the first run as CSV here ("" = none)
+  std::string scenarios_dir;        ///< "": $PASILLO_SIM_SCENARIOS_DIR, else sim/scenarios
+  std::string navigator_config;     ///< "": deploy/config/navigator.yaml of the source tree
+  std::string filter_config;        ///< "": deploy/config/filter.yaml of the source tree
+  double speed_m_s = std::nan("");  ///< [m/s] forward speed override, NaN keeps the scenario's
+  double max_yaw_rate_rad_s = std::nan("");  ///< [rad/s] full-pulse yaw rate override, NaN keeps it
 };
 
 /// `pasillo scip decode`: returns the process exit status.

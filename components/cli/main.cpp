@@ -192,12 +192,11 @@ int main(int argc, char** argv) {
                             "navigator YAML (default: deploy/config/navigator.yaml)");
   sim_batch_cmd->add_option("--filter-config", sim_batch.filter_config,
                             "filter YAML (default: deploy/config/filter.yaml)");
-  sim_batch_cmd->add_option("--speed-m-s", sim_batch.speed_m_s, "forward speed override [m/s]")
-      ->check(CLI::Range(0.0, 10.0));
-  sim_batch_cmd
-      ->add_option("--max-yaw-rate-rad-s", sim_batch.max_yaw_rate_rad_s,
-                   "yaw rate at full pulse override [rad/s]")
-      ->check(CLI::Range(0.01, 20.0));
+  // Their ranges: the vehicle's table (sim/sim_params.cpp), checked by run_sim_batch.
+  sim_batch_cmd->add_option("--speed-m-s", sim_batch.speed_m_s,
+                            "forward speed override [m/s] (the vehicle's speed_m_s)");
+  sim_batch_cmd->add_option("--max-yaw-rate-rad-s", sim_batch.max_yaw_rate_rad_s,
+                            "yaw rate at full pulse override [rad/s] (max_yaw_rate_rad_s)");
 
   ConfigDescribeOptions config_describe;
   CLI::App* config_describe_cmd = add_config_command(app, &config_describe);

@@ -115,6 +115,19 @@ TEST(SimBatchCli, BadInputIsOneLineAndExitTwo) {
   const Result r = run({"--scenario", bad});
   EXPECT_NE(r.err.find(bad + ":3: key 'walls[0].segment[2]'"), std::string::npos) << r.err;
   std::remove(bad.c_str());
+  // The overrides are checked by the vehicle's parameter table.
+  for (const char* speed : {"-0.5", "12"}) {
+    const Result s = run({"--family", "gallery", "--runs", "1", "--speed-m-s", speed});
+    EXPECT_EQ(s.code, 2) << speed;
+    EXPECT_NE(s.err.find("--speed-m-s " + std::string(speed) + ": must be in [0, 10] m/s"),
+              std::string::npos)
+        << s.err;
+  }
+  const Result y = run({"--family", "gallery", "--runs", "1", "--max-yaw-rate-rad-s", "0"});
+  EXPECT_EQ(y.code, 2);
+  EXPECT_NE(y.err.find("--max-yaw-rate-rad-s 0: must be in [0.01, 20] rad/s"), std::string::npos)
+      << y.err;
+  EXPECT_EQ(run({"--family", "gallery", "--runs", "1", "--speed-m-s", "0.4"}).code, 0);
 }
 
 }  // namespace

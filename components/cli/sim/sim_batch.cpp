@@ -13,6 +13,7 @@
 #include "components/cli/commands.hpp"
 #include "components/common/config/config.hpp"
 #include "sim/batch_runner.hpp"
+#include "sim/sim_params.hpp"
 
 namespace pasillo {
 namespace cli {
@@ -110,8 +111,27 @@ int run_sim_batch(const SimBatchOptions& options) {
                  options.navigator.c_str());
     return kExitBadInput;
   }
-  config.speed_m_s = options.speed_m_s;
-  config.max_yaw_rate_rad_s = options.max_yaw_rate_rad_s;
+  // The overrides are the vehicle's parameters: checked by its table (kVehicleParams).
+  const struct {
+    const char* option;
+    const char* key;
+    double value;
+  } overrides[] = {{"--speed-m-s", "speed_m_s", options.speed_m_s},
+                   {"--max-yaw-rate-rad-s", "max_yaw_rate_rad_s", options.max_yaw_rate_rad_s}};
+  for (const auto& o : overrides) {
+    if (std::isnan(o.value)) continue;  // not given: the scenario's
+    sim::VehicleConfig vehicle;
+    core::ParamValue v{o.value, 0};
+    const core::ConfigCheck check = core::param_set(sim::kVehicleParams, &vehicle, o.key, v);
+    if (!check.is_ok()) {
+      std::fprintf(stderr, "pasillo sim batch: error: %s %g: %s\n", o.option, o.value,
+                   check.reason);
+      return kExitBadInput;
+    }
+  }
+  config.speed_m_s = std::isnan(options.speed_m_s) ? -1.0 : options.speed_m_s;
+  config.max_yaw_rate_rad_s =
+      std::isnan(options.max_yaw_rate_rad_s) ? -1.0 : options.max_yaw_rate_rad_s;
 
   const std::string path = options.scenario.empty()
                                ? scenario_dir(options) + "/" + options.family + ".yaml"
