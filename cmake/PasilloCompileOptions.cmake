@@ -14,3 +14,12 @@ if(PASILLO_SANITIZE)
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+
+if(PASILLO_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # The fuzz tree (scripts/fuzz.sh): every library a fuzz target links is built with
+  # libFuzzer's coverage instrumentation and the sanitizers, so its paths guide the
+  # fuzzer and its bugs are caught; the targets add -fsanitize=fuzzer at link time.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr
+                      -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()

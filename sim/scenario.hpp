@@ -15,6 +15,7 @@
 #include "sim/urg_sensor.hpp"
 #include "sim/vehicle.hpp"
 #include "sim/world.hpp"
+#include "components/common/one_line.hpp"
 
 namespace pasillo {
 namespace sim {
@@ -22,7 +23,8 @@ namespace sim {
 /// A bad scenario file: "<file>:<line>: key '<key>': <reason>", one line.
 class ScenarioError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  /// what, with control characters escaped (one_line): always one line.
+  explicit ScenarioError(const std::string& what) : std::runtime_error(one_line(what)) {}
 };
 
 /// What a run must do to succeed.

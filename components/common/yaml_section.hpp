@@ -14,6 +14,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include "components/common/one_line.hpp"
 
 namespace pasillo {
 namespace config {
@@ -21,7 +22,8 @@ namespace config {
 /// A configuration error: one line naming the file, line and key.
 class ConfigError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  /// what, with control characters escaped (one_line): always one line.
+  explicit ConfigError(const std::string& what) : std::runtime_error(one_line(what)) {}
 };
 
 /// "FILE:LINE" of node (1-based), or FILE when the node has no position.

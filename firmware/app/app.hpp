@@ -51,7 +51,7 @@ struct AppStatus {
 /// The application. Holds all its memory (about 30 KB with the ND
 /// workspace, the only navigation storage of every method): make it a static (or heap object on a
 /// host), not a local.
-class App : private core::scip::ScanSink {
+class App final : private core::scip::ScanSink {
  public:
   /// Keeps copies of config and hal; nothing runs before start().
   App(const FirmwareConfig& config, const hal::Hal& hal);

@@ -34,3 +34,39 @@ target_compile_options(fuzz_scip_session PRIVATE -fsanitize=fuzzer,address,undef
   -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 target_link_options(fuzz_scip_session PRIVATE -fsanitize=fuzzer,address,undefined)
 pasillo_target_warnings(fuzz_scip_session)
+
+# The file and message readers: the libraries they live in are instrumented in this
+# tree (cmake/PasilloCompileOptions.cmake), so each target links them as they are.
+# pasillo_add_fuzzer(NAME SOURCE [SOURCE...] LIBS lib... [DEFINES def...])
+function(pasillo_add_fuzzer name source)
+  cmake_parse_arguments(ARG "" "" "LIBS;DEFINES" ${ARGN})
+  add_executable(${name} ${source} ${ARG_UNPARSED_ARGUMENTS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE ${ARG_DEFINES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  pasillo_target_warnings(${name})
+endfunction()
+
+# Every component's configuration file (the viewer reads the navigator's).
+foreach(reader laser filter navigator)
+  string(TOUPPER ${reader} READER)
+  pasillo_add_fuzzer(fuzz_${reader}_config fuzz_config.cpp LIBS pasillo_config
+    DEFINES PASILLO_FUZZ_CONFIG_${READER}=1)
+endforeach()
+pasillo_add_fuzzer(fuzz_gateway_config fuzz_config.cpp LIBS pasillo_gateway_link
+  DEFINES PASILLO_FUZZ_CONFIG_GATEWAY=1)
+pasillo_add_fuzzer(fuzz_firmware_config fuzz_config.cpp LIBS pasillo_firmware_host_port
+  DEFINES PASILLO_FUZZ_CONFIG_FIRMWARE=1)
+# Scenario files, launch files, recorded logs (through the core pipeline).
+pasillo_add_fuzzer(fuzz_scenario fuzz_scenario.cpp LIBS pasillo_sim)
+pasillo_add_fuzzer(fuzz_launch_file fuzz_launch_file.cpp LIBS pasillo_launch)
+pasillo_add_fuzzer(fuzz_scan_log fuzz_scan_log.cpp LIBS pasillo_scan_log pasillo::core)
+# `pasillo topic pub` JSON (topic_json.cpp alone: no participant is needed).
+find_package(nlohmann_json 3 REQUIRED)
+pasillo_add_fuzzer(fuzz_topic_json fuzz_topic_json.cpp
+  ${PROJECT_SOURCE_DIR}/components/cli/live/topic_json.cpp
+  LIBS pasillo::idl nlohmann_json::nlohmann_json)
+# rt/yaw_cmd through the gateway's conversion and link session to the firmware's parser.
+pasillo_add_fuzzer(fuzz_yaw_command fuzz_yaw_command.cpp
+  LIBS pasillo_link_conversions pasillo_gateway_link pasillo_firmware_app)

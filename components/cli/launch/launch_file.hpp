@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include "components/common/one_line.hpp"
 
 namespace pasillo {
 namespace launch {
@@ -16,7 +17,8 @@ namespace launch {
 /// A bad launch file or argument: "<file>:<line>: <what>", one line.
 class LaunchError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  /// what, with control characters escaped (one_line): always one line.
+  explicit LaunchError(const std::string& what) : std::runtime_error(one_line(what)) {}
 };
 
 /// When a process that exited is started again.

@@ -279,8 +279,8 @@ int run_topic_pub(const TopicPubOptions& options) {
   if (topic == nullptr) return unknown_topic(options.topic);
   nlohmann::json json;
   try {
-    json = nlohmann::json::parse(options.json);
-  } catch (const nlohmann::json::parse_error& e) {
+    json = parse_json_text(options.json);
+  } catch (const JsonFieldError& e) {
     return fail("invalid JSON for " + options.topic + ": " + e.what(), kExitBadInput);
   }
   return dds::with_topic(*topic, [&](auto descriptor) {

@@ -477,6 +477,14 @@ void read_value(const json& j, const std::string& path, T* out) {
 
 }  // namespace
 
+json parse_json_text(const std::string& text) {
+  try {
+    return json::parse(text);
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e400
+    throw JsonFieldError(e.what());
+  }
+}
+
 ordered_json to_json(const sensor_msgs::msg::LaserScan& msg, NonFinite non_finite) {
   return write_value(msg, non_finite);
 }

@@ -19,6 +19,7 @@
 #include "pasillo/msg/SimWorld.h"
 #include "pasillo/msg/YawCommand.h"
 #include "sensor_msgs/msg/LaserScan.h"
+#include "components/common/one_line.hpp"
 
 namespace pasillo {
 namespace cli {
@@ -33,8 +34,13 @@ enum class NonFinite {
 /// "ranges[3]") and what was wrong, in one line.
 class JsonFieldError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  /// what, with control characters escaped (one_line): always one line.
+  explicit JsonFieldError(const std::string& what) : std::runtime_error(one_line(what)) {}
 };
+
+/// Parses the JSON text a user gives `pasillo topic pub`; throws JsonFieldError (one line)
+/// for text that is not JSON and for a number beyond the range of a double (1e400).
+nlohmann::json parse_json_text(const std::string& text);
 
 /// sensor_msgs/msg/LaserScan as a JSON object, fields in IDL order.
 nlohmann::ordered_json to_json(const sensor_msgs::msg::LaserScan& msg, NonFinite non_finite);

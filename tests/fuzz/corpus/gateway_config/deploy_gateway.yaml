@@ -1,0 +1,26 @@
+# pasillo-gateway: the DDS <-> serial/XBee link to the F28335 firmware. Every key is
+# optional and unknown keys are rejected; options on the command line win. Values here
+# are the defaults. See docs/GATEWAY.md.
+transport: xbee               # xbee (local XBee radio, API frames with Transmit Status) | uart
+serial:
+  baud: 115200                # [bit/s] 19200, 38400, 57600, 115200, 230400, 250000, 500000, 750000
+xbee:
+  api_mode: 2                 # AP of the radio: 1 (no escaping) or 2 (escaped)
+  destination64: 0x0013A20040000002  # 64-bit address of the firmware's radio (0xFFFF: broadcast)
+  max_retries: 2              # re-sends after a failed or missing Transmit Status, 0..10
+  status_timeout_ms: 200      # [ms] wait for a Transmit Status, 10..5000
+timing:
+  setpoint_period_ms: 100     # [ms] re-send of the last set-point, 10..100 (at least 10 Hz)
+  heartbeat_period_ms: 200    # [ms] heartbeat period (the firmware echoes each: round-trip time)
+  deadline_ms: 300            # [ms] no valid rt/yaw_cmd for this long: neutral set-point + alarm
+  status_period_ms: 200       # [ms] rt/link_status period
+  frame_timeout_ms: 100       # [ms] a partial frame older than this is dropped
+reconnect:
+  backoff_min_ms: 200         # [ms] first delay before re-opening a lost device
+  backoff_max_ms: 5000        # [ms] longest delay (doubles each failed attempt)
+signing:                      # link signing (docs/LINK.md "Signing"); off: the demo and tests run unsigned
+  enabled: false              # true: sign every message; act only on the firmware's authentic, fresh ones
+  # key_file: link.key        # per-vehicle key: 64 hex digits, chmod 600, relative to this file (--link-key wins)
+  link_id: 0                  # link id the gateway signs with
+  peer_link_id: 1             # the firmware's link id, the only one accepted
+  # state_file: /var/lib/pasillo/link-signing.state  # timestamps reserved ahead across restarts (--signing-state)

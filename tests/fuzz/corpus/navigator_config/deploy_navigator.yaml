@@ -1,0 +1,37 @@
+# pasillo navigator settings (core::NavigatorConfig); every key is optional and
+# unknown keys are rejected. Values here are the core defaults (safety_radius_m
+# 2.5 m: measured in closed loop, docs/SIMULATION.md); firmware.yaml's nav: section
+# holds the same keys and values. Ranges and docs: docs/PARAMETERS.md.
+method: nd              # axis | potential | nd
+safety_radius_m: 2.5    # [m] R, (0, 20]
+axis:
+  min_range_m: 0.02     # [m]
+  max_range_m: 10.0     # [m]
+  density_weighting: true
+  origin: sensor        # sensor | centroid
+  min_points: 10        # [points] >= 2
+potential:
+  amplitude: 1.0        # A [-], (0, 1000]
+  sigma_x_m: 0.4        # [m] [0.01, 5]
+  sigma_y_m: 0.4        # [m] [0.01, 5]
+  cutoff_sigmas: 4.0    # [sigma] [2, 10]
+  normalisation: arc_length  # none | arc_length
+  max_range_m: 4.0      # [m]
+  goal_distance_m: 2.0  # [m]
+  attractive_gain: 1.0  # [1/m]
+  conic_radius_m: 0.5   # [m]
+  min_gradient: 0.05    # [1/m]
+  descent_steps: 12     # [steps] 0..64
+  descent_step_m: 0.2   # [m]
+  goal_tolerance_m: 0.3 # [m]
+nd:
+  vehicle_diameter_m: 0.7      # [m] (0, 5]
+  margin_m: 0.1                # [m] [0, 2]
+  width_gain_rad_per_m: 3.0    # [rad/m]
+  width_cap_m: 0.5             # [m]
+  hysteresis_margin_rad: 0.15  # [rad]
+  hysteresis_match_rad: 0.3    # [rad]
+  security_distance_m: 1.0     # [m] Ds: nearer points push the direction away (0 = off)
+yaw:
+  max_yaw_rad: 1.0      # [rad] (0, pi]
+  max_rate_rad_s: 3.0   # [rad/s] 0 = unlimited

@@ -1,0 +1,38 @@
+# t_junction: a gallery ending in a T; the vehicle has no goal of its own and
+# must turn into either branch without touching the far wall. Success: the
+# centre 2 m into either branch.
+family: t_junction
+description: gallery 2.0-2.6 m wide, 6-10 m to a T with a 2.0-2.6 m cross gallery
+parameters:
+  width_m: [2.0, 2.6]
+  cross_w_m: [2.0, 2.6]
+  leg_m: [6.0, 10.0]
+  start_y_m: [-0.3, 0.3]
+  start_yaw_rad: [-0.2, 0.2]
+  half_m: "width_m / 2"
+  far_x: "leg_m + cross_w_m"
+  mid_x: "leg_m + cross_w_m / 2"
+walls:
+  - segment: [-5, "-half_m", "leg_m", "-half_m"]
+  - segment: [-5, "half_m", "leg_m", "half_m"]
+  - segment: [-5, "-half_m", -5, "half_m"]
+  - segment: ["leg_m", "half_m", "leg_m", 12]
+  - segment: ["leg_m", "-half_m", "leg_m", -12]
+  - segment: ["far_x", -12, "far_x", 12]
+  - segment: ["leg_m", 12, "far_x", 12]
+  - segment: ["leg_m", -12, "far_x", -12]
+centre_line:
+  - [[-5, 0], ["mid_x", 0]]
+  - [["mid_x", -12], ["mid_x", 12]]
+start: {x_m: 0, y_m: start_y_m, yaw_rad: start_yaw_rad}
+goal:
+  - ["leg_m", "half_m + 2", "far_x", "half_m + 3.5"]
+  - ["leg_m", "-half_m - 3.5", "far_x", "-half_m - 2"]
+success:
+  kind: reach_goal
+  time_limit_s: "(leg_m + 5) / 0.5 * 1.5 + 10"
+vehicle:
+  drift_sigma_m_s: 0.05
+sensor:
+  spurious_rate: 0.002
+  error_rate: 0.002
