@@ -179,6 +179,14 @@ TEST(Scenario, BadFilesNameFileLineAndKey) {
   e = load_error("family: t\nparameters:\n  w: [3, 2]\nstart: {x_m: 0, y_m: 0}\n", &path);
   EXPECT_EQ(e, path + ":3: key 'parameters.w': range [lo, hi] needs lo <= hi");
 
+  // Found by fuzz_scenario: what the file holds is quoted with its control characters
+  // escaped, so the error stays one line (a key with a line break, the YAML parser's
+  // message quoting a control character).
+  e = load_error(std::string(kMinimal) + "\"col\\nour\": red\n", &path);
+  EXPECT_EQ(e, path + ":9: key 'col\\nour': unknown key");
+  e = load_error("family: \"a\\\x01" "b\"\n", &path);
+  EXPECT_EQ(e.rfind(path + ":1: not valid YAML: unknown escape character: \\x01", 0), 0u) << e;
+
   EXPECT_THROW(ScenarioFamily::load("/nonexistent/x.yaml"), ScenarioError);
   try {
     ScenarioFamily::load("/nonexistent/x.yaml");

@@ -445,6 +445,10 @@ TEST_F(CliLive, BadInputGivesOneLineAndExit2) {
       {{"topic", "pub", "rt/nav_select", R"({"active":1})"}, "'active'"},
       {{"topic", "pub", "rt/nav_select", "{\"target\":"}, "invalid JSON"},
       {{"topic", "pub", "rt/nav_select", "[1,2]"}, "JSON object"},
+      // Found by fuzz_topic_json: a number beyond a double ended pasillo with an uncaught
+      // nlohmann::json out_of_range; a field name with a line break made two lines.
+      {{"topic", "pub", "rt/yaw_cmd", R"({"yaw_rad":1e400})"}, "invalid JSON for rt/yaw_cmd"},
+      {{"topic", "pub", "rt/laser_cmd", R"({"com\nmand":2})"}, "unknown field 'com\\nmand'"},
       {{"nav", "select", "b", "--method", "fast"}, "--method"},
       {{"nav", "select", "axis", "--method", "nd"}, "navigator id"},
       {{"laser", "restart"}, "COMMAND"},

@@ -2,6 +2,9 @@
 // unknown keys, and one-line errors naming file, line and key.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cstdlib>
 #include <string>
 
 #include "components/common/yaml_section.hpp"
@@ -112,6 +115,28 @@ TEST(YamlSection, AFileThatIsNotAMappingOrNotYamlIsOneLine) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()), "/nonexistent/x.yaml: cannot read the file");
   }
+}
+
+// Found by fuzz_filter_config and fuzz_firmware_config: a key holding a line break, and
+// yaml-cpp's message quoting the control character after a backslash, made two-line errors.
+TEST(YamlSection, ControlCharactersOfTheFileAreEscapedSoTheErrorIsOneLine) {
+  EXPECT_EQ(error_of("\"half\\nwindow\": 2\n", [](YamlSection&) {}),
+            "f.yaml:1: key 'half\\nwindow': unknown key");
+  char tmpl[] = "/tmp/pasillo_yaml_section_XXXXXX";
+  const int fd = ::mkstemp(tmpl);
+  ASSERT_GE(fd, 0);
+  const std::string text = "median:\n  half_window: \"2\\\x01\"\n";
+  ASSERT_EQ(::write(fd, text.data(), text.size()), static_cast<ssize_t>(text.size()));
+  ::close(fd);
+  try {
+    load_yaml_file(tmpl);
+    FAIL() << "a bad escape accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              std::string(tmpl) + ":2: not valid YAML: unknown escape character: \\x01");
+  }
+  ::unlink(tmpl);
+  EXPECT_EQ(one_line("a\nb\r\tc\x01\x7f"), "a\\nb\\r\\tc\\x01\\x7f");
 }
 
 }  // namespace

@@ -211,6 +211,11 @@ TEST_F(LaunchTest, BadFilesAndArgumentsGiveOneLineNamingTheFileAndLine) {
        {},
        ":4: duplicate process name 'a'"},
       {"processes: [\n", {}, ": not valid YAML"},
+      // Found by fuzz_launch_file: control characters of the file are escaped in the error.
+      {"processes:\n  - name: a\n    cmd: [x]\n    \"re\\nstart\": never\n",
+       {},
+       ":4: unknown key 're\\nstart'"},
+      {"processes:\n  - name: \"a\\\x01\"\n", {}, ": not valid YAML: unknown escape character: \\x01"},
       {"processes:\n  - name: a\n    cmd: [no-such-program-pasillo]\n",
        {},
        "cannot run 'no-such-program-pasillo'"},
