@@ -8,6 +8,7 @@
 #
 #   deploy/security/make_security.sh [--table FILE] [--governance FILE] [--days N] OUT_DIR
 #   deploy/security/make_security.sh --revoke NAME OUT_DIR
+#   deploy/security/make_security.sh [--table FILE] --check
 #
 # Idempotent: what exists is kept (an existing CA or identity is checked, never
 # replaced), what is missing is made, and the governance and permissions
@@ -20,8 +21,12 @@
 # checked by every participant that has the new list), moves identities/NAME to
 # private/revoked/ and issues NAME anew. Anything inconsistent (a CA certificate without
 # its key, an identity not signed by this CA) stops the script with a one-line
-# error and exit status 2; nothing is overwritten. Layout and deployment:
-# docs/SECURITY.md.
+# error and exit status 2; nothing is overwritten. The whole table is read and
+# checked before anything is made (a bad line stops the script with
+# "TABLE:LINE: ..." and makes nothing); --check does only that and prints the
+# table as read, one "identity|publish|subscribe" line per identity, topics
+# separated by one space (for a review, and for tests/security/fuzz_table.py).
+# Layout and deployment: docs/SECURITY.md.
 #
 #   OUT_DIR/ca/identity_ca.cert.pem        public, every host
 #   OUT_DIR/ca/permissions_ca.cert.pem     public, every host
@@ -48,26 +53,82 @@ die() {
 }
 
 usage() {
-  echo "usage: make_security.sh [--table FILE] [--governance FILE] [--days N] [--revoke NAME] OUT_DIR" >&2
+  echo "usage: make_security.sh [--table FILE] [--governance FILE] [--days N] [--revoke NAME] OUT_DIR | [--table FILE] --check" >&2
   exit 2
 }
 
 out=""
 revoke=""
+check=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --table) [ $# -ge 2 ] || usage; table="$2"; shift 2 ;;
     --governance) [ $# -ge 2 ] || usage; governance_template="$2"; shift 2 ;;
     --days) [ $# -ge 2 ] || usage; days="$2"; shift 2 ;;
     --revoke) [ $# -ge 2 ] || usage; revoke="$2"; shift 2 ;;
-    -h|--help) sed -n '2,37p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --check) check=1; shift ;;
+    -h|--help) sed -n '2,38p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) die "unknown option $1 (see --help)" ;;
     *) [ -z "$out" ] || die "one OUT_DIR only (got '$out' and '$1')"; out="$1"; shift ;;
   esac
 done
+[ -r "$table" ] || die "cannot read the permissions table $table"
+
+# trimmed=TEXT without leading and trailing white space (no subshell: the table is read
+# without a fork per line).
+trim() {
+  trimmed="${1#"${1%%[![:space:]]*}"}"
+  trimmed="${trimmed%"${trimmed##*[![:space:]]}"}"
+}
+
+# Reads the whole table into names[], publishes[], subscribes[] (topics separated by one
+# space, "" for '-'), or stops with one line naming the table and line.
+declare -a names=() publishes=() subscribes=()
+declare -A listed=()
+topic_list() {  # line_number "topics" -> topics="the checked topics, one space apart"
+  local topic words=()
+  topics=""
+  [ "$2" != "-" ] || return 0
+  read -r -a words <<<"$2"  # read splits without pathname expansion of '*' or '?'
+  for topic in "${words[@]}"; do
+    [[ "$topic" =~ ^[A-Za-z0-9_/*?.-]+$ ]] || die "$table:$1: '$topic' is not a topic expression"
+    topics="${topics:+$topics }$topic"
+  done
+}
+read_table() {
+  local line line_number=0 name publish subscribe extra
+  while IFS= read -r line || [ -n "$line" ]; do
+    line_number=$((line_number + 1))
+    line="${line%%#*}"
+    trim "$line"
+    [ -n "$trimmed" ] || continue
+    IFS='|' read -r name publish subscribe extra <<<"$line"
+    trim "$name"; name="$trimmed"
+    trim "${publish:-}"; publish="$trimmed"
+    trim "${subscribe:-}"; subscribe="$trimmed"
+    if [ -n "${extra:-}" ] || [ -z "$publish" ] || [ -z "$subscribe" ]; then
+      die "$table:$line_number: expected 'identity | publish | subscribe'"
+    fi
+    [[ "$name" =~ ^[a-z][a-z0-9_]*$ ]] || die "$table:$line_number: '$name' is not an identity name"
+    [ -z "${listed[$name]:-}" ] || die "$table:$line_number: identity '$name' listed twice"
+    listed[$name]=1
+    names+=("$name")
+    topic_list "$line_number" "$publish"
+    publishes+=("$topics")
+    topic_list "$line_number" "$subscribe"
+    subscribes+=("$topics")
+  done <"$table"
+  [ "${#names[@]}" -gt 0 ] || die "$table lists no identity"
+}
+read_table
+if [ "$check" = 1 ]; then
+  [ -z "$out" ] || die "--check takes no OUT_DIR"
+  for i in "${!names[@]}"; do echo "${names[$i]}|${publishes[$i]}|${subscribes[$i]}"; done
+  exit 0
+fi
+
 [ -n "$out" ] || usage
 command -v openssl >/dev/null || die "openssl not found (apt-get install openssl)"
-[ -r "$table" ] || die "cannot read the permissions table $table"
 [ -r "$governance_template" ] || die "cannot read the governance template $governance_template"
 [[ "$days" =~ ^[1-9][0-9]*$ ]] || die "--days '$days' is not a positive number of days"
 
@@ -233,11 +294,10 @@ install_text() {  # new target
   chmod 644 "$2"
 }
 
-topic_rules() {  # publish|subscribe "topics"
-  local topic
-  [ "$2" != "-" ] || return 0
-  for topic in $2; do
-    [[ "$topic" =~ ^[A-Za-z0-9_/*?.-]+$ ]] || die "$table: '$topic' is not a topic expression"
+topic_rules() {  # publish|subscribe "checked topics"
+  local topic words=()
+  read -r -a words <<<"$2"
+  for topic in "${words[@]}"; do
     printf '        <%s>\n          <topics><topic>%s</topic></topics>\n        </%s>\n' \
       "$1" "$topic" "$1"
   done
@@ -276,8 +336,6 @@ $(topic_rules subscribe "$3")
 EOF
 }
 
-trim() { sed 's/^[[:space:]]*//; s/[[:space:]]*$//' <<<"$1"; }
-
 make_ca identity_ca "$organisation identity CA"
 make_ca permissions_ca "$organisation permissions CA"
 if [ -n "$revoke" ]; then
@@ -289,30 +347,15 @@ make_crl ""
 install_text "$governance_template" "$out/governance.xml"
 if sign_document "$out/governance.xml" "$out/governance.p7s"; then echo "signed governance.p7s"; fi
 
-declare -A listed=()
-line_number=0
-while IFS= read -r line || [ -n "$line" ]; do
-  line_number=$((line_number + 1))
-  line="${line%%#*}"
-  [ -n "$(trim "$line")" ] || continue
-  IFS='|' read -r name publish subscribe extra <<<"$line"
-  name="$(trim "$name")"
-  publish="$(trim "${publish:-}")"
-  subscribe="$(trim "${subscribe:-}")"
-  if [ -n "${extra:-}" ] || [ -z "$publish" ] || [ -z "$subscribe" ]; then
-    die "$table:$line_number: expected 'identity | publish | subscribe'"
-  fi
-  [[ "$name" =~ ^[a-z][a-z0-9_]*$ ]] || die "$table:$line_number: '$name' is not an identity name"
-  [ -z "${listed[$name]:-}" ] || die "$table:$line_number: identity '$name' listed twice"
-  listed[$name]=1
+for i in "${!names[@]}"; do
+  name="${names[$i]}"
   make_identity "$name"
-  permissions_xml "$name" "$publish" "$subscribe" >"$work/$name.xml"
+  permissions_xml "$name" "${publishes[$i]}" "${subscribes[$i]}" >"$work/$name.xml"
   install_text "$work/$name.xml" "$out/identities/$name/permissions.xml"
   if sign_document "$out/identities/$name/permissions.xml" "$out/identities/$name/permissions.p7s"; then
     echo "signed identities/$name/permissions.p7s"
   fi
-done <"$table"
-[ "${#listed[@]}" -gt 0 ] || die "$table lists no identity"
+done
 
 for dir in "$out"/identities/*/; do
   name="$(basename "$dir")"

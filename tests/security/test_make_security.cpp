@@ -278,6 +278,40 @@ TEST(MakeSecurity, InconsistentMaterialAndBadTablesAreOneLineErrorsThatChangeNot
   EXPECT_NE(option.output.find("unknown option --frobnicate"), std::string::npos) << option.output;
 }
 
+// Found by fuzzing the table reader (tests/security/fuzz_table.py) and reading it: a bad
+// topic expression printed its error from a subshell, and the script went on to sign
+// that identity's permissions without the rest of its rules (exit 0); and the topics
+// were split by an unquoted expansion, so run from a folder holding rt/x the laser's
+// "rt/*" became "rt/x". The table is now read and checked whole before anything is
+// made, and split without pathname expansion.
+TEST(MakeSecurity, ABadTopicStopsBeforeAnythingIsMadeAndStarsAreNeverExpanded) {
+  TempDir tmp;
+  ASSERT_FALSE(tmp.path().empty());
+  const std::string table = tmp.path() + "/t.table";
+  std::ofstream(table) << "laser | rt/scan bad<topic | rt/laser_cmd\n";
+  const ScriptRun bad =
+      make_security("--table '" + table + "' '" + tmp.path() + "/bad'", tmp.path() + "/log");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(bad.output, "make_security.sh: " + table + ":1: 'bad<topic' is not a topic expression\n");
+  EXPECT_FALSE(fs::exists(tmp.path() + "/bad"));
+
+  std::ofstream(table, std::ios::trunc) << "laser | rt/* _fastdds_statistics_* | -\n";
+  fs::create_directories(tmp.path() + "/cwd/rt");
+  std::ofstream(tmp.path() + "/cwd/rt/x") << "";
+  const ScriptRun check = make_security("--table '" + table + "' --check", tmp.path() + "/log");
+  EXPECT_EQ(check.status, 0);
+  EXPECT_EQ(check.output, "laser|rt/* _fastdds_statistics_*|\n");
+  const int status = sectest::run_shell(
+      "cd '" + tmp.path() + "/cwd' && '" + std::string(PASILLO_SOURCE_DIR) +
+      "/deploy/security/make_security.sh' --table '" + table + "' '" + tmp.path() +
+      "/out' >/dev/null 2>&1");
+  ASSERT_EQ(status, 0);
+  const std::string xml = read_text(tmp.path() + "/out/identities/laser/permissions.xml");
+  EXPECT_EQ(rule_topics(xml, "publish"),
+            (std::vector<std::string>{"rt/*", "_fastdds_statistics_*"}));
+  EXPECT_TRUE(rule_topics(xml, "subscribe").empty());
+}
+
 TEST(MakeSecurity, SecureProfileWithoutItsMaterialIsAOneLineErrorNamingWhatIsMissing) {
   ::unsetenv("PASILLO_SECURITY_DIR");
   const std::vector<std::string> env = {
