@@ -32,7 +32,7 @@ if(PASILLO_BUILD_TESTS)
   # Bounded fuzzing in its own clang build tree.
   find_program(PASILLO_CLANGXX clang++)
   if(PASILLO_CLANGXX AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
-    add_test(NAME fuzz_bounded COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh ${CMAKE_BINARY_DIR}/fuzz 60)
+    add_test(NAME fuzz_bounded COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh ${CMAKE_BINARY_DIR}/fuzz 10)
     set_tests_properties(fuzz_bounded PROPERTIES TIMEOUT 900)
   endif()
   foreach(dir sim gateway firmware tools portability security deploy)

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "components/cli/commands.hpp"
+#include "components/common/cli_checks.hpp"
 #include "components/cli/config/config_command.hpp"
 #include "components/cli/launch/launch_command.hpp"
 
@@ -63,8 +64,9 @@ int main(int argc, char** argv) {
 
   nav_offline->add_option("--svg", nav.svg_path,
                           "write an SVG picture of one scan and what the navigator computed");
-  nav_offline->add_option("--svg-scan", nav.svg_scan,
-                          "index of the scan the SVG shows (default 0)");
+  nav_offline
+      ->add_option("--svg-scan", nav.svg_scan, "index of the scan the SVG shows (default 0)")
+      ->check(pasillo::cli_checks::unsigned_integer());
 
   NavSelectOptions select;
   CLI::App* nav_select = nav_cmd->add_subcommand(
@@ -78,15 +80,15 @@ int main(int argc, char** argv) {
   nav_select
       ->add_option("--strength", select.strength,
                    "ownership strength on rt/yaw_cmd for the named navigator (default: its own)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(pasillo::cli_checks::non_negative());
   nav_select
       ->add_option("--timeout-s", select.timeout_s,
                    "wait this long for a navigator, then for acknowledgments [s]")
-      ->check(CLI::PositiveNumber);
+      ->check(pasillo::cli_checks::positive());
   nav_select
       ->add_option("--linger-s", select.linger_s,
                    "keep the selection this long for navigators starting late [s]")
-      ->check(CLI::NonNegativeNumber);
+      ->check(pasillo::cli_checks::non_negative());
   add_dds_options(nav_select, &select.dds);
 
   LaserCommandOptions laser;
@@ -97,7 +99,7 @@ int main(int argc, char** argv) {
   laser_cmd
       ->add_option("--timeout-s", laser.timeout_s,
                    "wait this long for the laser, then for its acknowledgment [s]")
-      ->check(CLI::PositiveNumber);
+      ->check(pasillo::cli_checks::positive());
   add_dds_options(laser_cmd, &laser.dds);
 
   LaunchOptions launch;
@@ -123,17 +125,18 @@ int main(int argc, char** argv) {
   TopicListOptions list;
   CLI::App* topic_list = topic->add_subcommand("list", "topics seen on the domain, with types");
   topic_list->add_option("--wait-s", list.wait_s, "how long to gather discovery [s]")
-      ->check(CLI::PositiveNumber);
+      ->check(pasillo::cli_checks::positive());
   add_dds_options(topic_list, &list.dds);
 
   TopicEchoOptions echo;
   CLI::App* topic_echo = topic->add_subcommand("echo", "print samples as JSON, one per line");
   topic_echo->add_option("TOPIC", echo.topic, "topic name (rt/scan, ...)")->required();
-  topic_echo->add_option("--count", echo.count, "stop after N samples (default: until SIGINT)");
+  topic_echo->add_option("--count", echo.count, "stop after N samples (default: until SIGINT)")
+      ->check(pasillo::cli_checks::unsigned_integer());
   topic_echo
       ->add_option("--timeout-s", echo.timeout_s,
                    "give up after T s (exit 1 if --count was not reached)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(pasillo::cli_checks::non_negative());
   topic_echo->add_flag("--nonfinite-strings", echo.non_finite_strings,
                        "print NaN/inf as \"nan\", \"inf\", \"-inf\" instead of null");
   add_dds_options(topic_echo, &echo.dds);
@@ -144,7 +147,7 @@ int main(int argc, char** argv) {
   topic_hz->add_option("--window", hz.window, "periods in the per-second figures")
       ->check(CLI::Range(static_cast<std::size_t>(1), static_cast<std::size_t>(100000)));
   topic_hz->add_option("--duration-s", hz.duration_s, "stop after T s (default: until SIGINT)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(pasillo::cli_checks::non_negative());
   add_dds_options(topic_hz, &hz.dds);
 
   TopicPubOptions pub;
@@ -152,15 +155,16 @@ int main(int argc, char** argv) {
   topic_pub->add_option("TOPIC", pub.topic, "topic name")->required();
   topic_pub->add_option("JSON", pub.json, "the message; IDL field names, missing ones default")
       ->required();
-  topic_pub->add_option("--count", pub.count, "samples to write, 0 = until SIGINT (default 1)");
+  topic_pub->add_option("--count", pub.count, "samples to write, 0 = until SIGINT (default 1)")
+      ->check(pasillo::cli_checks::unsigned_integer());
   topic_pub->add_option("--rate-hz", pub.rate_hz, "write rate [Hz] (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(pasillo::cli_checks::positive());
   topic_pub
       ->add_option("--timeout-s", pub.timeout_s,
                    "wait for a reader, and for acknowledgments, at most T s (default 5)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(pasillo::cli_checks::non_negative());
   topic_pub->add_option("--linger-s", pub.linger_s, "keep the writer T s after the last sample")
-      ->check(CLI::NonNegativeNumber);
+      ->check(pasillo::cli_checks::non_negative());
   add_dds_options(topic_pub, &pub.dds);
 
   SimBatchOptions sim_batch;
@@ -181,7 +185,8 @@ int main(int argc, char** argv) {
   sim_batch_cmd
       ->add_option("--runs", sim_batch.runs, "variants (or noise seeds) to fly (default 20)")
       ->check(CLI::Range(static_cast<std::size_t>(1), static_cast<std::size_t>(100000)));
-  sim_batch_cmd->add_option("--seed", sim_batch.seed, "first seed (default 1)");
+  sim_batch_cmd->add_option("--seed", sim_batch.seed, "first seed (default 1)")
+      ->check(pasillo::cli_checks::unsigned_integer());
   sim_batch_cmd->add_option("--format", sim_batch.format, "summary (default) or json")
       ->check(CLI::IsMember({"summary", "json"}));
   sim_batch_cmd->add_option("--trajectory", sim_batch.trajectory, "write the first run as CSV");

@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "components/common/cli_checks.hpp"
 #include "components/common/config/config.hpp"
 #include "components/common/dds/component_main.hpp"
 #include "components/common/dds/logging.hpp"
@@ -52,14 +53,15 @@ int main(int argc, char** argv) {
   dds::NodeOptions node_options;
   node_options.name = kName;
   app.add_option("--scenario", scenario_path, "scenario file (sim/scenarios/*.yaml)")->required();
-  app.add_option("--seed", seed, "variant seed (world) and noise seed (default 1)");
+  app.add_option("--seed", seed, "variant seed (world) and noise seed (default 1)")
+      ->check(pasillo::cli_checks::unsigned_integer());
   app.add_option("--laser-link", options.laser_link, "symlink made to the URG-04LX pty");
   app.add_option("--link", options.link, "symlink made to the firmware's link UART pty");
   app.add_option("--trajectory", options.trajectory_path, "CSV of the flight (20 rows/s)");
   app.add_option("--config", config_path, "firmware YAML (deploy/config/firmware.yaml)");
   app.add_option("--time-limit-s", options.time_limit_s,
                  "time limit of the flight [s] (0 or none: the scenario's)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(pasillo::cli_checks::non_negative());
   app.add_option("--speed-m-s", options.speed_m_s,
                  "forward speed the pilot holds [m/s] (< 0 or none: the scenario's)")
       ->check(CLI::Range(-1.0, 5.0));

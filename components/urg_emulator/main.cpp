@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "components/common/cli_checks.hpp"
 #include "components/common/serial/serial_port.hpp"
 #include "components/urg_emulator/log_scan_source.hpp"
 #include "components/urg_emulator/urg_emulator.hpp"
@@ -50,8 +51,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--hangup-after-s", options.hangup_after_s,
                  "close the device after this many seconds (device loss) [s]")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--seed", options.seed, "seed of the fault injection");
+      ->check(pasillo::cli_checks::non_negative());
+  app.add_option("--seed", options.seed, "seed of the fault injection")
+      ->check(pasillo::cli_checks::unsigned_integer());
   app.add_flag("--verbose", options.verbose, "one debug line per client command on stderr");
   app.add_option("--scan-period-ms", options.scan_period_ms,
                  "time between scans [ms] (default 100, the URG-04LX; faster for benchmarks)")

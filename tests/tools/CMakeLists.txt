@@ -5,3 +5,22 @@ find_package(nlohmann_json 3 REQUIRED)
 pasillo_add_test(test_cli SOURCES test_cli.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE PASILLO_CLI="$<TARGET_FILE:pasillo>")
 add_dependencies(test_cli pasillo)
+
+# Bad input as a user meets it: the real programs with bad options, files and devices
+# (docs/RELIABILITY.md).
+set(bad_input_programs pasillo pasillo-laser pasillo-filter pasillo-navigator pasillo-gateway
+  pasillo-firmware-host pasillo-viewer pasillo-sim pasillo-urg-emulator pasillo-xbee-emulator)
+pasillo_add_test(test_bad_input SOURCES test_bad_input.cpp LIBS pasillo_testkit)
+target_compile_definitions(test_bad_input PRIVATE
+  PASILLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PASILLO_CLI="$<TARGET_FILE:pasillo>"
+  PASILLO_LASER="$<TARGET_FILE:pasillo-laser>"
+  PASILLO_FILTER="$<TARGET_FILE:pasillo-filter>"
+  PASILLO_NAVIGATOR="$<TARGET_FILE:pasillo-navigator>"
+  PASILLO_GATEWAY="$<TARGET_FILE:pasillo-gateway>"
+  PASILLO_FIRMWARE_HOST="$<TARGET_FILE:pasillo-firmware-host>"
+  PASILLO_VIEWER="$<TARGET_FILE:pasillo-viewer>"
+  PASILLO_SIM="$<TARGET_FILE:pasillo-sim>"
+  PASILLO_URG_EMULATOR="$<TARGET_FILE:pasillo-urg-emulator>"
+  PASILLO_XBEE_EMULATOR="$<TARGET_FILE:pasillo-xbee-emulator>")
+add_dependencies(test_bad_input ${bad_input_programs})
