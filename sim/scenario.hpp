@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "components/common/one_line.hpp"
 #include "sim/expression.hpp"
 #include "sim/urg_sensor.hpp"
 #include "sim/vehicle.hpp"
 #include "sim/world.hpp"
-#include "components/common/one_line.hpp"
 
 namespace pasillo {
 namespace sim {

@@ -6,9 +6,9 @@
 #include <string>
 
 #include "components/cli/commands.hpp"
-#include "components/common/cli_checks.hpp"
 #include "components/cli/config/config_command.hpp"
 #include "components/cli/launch/launch_command.hpp"
+#include "components/common/cli_checks.hpp"
 
 namespace {
 
@@ -64,8 +64,7 @@ int main(int argc, char** argv) {
 
   nav_offline->add_option("--svg", nav.svg_path,
                           "write an SVG picture of one scan and what the navigator computed");
-  nav_offline
-      ->add_option("--svg-scan", nav.svg_scan, "index of the scan the SVG shows (default 0)")
+  nav_offline->add_option("--svg-scan", nav.svg_scan, "index of the scan the SVG shows (default 0)")
       ->check(pasillo::cli_checks::unsigned_integer());
 
   NavSelectOptions select;

@@ -2,8 +2,8 @@
 // topic types, the rest is the JSON text. As run_topic_pub does, the text is parsed
 // (parse_json_text) and read into the message (from_json); JsonFieldError, one line,
 // is the one failure of either (any other exception would end `pasillo` with an
-// uncaught exception: the first finding, a number like 1e400). A message that reads writes back to JSON
-// that reads to the same message (to_json with non-finite values as strings).
+// uncaught exception: the first finding, a number like 1e400). A message that reads writes back to
+// JSON that reads to the same message (to_json with non-finite values as strings).
 #include <stddef.h>
 #include <stdint.h>
 

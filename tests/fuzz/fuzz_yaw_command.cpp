@@ -40,7 +40,9 @@ float f32(const uint8_t* p) {
   return f;
 }
 
-bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(float a, float b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 }  // namespace
 
@@ -93,11 +95,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       const uint8_t* rf = nullptr;
       size_t rf_n = 0;
       PASILLO_FUZZ_CHECK(plink::rf_payload(firmware_parser.data(), firmware_parser.size(), &rf,
-                                          &rf_n) == pasillo::core::Status::kOk);
+                                           &rf_n) == pasillo::core::Status::kOk);
       plink::Message msg{};
       plink::MessageReject why{};
-      PASILLO_FUZZ_CHECK(plink::decode_message(rf, rf_n, &msg, &why) ==
-                         pasillo::core::Status::kOk);
+      PASILLO_FUZZ_CHECK(plink::decode_message(rf, rf_n, &msg, &why) == pasillo::core::Status::kOk);
       if (msg.type != plink::MessageType::kYawSetpoint) continue;
       const plink::YawSetpoint& got = msg.yaw_setpoint;
       PASILLO_FUZZ_CHECK(same_bits(got.yaw_rad, sp.yaw_rad));

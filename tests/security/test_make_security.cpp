@@ -292,7 +292,8 @@ TEST(MakeSecurity, ABadTopicStopsBeforeAnythingIsMadeAndStarsAreNeverExpanded) {
   const ScriptRun bad =
       make_security("--table '" + table + "' '" + tmp.path() + "/bad'", tmp.path() + "/log");
   EXPECT_EQ(bad.status, 2);
-  EXPECT_EQ(bad.output, "make_security.sh: " + table + ":1: 'bad<topic' is not a topic expression\n");
+  EXPECT_EQ(bad.output,
+            "make_security.sh: " + table + ":1: 'bad<topic' is not a topic expression\n");
   EXPECT_FALSE(fs::exists(tmp.path() + "/bad"));
 
   std::ofstream(table, std::ios::trunc) << "laser | rt/* _fastdds_statistics_* | -\n";
@@ -301,10 +302,10 @@ TEST(MakeSecurity, ABadTopicStopsBeforeAnythingIsMadeAndStarsAreNeverExpanded) {
   const ScriptRun check = make_security("--table '" + table + "' --check", tmp.path() + "/log");
   EXPECT_EQ(check.status, 0);
   EXPECT_EQ(check.output, "laser|rt/* _fastdds_statistics_*|\n");
-  const int status = sectest::run_shell(
-      "cd '" + tmp.path() + "/cwd' && '" + std::string(PASILLO_SOURCE_DIR) +
-      "/deploy/security/make_security.sh' --table '" + table + "' '" + tmp.path() +
-      "/out' >/dev/null 2>&1");
+  const int status =
+      sectest::run_shell("cd '" + tmp.path() + "/cwd' && '" + std::string(PASILLO_SOURCE_DIR) +
+                         "/deploy/security/make_security.sh' --table '" + table + "' '" +
+                         tmp.path() + "/out' >/dev/null 2>&1");
   ASSERT_EQ(status, 0);
   const std::string xml = read_text(tmp.path() + "/out/identities/laser/permissions.xml");
   EXPECT_EQ(rule_topics(xml, "publish"),

@@ -184,7 +184,10 @@ TEST(Scenario, BadFilesNameFileLineAndKey) {
   // message quoting a control character).
   e = load_error(std::string(kMinimal) + "\"col\\nour\": red\n", &path);
   EXPECT_EQ(e, path + ":9: key 'col\\nour': unknown key");
-  e = load_error("family: \"a\\\x01" "b\"\n", &path);
+  e = load_error(
+      "family: \"a\\\x01"
+      "b\"\n",
+      &path);
   EXPECT_EQ(e.rfind(path + ":1: not valid YAML: unknown escape character: \\x01", 0), 0u) << e;
 
   EXPECT_THROW(ScenarioFamily::load("/nonexistent/x.yaml"), ScenarioError);

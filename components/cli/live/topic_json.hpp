@@ -9,6 +9,7 @@
 
 #include <stdexcept>
 
+#include "components/common/one_line.hpp"
 #include "pasillo/msg/FirmwareTelemetry.h"
 #include "pasillo/msg/LaserCommand.h"
 #include "pasillo/msg/LaserState.h"
@@ -19,7 +20,6 @@
 #include "pasillo/msg/SimWorld.h"
 #include "pasillo/msg/YawCommand.h"
 #include "sensor_msgs/msg/LaserScan.h"
-#include "components/common/one_line.hpp"
 
 namespace pasillo {
 namespace cli {
