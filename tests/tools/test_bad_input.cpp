@@ -177,7 +177,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadRun{"urg_log_garbage",
                {PASILLO_URG_EMULATOR, "--log", "@garbage.bin"},
                2,
-               "garbage.bin:1: unknown log format"},
+               "garbage.bin:1: expected stamp_s,angle_min_rad,angle_increment_rad,r0,... (got 2 "
+               "fields)"},
         BadRun{"urg_log_truncated",
                {PASILLO_URG_EMULATOR, "--log", "@truncated.dat"},
                2,
@@ -211,7 +212,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadRun{"nav_offline_garbage",
                {PASILLO_CLI, "nav", "offline", "@garbage.bin"},
                2,
-               "garbage.bin:1: unknown log format"},
+               "garbage.bin:1: expected stamp_s,angle_min_rad,angle_increment_rad,r0,... (got 2 "
+               "fields)"},
         BadRun{"nav_offline_svg_scan",
                {PASILLO_CLI, "nav", "offline", "--svg", "@x.svg", "--svg-scan", "-1", kDat},
                2,
@@ -249,7 +251,7 @@ INSTANTIATE_TEST_SUITE_P(
                {PASILLO_CLI, "sim", "batch", "--family", "gallery", "--seed", "-1"},
                2,
                "--seed: expected an integer >= 0, got '-1'"}),
-    [](const ::testing::TestParamInfo<BadRun>& info) { return info.param.label; });
+    [](const ::testing::TestParamInfo<BadRun>& row) { return row.param.label; });
 
 }  // namespace
 }  // namespace pasillo
