@@ -70,3 +70,5 @@ pasillo_add_fuzzer(fuzz_topic_json fuzz_topic_json.cpp
 # rt/yaw_cmd through the gateway's conversion and link session to the firmware's parser.
 pasillo_add_fuzzer(fuzz_yaw_command fuzz_yaw_command.cpp
   LIBS pasillo_link_conversions pasillo_gateway_link pasillo_firmware_app)
+# The link signing key file (pasillo-gateway --link-key, pasillo-firmware-host).
+pasillo_add_fuzzer(fuzz_link_key_file fuzz_link_key_file.cpp LIBS pasillo_link_key_file)
