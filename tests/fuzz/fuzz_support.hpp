@@ -24,13 +24,32 @@
 namespace pasillo {
 namespace fuzz {
 
-/// Writes data to a scratch file named `name` in a per-process folder and returns its path.
-inline std::string write_input(const uint8_t* data, size_t size, const char* name) {
+namespace detail {
+inline std::string& scratch_dir() {
   static std::string dir;
+  return dir;
+}
+inline std::string& scratch_file() {
+  static std::string file;
+  return file;
+}
+// Removes the scratch file and folder when the fuzzer exits normally.
+inline void remove_scratch() {
+  ::unlink(scratch_file().c_str());
+  ::rmdir(scratch_dir().c_str());
+}
+}  // namespace detail
+
+/// Writes data to a scratch file named `name` in a per-process folder (removed at exit)
+/// and returns its path.
+inline std::string write_input(const uint8_t* data, size_t size, const char* name) {
+  std::string& dir = detail::scratch_dir();
   if (dir.empty()) {
     char tmpl[] = "/tmp/pasillo_fuzz_XXXXXX";
     PASILLO_FUZZ_CHECK(::mkdtemp(tmpl) != nullptr);
     dir = tmpl;
+    detail::scratch_file() = dir + "/" + name;
+    std::atexit(detail::remove_scratch);
   }
   const std::string path = dir + "/" + name;
   std::FILE* f = std::fopen(path.c_str(), "wb");

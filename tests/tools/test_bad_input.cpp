@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <string>
@@ -54,6 +55,14 @@ const Files& files() {
   }();
   return f;
 }
+
+// Removes the scratch files after the last case.
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override { std::filesystem::remove_all(files().dir); }
+};
+const ::testing::Environment* const kCleanup =
+    ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
 
 struct BadRun {
   std::string label;              // the row of docs/RELIABILITY.md
