@@ -1,11 +1,13 @@
-// libFuzzer target: every rt/yaw_cmd sample the gateway can receive, without DDS.
-// The input is a sequence of YawCommand records (stamp, yaw, rate limit, method,
-// situation and sequence number as raw bits, plus a clock step); each goes through
-// the gateway's command path as GatewayNode::on_yaw_command does (dds::to_yaw_setpoint:
+// libFuzzer target: every sample the gateway accepts from DDS, without DDS. The input
+// is a sequence of 24-byte records. A YawCommand record (stamp, yaw, rate limit, method,
+// situation and sequence number as raw bits, plus a clock step) goes through the
+// gateway's command path as GatewayNode::on_yaw_command does (dds::to_yaw_setpoint:
 // non-finite values and unknown codes rejected and counted), and an accepted one
-// through the link session (UART transport) onto the line. The firmware side parses
-// the line: the set-point that arrives is bit for bit the command, and the yaw
-// pulse the firmware would drive from it stays inside the clamp.
+// through the link session (UART transport) onto the line; the firmware side parses
+// the line: the set-point that arrives is bit for bit the command, and the yaw pulse
+// the firmware would drive from it stays inside the clamp. A record with bit 7 of its
+// last byte set is an rt/laser_cmd LaserCommand (code = byte 16), as on_laser_command
+// takes it: an unknown code is rejected, a known one arrives as that action.
 #include <stddef.h>
 #include <stdint.h>
 
@@ -76,6 +78,35 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     cmd.source("fuzz");
     now += r[22] | static_cast<uint32_t>(r[23] & 0x03) << 8;  // 0..1023 ms
 
+    if ((r[23] & 0x80u) != 0) {
+      pasillo::msg::LaserCommand laser;
+      laser.command(r[16]);
+      plink::LaserCommand lc{};
+      const bool known = r[16] >= pasillo::msg::LaserCommand_Constants::INIT &&
+                         r[16] <= pasillo::msg::LaserCommand_Constants::STOP;
+      PASILLO_FUZZ_CHECK(pasillo::dds::to_link_laser_command(laser, &lc) == known);
+      if (!known) continue;
+      line.clear();
+      PASILLO_FUZZ_CHECK(session.send_laser_command(lc.action, now));
+      bool arrived = false;
+      for (const uint8_t byte : line) {
+        if (!firmware_parser.feed(byte, now)) continue;
+        const uint8_t* rf = nullptr;
+        size_t rf_n = 0;
+        PASILLO_FUZZ_CHECK(plink::rf_payload(firmware_parser.data(), firmware_parser.size(), &rf,
+                                             &rf_n) == pasillo::core::Status::kOk);
+        plink::Message msg{};
+        plink::MessageReject why{};
+        PASILLO_FUZZ_CHECK(plink::decode_message(rf, rf_n, &msg, &why) ==
+                           pasillo::core::Status::kOk);
+        if (msg.type != plink::MessageType::kLaserCommand) continue;
+        PASILLO_FUZZ_CHECK(static_cast<unsigned>(msg.laser_command.action) ==
+                           static_cast<unsigned>(r[16] - 1u));
+        arrived = true;
+      }
+      PASILLO_FUZZ_CHECK(arrived);
+      continue;
+    }
     plink::YawSetpoint sp{};
     const pasillo::dds::YawCheck check = pasillo::dds::to_yaw_setpoint(cmd, &sp);
     const bool valid = std::isfinite(cmd.yaw_rad()) && std::isfinite(cmd.yaw_rate_limit_rad_s()) &&
