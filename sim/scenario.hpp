@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "components/common/one_line.hpp"
 #include "sim/expression.hpp"
 #include "sim/urg_sensor.hpp"
 #include "sim/vehicle.hpp"
@@ -22,7 +23,8 @@ namespace sim {
 /// A bad scenario file: "<file>:<line>: key '<key>': <reason>", one line.
 class ScenarioError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  /// what, with control characters escaped (one_line): always one line.
+  explicit ScenarioError(const std::string& what) : std::runtime_error(one_line(what)) {}
 };
 
 /// What a run must do to succeed.
