@@ -67,9 +67,14 @@ int main(int argc, char** argv) {
     return usage_error("--end-step must not be below --start-step", false);
   }
   session.autostart = !wait_for_commands;
-  const pasillo::core::ConfigCheck check = session.validate();
+  // The options end where the file's keys do: one check, the laser table's
+  // ("session.start_step" -> --start-step, "frame_id" -> --frame-id).
+  pasillo::config::LaserSettings settings{session, options.frame_id};
+  const pasillo::core::ConfigCheck check =
+      pasillo::core::params_check(pasillo::config::kLaserSettingsParams, &settings);
   if (!check.is_ok()) {
     std::string option = check.field;
+    if (option.rfind("session.", 0) == 0) option = option.substr(8);
     std::replace(option.begin(), option.end(), '_', '-');
     return usage_error("--" + option + ": " + check.reason, false);
   }

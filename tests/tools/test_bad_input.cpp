@@ -97,7 +97,11 @@ const char* const kDat = PASILLO_SHARED_DIR "/data/real/urg04lx-breezyslam/exp1.
 INSTANTIATE_TEST_SUITE_P(
     Programs, BadInput,
     ::testing::Values(
-        // pasillo-laser (components/laser: options only; --port /dev/null is another helper's)
+        // pasillo-laser (options; --port /dev/null: LaserProcess.PortThatIsNeverASerialPort...)
+        BadRun{"laser_frame_id",
+               {PASILLO_LASER, "--port", "/dev/null", "--frame-id", ""},
+               2,
+               "--frame-id: must not be empty"},
         BadRun{"laser_cluster",
                {PASILLO_LASER, "--port", "/dev/null", "--cluster", "100"},
                2,
