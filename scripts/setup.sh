@@ -11,6 +11,8 @@ packages=(
   # tests, fuzzing, benchmarks, instruction counts
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
   clang-format valgrind ccache
+  # the permissions-table mutation fuzzer (tests/security/fuzz_table.py)
+  python3
   # DDS components: Fast DDS 2.9, its IDL generator and tools, config, logs, ptys
   libfastrtps-dev fastddsgen fastdds-tools libyaml-cpp-dev libspdlog-dev socat
   # viewer: OpenCV; a virtual display, screenshots (xwd) and key presses for its window test

@@ -5,13 +5,11 @@
 # openssl and flock must be installed.
 # The permissions table reader (bash: mutation fuzzing, not libFuzzer), bounded for CI:
 # tests/security/fuzz_table.py; a failing input is left in the build folder.
-find_program(PASILLO_PYTHON3 python3)
-if(PASILLO_PYTHON3)
-  add_test(NAME permissions_table_fuzz COMMAND ${PASILLO_PYTHON3}
-    ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_table.py ${PROJECT_SOURCE_DIR}/deploy/security/make_security.sh
-    ${PROJECT_SOURCE_DIR}/deploy/security/permissions.table ${CMAKE_CURRENT_BINARY_DIR}/fuzz_table 200 1)
-  set_tests_properties(permissions_table_fuzz PROPERTIES TIMEOUT 300)
-endif()
+find_program(PASILLO_PYTHON3 python3 REQUIRED)  # scripts/setup.sh installs it
+add_test(NAME permissions_table_fuzz COMMAND ${PASILLO_PYTHON3}
+  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_table.py ${PROJECT_SOURCE_DIR}/deploy/security/make_security.sh
+  ${PROJECT_SOURCE_DIR}/deploy/security/permissions.table ${CMAKE_CURRENT_BINARY_DIR}/fuzz_table 200 1)
+set_tests_properties(permissions_table_fuzz PROPERTIES TIMEOUT 300)
 if(NOT TARGET pasillo_testkit_dds)
   return()
 endif()
