@@ -40,7 +40,7 @@ void Vehicle::step(double pulse_us, double dt_s) {
     state_.drift_m_s =
         a * state_.drift_m_s + config_.drift_sigma_m_s * std::sqrt(1.0 - a * a) * random_.normal();
   }
-  const double v = config_.speed_m_s, d = state_.drift_m_s;
+  const double v = config_.speed_m_s, d = state_.drift_m_s * drift_scale_;
   state_.pose.x += (v * std::cos(mid_yaw) - d * std::sin(mid_yaw)) * dt_s;
   state_.pose.y += (v * std::sin(mid_yaw) + d * std::cos(mid_yaw)) * dt_s;
   state_.pose.yaw = std::remainder(state_.pose.yaw + turned, 2.0 * M_PI);

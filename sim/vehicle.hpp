@@ -52,11 +52,18 @@ class Vehicle {
   void step(double pulse_us, double dt_s);
   const VehicleState& state() const { return state_; }
   const VehicleConfig& config() const { return config_; }
+  /// Forward speed from now on (a pilot braking or speeding up) [m/s], >= 0; the lateral
+  /// drift scales with drift_scale [-] (0: a pilot holding station).
+  void set_speed(double speed_m_s, double drift_scale = 1.0) {
+    config_.speed_m_s = speed_m_s < 0.0 ? 0.0 : speed_m_s;
+    drift_scale_ = drift_scale;
+  }
 
  private:
   VehicleConfig config_;
   VehicleState state_;
   Random random_;
+  double drift_scale_ = 1.0;
 };
 
 }  // namespace sim

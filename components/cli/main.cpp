@@ -6,6 +6,7 @@
 #include <string>
 
 #include "components/cli/commands.hpp"
+#include "components/cli/chaos/chaos_command.hpp"
 #include "components/cli/config/config_command.hpp"
 #include "components/cli/launch/launch_command.hpp"
 
@@ -202,6 +203,9 @@ int main(int argc, char** argv) {
   ConfigDescribeOptions config_describe;
   CLI::App* config_describe_cmd = add_config_command(app, &config_describe);
 
+  ChaosOptions chaos;
+  CLI::App* chaos_cmd = add_chaos_command(app, &chaos);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -225,5 +229,6 @@ int main(int argc, char** argv) {
   if (*topic_hz) return run_topic_hz(hz);
   if (*topic_pub) return run_topic_pub(pub);
   if (*config_describe_cmd) return run_config_describe(config_describe);
+  if (*chaos_cmd) return run_chaos(chaos);
   return kExitBadInput;
 }

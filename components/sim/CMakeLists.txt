@@ -3,7 +3,8 @@
 find_package(CLI11 CONFIG REQUIRED)
 
 # Scan source and the judge: no DDS, unit tested.
-add_library(pasillo_sim_coupling STATIC sim_scan_source.cpp flight_judge.cpp)
+add_library(pasillo_sim_coupling STATIC sim_scan_source.cpp flight_judge.cpp pilot_model.cpp
+  chaos_monitor.cpp chaos_control.cpp link_faults.cpp)
 target_include_directories(pasillo_sim_coupling PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pasillo_sim_coupling PUBLIC pasillo_sim pasillo_urg_emulator
   pasillo_firmware_app)

@@ -77,9 +77,25 @@ int main(int argc, char** argv) {
                  "(deploy/config/navigator.yaml, the host's tuned one)");
   app.add_option("--filter-config", filter_config_path,
                  "standalone: the filter YAML (deploy/config/filter.yaml)");
+  app.add_option("--chaos-fifo", options.chaos_fifo,
+                 "chaos flights: FIFO of the harness's \"fault ID KIND DURATION_MS\" lines "
+                 "(docs/RELIABILITY.md)");
+  app.add_option("--chaos-report", options.chaos_report,
+                 "chaos flights: file for the monitor's findings at the end");
+  app.add_flag("--pilot", options.pilot,
+               "chaos flights: a simulated pilot takes over when the chain stops steering");
+  app.add_option("--pilot-reaction-s", options.pilot_config.reaction_s,
+                 "the pilot's reaction time [s] (default 1)")
+      ->check(CLI::Range(0.0, 10.0));
+  app.add_option("--pilot-handback-s", options.pilot_config.handback_s,
+                 "steering this long before the pilot hands back [s] (default 1)")
+      ->check(CLI::Range(0.0, 30.0));
   dds::add_dds_options(app, node_options);
   if (auto status = dds::parse_options(app, argc, argv, kName)) return *status;
   options.seed = seed;
+  if (options.pilot && options.chaos_fifo.empty() && options.chaos_report.empty()) {
+    return usage_error("--pilot: needs --chaos-fifo or --chaos-report (the chaos monitor)", true);
+  }
   if (!(options.time_limit_s > 0.0)) options.time_limit_s = -1.0;
 
   sim::Scenario scenario;
@@ -145,11 +161,11 @@ int main(int argc, char** argv) {
           "summary outcome={} success={} time_s={:.2f} distance_m={:.2f} min_clearance_m={:.3f} "
           "collisions={} progress={:.2f} "
           "realtime_factor={:.3f} wait_s={:.2f} scans={} setpoints={} pwm_writes={} "
-          "watchdog_trips={} late_skips={} trajectory={}",
+          "watchdog_trips={} late_skips={} pilot_takeovers={} pilot_s={:.2f} trajectory={}",
           r.status.outcome, r.status.success, r.status.time_s, r.status.distance_m,
           r.status.min_clearance_m, r.status.collision ? 1 : 0, r.status.progress,
           r.realtime_factor, r.wait_s, r.scans, r.setpoints, r.pwm_writes, r.watchdog_trips,
-          r.late_skips, options.trajectory_path.empty() ? "-" : options.trajectory_path);
+          r.late_skips, r.pilot_takeovers, r.pilot_s, options.trajectory_path.empty() ? "-" : options.trajectory_path);
       code = r.status.success ? 0 : 1;
     }
   } catch (const simproc::SetupError& e) {

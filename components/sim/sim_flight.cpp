@@ -97,6 +97,24 @@ void SimFlight::open() {
       });
 
   link_sci_ = std::make_unique<firmware::host::FdSciPort>(link_pty_.master_fd());
+  firmware::hal::SciPort* link_port = link_sci_.get();
+  if (chaos()) {
+    chaos_epoch_ = std::chrono::steady_clock::now();
+    monitor_ = std::make_unique<ChaosMonitor>(ChaosMonitorConfig{
+        0.3, 0.3, 1.0, firmware_config_.pwm.neutral_us});
+    faulty_link_ = std::make_unique<FaultyLinkPort>(
+        *link_sci_, options_.seed * 7919u + 17u, [this](const core::link::Message& m) {
+          const bool navigator =
+              m.yaw_setpoint.situation != static_cast<uint8_t>(core::Situation::kNoValidData);
+          monitor_->on_setpoint(since_start_s(), m.yaw_setpoint.stamp_ms, navigator,
+                                firmware::yaw_to_pulse_us(firmware_config_.pwm,
+                                                          m.yaw_setpoint.yaw_rad));
+        });
+    link_port = faulty_link_.get();
+    if (!options_.chaos_fifo.empty() && !control_.open(options_.chaos_fifo, &error)) {
+      throw SetupError("--chaos-fifo " + options_.chaos_fifo + ": " + error);
+    }
+  }
   firmware::PwmTiming timing{};
   if (firmware::compute_pwm_timing(firmware_config_.pwm.sysclkout_hz,
                                    firmware_config_.pwm.frequency_hz,
@@ -105,23 +123,7 @@ void SimFlight::open() {
   }
   pwm_ = std::make_unique<sim::PulseEpwm>(timing, firmware_config_.pwm.neutral_us);
 
-  auto source = std::make_unique<SimScanSource>(std::make_shared<const sim::World>(scenario_.world),
-                                                scenario_.sensor, options_.seed, pose_);
-  scan_source_ = source.get();
-  urg::UrgEmulatorOptions emulator_options;
-  emulator_options.pty_link = options_.laser_link;
-  const long period_ms = std::lround(scenario_.sensor.scan_period_s * 1000.0);
-  emulator_options.scan_period_ms =
-      static_cast<int>(std::clamp(period_ms, 1L, static_cast<long>(urg::kMaxScanPeriodMs)));
-  emulator_ = std::make_unique<urg::UrgEmulator>(emulator_options, std::move(source));
-  if (!emulator_->open(&error))
-    throw SetupError("--laser-link " + options_.laser_link + ": " + error);
-  emulator_stop_fd_ = ::eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
-  if (emulator_stop_fd_ < 0) throw SetupError("cannot create an eventfd");
-  emulator_thread_ = std::thread([this] {
-    emulator_code_.store(emulator_->run(emulator_stop_fd_));
-    emulator_done_.store(true);
-  });
+  start_emulator();
   if (options_.standalone) {
     // The firmware's laser SCI is the emulator's pty, as on the vehicle.
     const int flags =
@@ -134,7 +136,7 @@ void SimFlight::open() {
     }
     laser_sci_ = std::make_unique<firmware::host::FdSciPort>(laser_port_.fd());
   }
-  firmware::hal::Hal hal{&clock_, link_sci_.get(), laser_sci_.get(), pwm_.get(),
+  firmware::hal::Hal hal{&clock_, link_port, laser_sci_.get(), pwm_.get(),
                          &gate_,  nullptr,         nullptr};
   app_ = std::make_unique<firmware::App>(firmware_config_, hal);
   const core::ConfigCheck started = app_->start();
@@ -144,6 +146,109 @@ void SimFlight::open() {
   log_->info("ready scenario={} seed={} laser={} link={} speed_m_s={} time_limit_s={}",
              options_.label, options_.seed, emulator_->client_path(), link_pty_.client_path(),
              vehicle_config_.speed_m_s, judge_.time_limit_s());
+}
+
+void SimFlight::start_emulator() {
+  std::string error;
+  auto source = std::make_unique<SimScanSource>(std::make_shared<const sim::World>(scenario_.world),
+                                                scenario_.sensor, options_.seed, pose_);
+  scan_source_ = source.get();
+  urg::UrgEmulatorOptions emulator_options;
+  emulator_options.pty_link = options_.laser_link;
+  const long period_ms = std::lround(scenario_.sensor.scan_period_s * 1000.0);
+  emulator_options.scan_period_ms =
+      static_cast<int>(std::clamp(period_ms, 1L, static_cast<long>(urg::kMaxScanPeriodMs)));
+  emulator_ = std::make_unique<urg::UrgEmulator>(emulator_options, std::move(source));
+  if (!emulator_->open(&error))
+    throw SetupError("--laser-link " + options_.laser_link + ": " + error);
+  if (emulator_stop_fd_ < 0) emulator_stop_fd_ = ::eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
+  if (emulator_stop_fd_ < 0) throw SetupError("cannot create an eventfd");
+  emulator_done_.store(false);
+  emulator_thread_ = std::thread([this] {
+    emulator_code_.store(emulator_->run(emulator_stop_fd_));
+    emulator_done_.store(true);
+  });
+}
+
+void SimFlight::stop_emulator() {
+  // The device goes away: the emulator closes its pty (the laser driver sees a hang-up).
+  const uint64_t one = 1;
+  (void)!::write(emulator_stop_fd_, &one, sizeof one);
+  emulator_thread_.join();
+  uint64_t drained = 0;
+  (void)!::read(emulator_stop_fd_, &drained, sizeof drained);
+  scans_before_ += scan_source_ != nullptr ? scan_source_->scans() : 0;
+  scan_source_ = nullptr;
+  emulator_.reset();
+  emulator_done_.store(false);
+}
+
+double SimFlight::since_start_s() const {
+  return seconds(SteadyClock::now() - chaos_epoch_);
+}
+
+void SimFlight::apply_chaos(const ChaosCommand& c, double t_s) {
+  monitor_->on_fault(c.id, c.kind, t_s, c.duration_s);
+  log_->info("chaos fault id={} kind={} duration_ms={:.0f} t_s={:.3f}", c.id, c.kind,
+             c.duration_s * 1e3, t_s);
+  if (c.kind == "laser_hangup" && !laser_down_ && !options_.standalone) {
+    stop_emulator();
+    laser_down_ = true;
+    laser_back_s_ = t_s + c.duration_s;
+  } else if (c.kind == "laser_noise" && emulator_) {
+    emulator_->set_line_noise(true);
+    noise_end_s_ = t_s + c.duration_s;
+  } else if (c.kind.compare(0, 5, "link_") == 0) {
+    LinkFault f = LinkFault::kNone;
+    if (c.kind == "link_corrupt") f = LinkFault::kCorrupt;
+    if (c.kind == "link_drop") f = LinkFault::kDrop;
+    if (c.kind == "link_duplicate") f = LinkFault::kDuplicate;
+    if (c.kind == "link_silence") f = LinkFault::kSilence;
+    faulty_link_->set_fault(f);
+    link_fault_end_s_ = t_s + c.duration_s;
+  }
+}
+
+void SimFlight::lift_chaos(double t_s) {
+  if (laser_down_ && t_s >= laser_back_s_) {
+    start_emulator();
+    laser_down_ = false;
+    log_->info("chaos laser pty back t_s={:.3f}", t_s);
+  }
+  if (noise_end_s_ >= 0.0 && t_s >= noise_end_s_) {
+    if (emulator_) emulator_->set_line_noise(false);
+    noise_end_s_ = -1.0;
+  }
+  if (link_fault_end_s_ >= 0.0 && t_s >= link_fault_end_s_) {
+    faulty_link_->set_fault(LinkFault::kNone);
+    link_fault_end_s_ = -1.0;
+  }
+}
+
+void SimFlight::write_chaos_report(const FlightReport& report) const {
+  if (options_.chaos_report.empty()) return;
+  std::FILE* f = std::fopen(options_.chaos_report.c_str(), "w");
+  if (f == nullptr) {
+    log_->error("--chaos-report {}: cannot be written", options_.chaos_report);
+    return;
+  }
+  const ChaosFindings& c = monitor_->findings();
+  const LinkFaultStats& l = faulty_link_->stats();
+  std::fprintf(f,
+               "findings fresh=%u old=%u foreign=%u outages=%u late_neutral=%u "
+               "pilot_takeovers=%u pilot_s=%.2f corrupted=%llu dropped=%llu duplicated=%llu "
+               "silenced=%llu\n",
+               c.fresh_commands, c.old_commands, c.foreign_pulses, c.outages, c.late_neutral,
+               report.pilot_takeovers, report.pilot_s, static_cast<unsigned long long>(l.corrupted),
+               static_cast<unsigned long long>(l.dropped),
+               static_cast<unsigned long long>(l.duplicated),
+               static_cast<unsigned long long>(l.silenced));
+  for (double v : c.neutral_latency_s) std::fprintf(f, "neutral %.4f\n", v);
+  for (const FaultOutcome& o : c.faults) {
+    std::fprintf(f, "fault %u %s %.3f %.3f %d %d %.4f\n", o.id, o.kind.c_str(), o.start_s, o.end_s,
+                 o.outage ? 1 : 0, o.recovered ? 1 : 0, o.recovery_s);
+  }
+  std::fclose(f);
 }
 
 void SimFlight::publish_state(bool flying) {
@@ -202,19 +307,29 @@ FlightReport SimFlight::run(int stop_fd) {
   SteadyClock::time_point next_step = wall_start + step;
   SteadyClock::time_point next_publish = wall_start;
   sim::PwmDrivenVehicle driven(*pwm_, vehicle_);
+  if (options_.pilot && monitor_) {
+    pilot_ = std::make_unique<PilotModel>(options_.pilot_config, vehicle_config_.speed_m_s);
+  }
   if (!flying) {
     log_->info("holding still until the first set-point (at most {} s)", options_.wait_for_link_s);
   }
 
   while (!judge_.status().finished) {
-    pollfd fds[2] = {pollfd{link_pty_.master_fd(), POLLIN, 0}, pollfd{stop_fd, POLLIN, 0}};
-    ::poll(fds, 2, 2);
+    pollfd fds[3] = {pollfd{link_pty_.master_fd(), POLLIN, 0}, pollfd{stop_fd, POLLIN, 0},
+                     pollfd{control_.fd(), POLLIN, 0}};
+    ::poll(fds, control_.fd() >= 0 ? 3 : 2, 2);
     if ((fds[1].revents & POLLIN) != 0) {
       report.interrupted = true;
       break;
     }
     app_->step();
     const auto now = SteadyClock::now();
+    if (monitor_) {
+      const double t = seconds(now - chaos_epoch_);
+      monitor_->tick(t, app_->status().pulse_us);
+      for (const ChaosCommand& c : control_.take()) apply_chaos(c, t);
+      lift_chaos(t);
+    }
     if (!flying) {
       // The gateway sends neutral set-points before any rt/yaw_cmd: the flight starts once the
       // firmware drives its output and a navigator is steering.
@@ -232,7 +347,17 @@ FlightReport SimFlight::run(int stop_fd) {
     } else {
       int caught_up = 0;
       while (next_step <= now && !judge_.status().finished) {
-        driven.step(options_.step_s);
+        if (pilot_) {
+          // The pilot watches the ground station's alarms; in control, it brakes and holds
+          // the heading (the firmware's pulse no longer reaches the autopilot).
+          pilot_->step(static_cast<double>(report.steps) * options_.step_s, options_.step_s,
+                       !monitor_->steering());
+          vehicle_.set_speed(pilot_->speed_m_s(), pilot_->in_control() ? 0.0 : 1.0);
+          vehicle_.step(pilot_->in_control() ? firmware_config_.pwm.neutral_us : pwm_->pulse_us(),
+                        options_.step_s);
+        } else {
+          driven.step(options_.step_s);
+        }
         ++report.steps;
         const sim::Pose p = vehicle_.state().pose;
         pose_->set(p);
@@ -246,7 +371,7 @@ FlightReport SimFlight::run(int stop_fd) {
       }
       take_navigation();
     }
-    if (emulator_done_.load() && !judge_.status().finished) {
+    if (!laser_down_ && emulator_done_.load() && !judge_.status().finished) {
       judge_.fail("laser_emulator_failed");
       log_->error("the emulated URG-04LX stopped with status {}", emulator_code_.load());
     }
@@ -270,7 +395,15 @@ FlightReport SimFlight::run(int stop_fd) {
   report.realtime_factor = report.wall_s > 0.0
                                ? static_cast<double>(report.steps) * options_.step_s / report.wall_s
                                : 0.0;
-  report.scans = scan_source_ != nullptr ? scan_source_->scans() : 0;
+  report.scans = scans_before_ + (scan_source_ != nullptr ? scan_source_->scans() : 0);
+  if (pilot_) {
+    report.pilot_takeovers = pilot_->takeovers();
+    report.pilot_s = pilot_->control_s();
+  }
+  if (monitor_) {
+    monitor_->finish(seconds(end - chaos_epoch_));
+    write_chaos_report(report);
+  }
   report.pwm_writes = pwm_->writes();
   report.setpoints = app_->link_stats().messages_good;
   report.watchdog_trips = app_->status().watchdog_trips;

@@ -10,6 +10,7 @@
 #include <spdlog/spdlog.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -21,7 +22,11 @@
 #include "components/common/dds/node.hpp"
 #include "components/common/serial/pseudo_terminal.hpp"
 #include "components/common/serial/serial_port.hpp"
+#include "components/sim/chaos_control.hpp"
+#include "components/sim/chaos_monitor.hpp"
 #include "components/sim/flight_judge.hpp"
+#include "components/sim/link_faults.hpp"
+#include "components/sim/pilot_model.hpp"
 #include "components/sim/shared_pose.hpp"
 #include "components/sim/sim_scan_source.hpp"
 #include "components/urg_emulator/urg_emulator.hpp"
@@ -63,6 +68,14 @@ struct SimFlightOptions {
   /// The firmware in standalone mode: it opens the emulated URG-04LX's pty itself (laser
   /// autostart) and navigates on-chip; no host navigator is waited for.
   bool standalone = false;
+  /// Chaos flights (docs/RELIABILITY.md): the FIFO of the harness's fault lines; empty: none.
+  std::string chaos_fifo;
+  /// Chaos flights: the monitor's findings written here at the end; empty: none. Either
+  /// chaos option puts the link behind the fault injector and its set-point tap.
+  std::string chaos_report;
+  /// The simulated pilot takes over when the chain stops steering (chaos flights).
+  bool pilot = false;
+  PilotConfig pilot_config;  ///< its reaction time, braking and hand-back
 };
 
 /// What the run measured.
@@ -78,6 +91,8 @@ struct FlightReport {
   uint64_t pwm_writes = 0;       ///< CMPA writes by the firmware
   uint32_t setpoints = 0;        ///< link messages the firmware accepted
   uint16_t watchdog_trips = 0;   ///< firmware failsafe entries
+  uint32_t pilot_takeovers = 0;  ///< times the simulated pilot took over
+  double pilot_s = 0.0;          ///< [s] run time flown by the pilot
 };
 
 /// One flight; open() then run().
@@ -102,6 +117,13 @@ class SimFlight {
   void publish_state(bool flying);
   void write_row();
   void take_navigation();
+  void start_emulator();
+  void stop_emulator();
+  bool chaos() const { return !options_.chaos_fifo.empty() || !options_.chaos_report.empty(); }
+  double since_start_s() const;
+  void apply_chaos(const ChaosCommand& c, double t_s);
+  void lift_chaos(double t_s);
+  void write_chaos_report(const FlightReport& report) const;
 
   sim::Scenario scenario_;
   firmware::FirmwareConfig firmware_config_;
@@ -115,6 +137,7 @@ class SimFlight {
 
   serial::PseudoTerminal link_pty_;
   std::unique_ptr<firmware::host::FdSciPort> link_sci_;
+  std::unique_ptr<FaultyLinkPort> faulty_link_;  // chaos: link_sci_ behind the injector
   serial::SerialPort laser_port_;  // standalone: the firmware's end of the URG pty
   std::unique_ptr<firmware::host::FdSciPort> laser_sci_;
   uint32_t navigated_seen_ = 0;  // standalone: app scans_navigated already judged
@@ -128,6 +151,17 @@ class SimFlight {
   std::thread emulator_thread_;
   std::atomic<bool> emulator_done_{false};
   std::atomic<int> emulator_code_{0};
+  uint64_t scans_before_ = 0;  // scans of emulators stopped by a hang-up
+
+  // Chaos flights.
+  std::chrono::steady_clock::time_point chaos_epoch_;
+  ChaosControl control_;
+  std::unique_ptr<ChaosMonitor> monitor_;
+  std::unique_ptr<PilotModel> pilot_;
+  bool laser_down_ = false;
+  double laser_back_s_ = 0.0;
+  double noise_end_s_ = -1.0;
+  double link_fault_end_s_ = -1.0;
 
   std::unique_ptr<dds::Node> node_;
   dds::Writer<pasillo::msg::SimStatePubSubType>* state_writer_ = nullptr;

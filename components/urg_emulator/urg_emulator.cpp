@@ -416,7 +416,7 @@ void UrgEmulator::reply_scan(const scip::Command& echo) {
     return;
   }
   ++stats_.scans_sent;
-  if (chance(options_.corrupt_rate)) {
+  if (chance(line_noise_.load() ? 0.5 : options_.corrupt_rate)) {
     // Lines: echo, status, timestamp, data..., empty. Spoil one data line's checksum.
     std::vector<std::size_t> line_ends;
     for (std::size_t i = 0; i < n; ++i) {
@@ -504,13 +504,14 @@ void UrgEmulator::enqueue(const uint8_t* data, std::size_t n) {
   const Clock::time_point now = Clock::now();
   if (queued() == 0 && next_byte_time_ < now) next_byte_time_ = now;
   const std::size_t before = tx_.size();
-  if (chance(options_.garbage_rate)) {
+  if (chance(line_noise_.load() ? 1.0 : options_.garbage_rate)) {
     const std::size_t count = 1u + static_cast<std::size_t>(rng_() % 16u);
     for (std::size_t i = 0; i < count; ++i) tx_.push_back(static_cast<uint8_t>(rng_() & 0xFFu));
     ++stats_.garbage_inserts;
   }
+  const double drop_rate = line_noise_.load() ? 0.01 : options_.drop_rate;
   for (std::size_t i = 0; i < n; ++i) {
-    if (chance(options_.drop_rate)) {
+    if (chance(drop_rate)) {
       ++stats_.bytes_dropped;
       continue;
     }

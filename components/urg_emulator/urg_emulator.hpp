@@ -4,6 +4,7 @@
 #ifndef PASILLO_COMPONENTS_URG_EMULATOR_URG_EMULATOR_HPP
 #define PASILLO_COMPONENTS_URG_EMULATOR_URG_EMULATOR_HPP
 
+#include <atomic>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -86,6 +87,9 @@ class UrgEmulator {
   uint32_t baud() const { return baud_; }
   /// Counters.
   const UrgEmulatorStats& stats() const { return stats_; }
+  /// A burst of line noise while on (any thread): random bytes before every reply, 1 % of
+  /// the bytes lost and a bad checksum in half the scans (the chaos flights' fault).
+  void set_line_noise(bool on) { line_noise_.store(on); }
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -150,6 +154,7 @@ class UrgEmulator {
     uint64_t end_mark;
     uint32_t sensor_ms;
   };
+  std::atomic<bool> line_noise_{false};
   std::FILE* timing_log_ = nullptr;
   std::deque<FrameEnd> frame_ends_;
 };
