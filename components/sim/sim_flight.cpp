@@ -235,10 +235,11 @@ void SimFlight::write_chaos_report(const FlightReport& report) const {
   const ChaosFindings& c = monitor_->findings();
   const LinkFaultStats& l = faulty_link_->stats();
   std::fprintf(f,
-               "findings fresh=%u old=%u foreign=%u outages=%u late_neutral=%u "
+               "findings fresh=%u old=%u foreign=%u outages=%u late_neutral=%u already_neutral=%u "
                "pilot_takeovers=%u pilot_s=%.2f corrupted=%llu dropped=%llu duplicated=%llu "
                "silenced=%llu\n",
                c.fresh_commands, c.old_commands, c.foreign_pulses, c.outages, c.late_neutral,
+               c.already_neutral,
                report.pilot_takeovers, report.pilot_s, static_cast<unsigned long long>(l.corrupted),
                static_cast<unsigned long long>(l.dropped),
                static_cast<unsigned long long>(l.duplicated),

@@ -50,13 +50,16 @@ CLI::App* add_chaos_command(CLI::App& app, ChaosOptions* o) {
                 "start at this flight of the schedule (replays one: --first-flight N --flights 1)")
       ->check(CLI::NonNegativeNumber);
   c->add_option("--families", o->families,
-                "scenario families flown in turn (default gallery,pipe,t_junction,l_corner,cross)")
+                "scenario families flown in turn (default gallery,pipe,t_junction,l_corner,cross,"
+                "gap,two_obstacles)")
       ->delimiter(',');
   c->add_option("--variant-seeds", o->variant_seeds, "scenario seeds drawn from (default 1..20)")
       ->delimiter(',');
   c->add_option("--kinds", o->kinds, "fault kinds drawn from (default all; see --list-kinds)")
       ->delimiter(',');
   c->add_flag("--list-kinds", o->list_kinds, "print the fault kinds and exit");
+  c->add_flag("--no-faults", o->no_faults,
+              "fly the same scenarios and seeds without injecting (a baseline for a failure)");
   c->add_flag("--no-viewer", o->no_viewer, "no viewer process (viewer faults are skipped)");
   c->add_option("--pilot-reaction-s", o->pilot_reaction_s,
                 "the simulated pilot's reaction time [s] (default 1)")
@@ -91,9 +94,10 @@ int run_chaos(const ChaosOptions& o) {
   s.seed = o.seed;
   s.flights = o.first_flight + o.flights;
   s.faults_per_flight = o.faults_per_flight;
-  s.families = o.families.empty() ? std::vector<std::string>{"gallery", "pipe", "t_junction",
-                                                             "l_corner", "cross"}
-                                  : o.families;
+  s.families = o.families.empty()
+                   ? std::vector<std::string>{"gallery", "pipe",  "t_junction",   "l_corner",
+                                              "cross",   "gap",   "two_obstacles"}
+                   : o.families;
   s.variant_seeds = o.variant_seeds;
   s.kinds = o.kinds.empty() ? chaos::all_fault_kinds() : o.kinds;
   std::vector<chaos::FlightPlan> plans;
@@ -102,6 +106,9 @@ int run_chaos(const ChaosOptions& o) {
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "pasillo chaos: --kinds: %s\n", e.what());
     return 2;
+  }
+  if (o.no_faults) {
+    for (chaos::FlightPlan& p : plans) p.faults.clear();
   }
   chaos::FlightEnvironment env;
   env.bin_dir = program_dir();

@@ -20,7 +20,8 @@ struct ChaosOptions {
   int flights = 3;                    ///< flights to fly
   int faults_per_flight = 3;          ///< faults in each flight
   int first_flight = 0;               ///< replay from this flight index (same schedule)
-  std::vector<std::string> families;  ///< default: gallery, pipe, t_junction, l_corner, cross
+  /// default: gallery, pipe, t_junction, l_corner, cross, gap, two_obstacles
+  std::vector<std::string> families;
   std::vector<uint64_t> variant_seeds;  ///< scenario seeds drawn from (default 1..20)
   std::vector<std::string> kinds;       ///< fault kinds (default: all)
   bool no_viewer = false;               ///< no viewer process
@@ -34,6 +35,7 @@ struct ChaosOptions {
   std::string source_dir;               ///< checkout ("" : $PASILLO_SOURCE_DIR, else the build's)
   bool no_netns = false;                ///< stay in the caller's network namespace (no DDS faults)
   bool list_kinds = false;              ///< print the fault kinds and exit
+  bool no_faults = false;               ///< fly the schedule's scenarios without its faults
 };
 
 /// Adds `chaos` to app; returns the subcommand (selected when parsed).

@@ -44,8 +44,8 @@ std::string loss_rules(int percent) {
   return "table inet pasillo_chaos {\n"
          "  chain out {\n"
          "    type filter hook output priority 0; policy accept;\n"
-         "    meta l4proto udp numgen random mod 100 < " +
-         std::to_string(percent) +
+         "    meta l4proto udp " +
+         (percent >= 100 ? std::string() : "numgen random mod 100 < " + std::to_string(percent)) +
          " counter drop\n"
          "  }\n"
          "}\n";

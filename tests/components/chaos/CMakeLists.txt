@@ -1,0 +1,21 @@
+# Chaos flights: the sim's referee, pilot, link injector and control lines (unit),
+# the harness's schedule and report (unit), and `pasillo chaos` itself: a short run
+# of real flights under faults (label "chaos": ctest -L chaos; docs/RELIABILITY.md).
+find_package(nlohmann_json 3 REQUIRED)
+pasillo_add_test(test_chaos_monitor SOURCES test_chaos_monitor.cpp LIBS pasillo_sim_coupling)
+pasillo_add_test(test_chaos_schedule SOURCES test_chaos_schedule.cpp
+  LIBS pasillo_cli_chaos nlohmann_json::nlohmann_json)
+
+# The short chaos run: 3 flights of the gallery (seed 3) and the pipe, 3 faults each, from a
+# fixed schedule seed; bounds from the measured distribution (docs/RELIABILITY.md).
+add_test(NAME chaos_flights_short
+  COMMAND $<TARGET_FILE:pasillo> chaos --seed 11 --flights 3 --faults-per-flight 3
+    --families gallery,pipe --variant-seeds 3
+    --recovery-bound-s 12 --neutral-bound-ms 300
+    --json ${CMAKE_BINARY_DIR}/chaos_flights_short.json
+    --logs ${CMAKE_BINARY_DIR}/chaos_flights_short_logs
+    --source-dir ${PROJECT_SOURCE_DIR})
+set_tests_properties(chaos_flights_short PROPERTIES LABELS "chaos" TIMEOUT 400
+  RUN_SERIAL TRUE)
+add_custom_target(chaos_programs DEPENDS pasillo pasillo-sim pasillo-laser pasillo-filter
+  pasillo-navigator pasillo-gateway pasillo-viewer)
