@@ -29,6 +29,8 @@ std::string program_dir() {
   return path.substr(0, path.find_last_of('/'));
 }
 
+void on_stop_signal(int) { chaos::request_stop(); }
+
 std::string source_dir(const ChaosOptions& o) {
   if (!o.source_dir.empty()) return o.source_dir;
   if (const char* env = std::getenv("PASILLO_SOURCE_DIR")) return env;
@@ -134,12 +136,18 @@ int run_chaos(const ChaosOptions& o) {
   // Orphans of a killed supervisor are reparented here, so that none outlives the run.
   ::prctl(PR_SET_CHILD_SUBREAPER, 1);
   ::signal(SIGPIPE, SIG_IGN);
+  struct sigaction stop = {};
+  stop.sa_handler = on_stop_signal;
+  sigemptyset(&stop.sa_mask);
+  ::sigaction(SIGINT, &stop, nullptr);
+  ::sigaction(SIGTERM, &stop, nullptr);
   chaos::Bounds bounds;
   bounds.neutral_s = o.neutral_bound_ms / 1e3;
   bounds.recovery_s = o.recovery_bound_s;
   std::vector<chaos::FlightResult> results;
   bool failed = false;
-  for (size_t i = static_cast<size_t>(o.first_flight); i < plans.size(); ++i) {
+  for (size_t i = static_cast<size_t>(o.first_flight); i < plans.size() && !chaos::stop_requested();
+       ++i) {
     std::fprintf(stderr, "pasillo chaos: flight %zu: %s seed %llu, %zu faults\n", i,
                  plans[i].family.c_str(), static_cast<unsigned long long>(plans[i].variant_seed),
                  plans[i].faults.size());

@@ -33,6 +33,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+volatile sig_atomic_t g_stop = 0;
+
 bool exists(const std::string& path) {
   struct stat st;
   return ::lstat(path.c_str(), &st) == 0;
@@ -280,7 +282,7 @@ void Flight::run() {
     const auto wait_end =
         Clock::now() + std::chrono::duration<double>(env_.wait_for_link_s + 10.0);
     bool started = false;
-    while (!started && Clock::now() < wait_end) {
+    while (!started && Clock::now() < wait_end && !stop_requested()) {
       if (wait_for(sim_pid_, 0.0, &sim_status_)) {
         sim_ended_ = true;
         break;
@@ -296,7 +298,7 @@ void Flight::run() {
       events_.push_back(Event{at, [this, i] { inject(i); }});
     }
     const auto hard_end = Clock::now() + std::chrono::seconds(600);
-    while (started && !sim_ended_) {
+    while (started && !sim_ended_ && !stop_requested()) {
       std::sort(events_.begin(), events_.end(),
                 [](const Event& a, const Event& b) { return a.at < b.at; });
       while (!events_.empty() && events_.front().at <= Clock::now()) {
@@ -316,6 +318,7 @@ void Flight::run() {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
   }
+  if (stop_requested()) error("interrupted");
   tidy_up();
   collect();
 }
@@ -402,6 +405,10 @@ void Flight::collect() {
 }
 
 }  // namespace
+
+void request_stop() { g_stop = 1; }
+
+bool stop_requested() { return g_stop != 0; }
 
 FlightResult fly(const FlightPlan& plan, const FlightEnvironment& env, const Bounds& bounds) {
   FlightResult result;

@@ -29,6 +29,11 @@ struct FlightEnvironment {
   bool keep_logs = false;      ///< keep the logs of passing flights too
 };
 
+/// Asks the flight in progress to stop (async-signal-safe: for a SIGINT/SIGTERM handler).
+void request_stop();
+/// True once request_stop() was called.
+bool stop_requested();
+
 /// Flies plan; never throws (problems are in FlightResult::errors).
 FlightResult fly(const FlightPlan& plan, const FlightEnvironment& env, const Bounds& bounds);
 

@@ -10,6 +10,7 @@ pasillo_add_test(test_chaos_schedule SOURCES test_chaos_schedule.cpp
 # fixed schedule seed; bounds from the measured distribution (docs/RELIABILITY.md).
 add_test(NAME chaos_flights_short
   COMMAND $<TARGET_FILE:pasillo> chaos --seed 11 --flights 3 --faults-per-flight 3
+    --kinds kill9:nav_active,stop:gateway,restart:laser,laser_hangup,laser_noise,link_duplicate,link_silence,dds_loss,supervisor_kill
     --families gallery,pipe --variant-seeds 3
     --recovery-bound-s 12 --neutral-bound-ms 300
     --json ${CMAKE_BINARY_DIR}/chaos_flights_short.json
