@@ -188,6 +188,19 @@ void GatewayNode::on_yaw_command(const pasillo::msg::YawCommand& msg,
     }
     return;
   }
+  bool in_order = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    in_order = order_.accept(setpoint.stamp_ms);
+  }
+  if (!in_order) {
+    const uint32_t n = ++commands_rejected_;
+    if (worth_logging(n - 1, n)) {
+      log_->warn("command_rejected reason=out_of_order source={} stamp_ms={} rejected_total={}",
+                 msg.source(), setpoint.stamp_ms, n);
+    }
+    return;
+  }
   ++commands_received_;
   const int32_t strength = strengths_.strength_of(info.publication_handle);
   {

@@ -22,6 +22,7 @@
 
 #include "components/common/dds/node.hpp"
 #include "components/common/serial/serial_port.hpp"
+#include "gateway/command_order.hpp"
 #include "gateway/gateway_config.hpp"
 #include "gateway/link_session.hpp"
 #include "gateway/signing_state_file.hpp"
@@ -94,6 +95,7 @@ class GatewayNode {
   std::deque<core::link::LaserAction> laser_mail_;
   std::atomic<uint32_t> commands_received_{0};
   std::atomic<uint32_t> commands_rejected_{0};
+  CommandOrder order_;  // under mutex_
   std::atomic<uint32_t> laser_rejected_{0};
   std::atomic<bool> stop_{false};
   int wake_fd_ = -1;

@@ -12,7 +12,8 @@ ChaosMonitor::ChaosMonitor(const ChaosMonitorConfig& config)
       last_fresh_pulse_us_(config.neutral_us),
       last_pulse_us_(config.neutral_us) {}
 
-void ChaosMonitor::on_setpoint(double t_s, uint32_t stamp_ms, bool navigator, uint16_t pulse_us) {
+void ChaosMonitor::on_setpoint(double t_s, uint32_t stamp_ms, bool navigator, uint16_t pulse_us,
+                               double age_s) {
   if (!navigator) {
     expected_pulse_us_ = config_.neutral_us;
     return;
@@ -22,6 +23,11 @@ void ChaosMonitor::on_setpoint(double t_s, uint32_t stamp_ms, bool navigator, ui
     if (stamp_ms != last_stamp_ms_) ++findings_.old_commands;
     return;
   }
+  if (age_s > config_.neutral_bound_s) {
+    ++findings_.stale_commands;
+    return;
+  }
+  findings_.command_age_s.push_back(age_s);
   any_fresh_ = true;
   last_stamp_ms_ = stamp_ms;
   last_fresh_s_ = t_s;

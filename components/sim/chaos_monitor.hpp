@@ -43,6 +43,8 @@ struct ChaosFindings {
   uint32_t foreign_pulses = 0;  ///< pulse changes to a value that is not the newest command's
   uint32_t fresh_commands = 0;  ///< fresh navigator set-points seen by the firmware
   uint32_t old_commands = 0;    ///< navigator set-points older than the newest seen (replays)
+  uint32_t stale_commands = 0;  ///< navigator set-points older than neutral_bound_s on arrival
+  std::vector<double> command_age_s;  ///< [s] age of every fresh command on arrival
   uint32_t outages = 0;         ///< times fresh commands stopped for steering_gap_s
   std::vector<FaultOutcome> faults;
 };
@@ -54,8 +56,11 @@ class ChaosMonitor {
   explicit ChaosMonitor(const ChaosMonitorConfig& config);
 
   /// A valid set-point reached the firmware at t_s: its command stamp [ms] (low 32 bits),
-  /// whether it is a navigator's (false: the gateway's neutral) and the pulse it asks [us].
-  void on_setpoint(double t_s, uint32_t stamp_ms, bool navigator, uint16_t pulse_us);
+  /// whether it is a navigator's (false: the gateway's neutral), the pulse it asks [us] and
+  /// its age [s] (now - stamp on the wall clock: the scan's age). A navigator set-point
+  /// older than neutral_bound_s is stale: like an older stamp, it must not move the pulse.
+  void on_setpoint(double t_s, uint32_t stamp_ms, bool navigator, uint16_t pulse_us,
+                   double age_s = 0.0);
   /// The firmware drives pulse_us [us] at t_s [s].
   void tick(double t_s, uint16_t pulse_us);
   /// A fault was injected at t_s, lifted at t_s + duration_s [s].

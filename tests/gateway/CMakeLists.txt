@@ -2,6 +2,7 @@
 # settings, one virtual radio in process; then the real processes on ptys.
 pasillo_add_test(test_gateway_link
   SOURCES test_setpoint_scheduler.cpp test_link_session.cpp test_link_session_signing.cpp
+    test_command_order.cpp
   LIBS pasillo_gateway_link)
 # The link library is free of DDS: its test binary needs no Fast DDS library.
 add_test(NAME gateway_link_without_dds

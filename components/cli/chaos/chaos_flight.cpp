@@ -378,6 +378,7 @@ void Flight::collect() {
         const double v = std::atof(word.substr(eq + 1).c_str());
         if (k == "foreign") r_.foreign_pulses = static_cast<uint32_t>(v);
         if (k == "old") r_.old_commands = static_cast<uint32_t>(v);
+        if (k == "stale") r_.stale_commands = static_cast<uint32_t>(v);
         if (k == "outages") r_.outages = static_cast<uint32_t>(v);
         if (k == "late_neutral") r_.late_neutral = static_cast<uint32_t>(v);
         if (k == "pilot_takeovers") r_.pilot_takeovers = static_cast<uint32_t>(v);
@@ -386,6 +387,9 @@ void Flight::collect() {
     } else if (word == "neutral") {
       double v = 0.0;
       if (in >> v) r_.neutral_latency_s.push_back(v);
+    } else if (word == "age") {
+      double v = 0.0;
+      if (in >> v) r_.command_age_s.push_back(v);
     } else if (word == "fault") {
       uint32_t id = 0;
       std::string kind;

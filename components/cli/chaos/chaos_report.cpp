@@ -75,6 +75,14 @@ std::vector<double> all_latencies(const std::vector<FlightResult>& flights) {
   return v;
 }
 
+std::vector<double> all_ages(const std::vector<FlightResult>& flights) {
+  std::vector<double> v;
+  for (const FlightResult& f : flights) {
+    v.insert(v.end(), f.command_age_s.begin(), f.command_age_s.end());
+  }
+  return v;
+}
+
 }  // namespace
 
 double percentile(std::vector<double> values, double p) {
@@ -97,7 +105,7 @@ std::vector<std::string> violations(const FlightResult& flight, const Bounds& bo
   }
   if (flight.foreign_pulses > 0) {
     v.push_back(std::to_string(flight.foreign_pulses) +
-                " pulse(s) from a command that was not the newest (stale, duplicated or "
+                " pulse(s) from a command that was not the newest fresh one (stale, replayed or "
                 "out of order)");
   }
   for (const FaultResult& r : flight.faults) {
@@ -156,6 +164,16 @@ std::string format_text(const std::vector<FlightResult>& flights, const Bounds& 
       << " outages): p50 " << fmt("%.1f", lat.p50 * 1e3) << " ms, p99 "
       << fmt("%.1f", lat.p99 * 1e3) << " ms, max " << fmt("%.1f", lat.max * 1e3) << " ms (bound "
       << fmt("%.0f", bounds.neutral_s * 1e3) << " ms)\n";
+  const Stats age = stats_of(all_ages(flights));
+  uint32_t stale = 0, old = 0;
+  for (const FlightResult& f : flights) {
+    stale += f.stale_commands;
+    old += f.old_commands;
+  }
+  out << "command age at the firmware (scan stamp -> arrival, " << age.n << " commands): p50 "
+      << fmt("%.1f", age.p50 * 1e3) << " ms, p99 " << fmt("%.1f", age.p99 * 1e3) << " ms, max "
+      << fmt("%.1f", age.max * 1e3) << " ms; stale (older than the bound) " << stale
+      << ", out of order " << old << "\n";
   out << "recovery (fault lifted -> steering again) per kind:\n";
   out << "  kind                 injected outages  p50[s]  p99[s]  max[s]  not-recovered  skipped\n";
   for (const auto& kv : by_kind(flights)) {
@@ -206,6 +224,8 @@ std::string format_json(const std::vector<FlightResult>& flights, const Bounds& 
                   {"late_neutral", f.late_neutral},
                   {"foreign_pulses", f.foreign_pulses},
                   {"old_commands", f.old_commands},
+                  {"stale_commands", f.stale_commands},
+                  {"command_age_s", stats_json(f.command_age_s)},
                   {"outages", f.outages},
                   {"pilot_takeovers", f.pilot_takeovers},
                   {"pilot_s", f.pilot_s},
@@ -231,6 +251,7 @@ std::string format_json(const std::vector<FlightResult>& flights, const Bounds& 
       {"goal_share", flights.empty() ? 0.0 : goals / static_cast<double>(flights.size())},
       {"collisions", collisions},
       {"neutral_latency_s", stats_json(all_latencies(flights))},
+      {"command_age_s", stats_json(all_ages(flights))},
       {"recovery_by_kind", kinds}};
   return j.dump(2) + "\n";
 }

@@ -36,7 +36,9 @@ struct FlightResult {
   std::vector<double> neutral_latency_s;  ///< [s] one per outage
   uint32_t late_neutral = 0;
   uint32_t foreign_pulses = 0;
-  uint32_t old_commands = 0;  ///< replayed navigator set-points the link delivered
+  uint32_t old_commands = 0;    ///< navigator set-points older than the newest (out of order)
+  uint32_t stale_commands = 0;  ///< navigator set-points older than the bound on arrival
+  std::vector<double> command_age_s;  ///< [s] age of each fresh command at the firmware
   uint32_t outages = 0;
   uint32_t pilot_takeovers = 0;
   double pilot_s = 0.0;

@@ -72,6 +72,18 @@ TEST(ChaosMonitor, AReplayedOlderCommandThatMovesThePulseIsForeign) {
   EXPECT_EQ(m.findings().old_commands, 1u);
 }
 
+TEST(ChaosMonitor, AStaleCommandIsNotFreshAndMustNotMoveThePulse) {
+  ChaosMonitor m(ChaosMonitorConfig{});
+  m.on_setpoint(0.0, 1000, true, 1600, 0.05);
+  m.tick(0.0, 1600);
+  m.on_setpoint(0.1, 1100, true, 1700, 2.8);  // a backlog command of a scan 2.8 s old
+  m.tick(0.1, 1700);                          // and the firmware followed it
+  EXPECT_EQ(m.findings().stale_commands, 1u);
+  EXPECT_EQ(m.findings().foreign_pulses, 1u);
+  ASSERT_EQ(m.findings().command_age_s.size(), 1u);
+  EXPECT_DOUBLE_EQ(m.findings().command_age_s[0], 0.05);
+}
+
 TEST(ChaosMonitor, RecoveryIsFromTheFaultsEndToTheNextFreshCommand) {
   ChaosMonitor m(ChaosMonitorConfig{});
   steer(&m, 0.0, 2.0);
