@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <string>
 
-#include "components/cli/commands.hpp"
 #include "components/cli/chaos/chaos_command.hpp"
+#include "components/cli/commands.hpp"
 #include "components/cli/config/config_command.hpp"
 #include "components/cli/launch/launch_command.hpp"
 

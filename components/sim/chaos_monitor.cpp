@@ -34,11 +34,27 @@ void ChaosMonitor::on_setpoint(double t_s, uint32_t stamp_ms, bool navigator, ui
   expected_pulse_us_ = pulse_us;
   last_fresh_pulse_us_ = pulse_us;
   ++findings_.fresh_commands;
+  if (!latency_pending_) stalled_ = false;
   if (!steering_) outage_ends(t_s);
   steering_ = true;
 }
 
+void ChaosMonitor::record_latency(double latency_s) {
+  if (stalled_) {
+    findings_.stalled_latency_s.push_back(latency_s);
+    return;
+  }
+  findings_.neutral_latency_s.push_back(latency_s);
+  if (latency_s > config_.neutral_bound_s) ++findings_.late_neutral;
+}
+
 void ChaosMonitor::tick(double t_s, uint16_t pulse_us) {
+  if (ticked_ && t_s - last_tick_s_ >= config_.stall_s) {
+    ++findings_.stalls;
+    stalled_ = true;
+  }
+  ticked_ = true;
+  last_tick_s_ = t_s;
   const bool neutral = pulse_us == config_.neutral_us;
   if (pulse_us != last_pulse_us_) {
     if (!neutral && pulse_us != expected_pulse_us_) ++findings_.foreign_pulses;
@@ -51,9 +67,7 @@ void ChaosMonitor::tick(double t_s, uint16_t pulse_us) {
   }
   if (latency_pending_ && neutral) {
     latency_pending_ = false;
-    const double latency = t_s - last_fresh_s_;
-    findings_.neutral_latency_s.push_back(latency);
-    if (latency > config_.neutral_bound_s) ++findings_.late_neutral;
+    record_latency(t_s - last_fresh_s_);
   }
   for (size_t i = 0; i < watch_.size(); ++i) {
     FaultOutcome& f = findings_.faults[i];
@@ -69,9 +83,7 @@ void ChaosMonitor::outage_begins(double t_s) {
   if (last_fresh_pulse_us_ == config_.neutral_us) {
     ++findings_.already_neutral;  // the last command itself asked for no yaw
   } else if (last_pulse_us_ == config_.neutral_us) {
-    const double latency = neutral_since_s_ > last_fresh_s_ ? neutral_since_s_ - last_fresh_s_ : 0.0;
-    findings_.neutral_latency_s.push_back(latency);
-    if (latency > config_.neutral_bound_s) ++findings_.late_neutral;
+    record_latency(neutral_since_s_ > last_fresh_s_ ? neutral_since_s_ - last_fresh_s_ : 0.0);
   } else {
     latency_pending_ = true;
   }
@@ -88,8 +100,7 @@ void ChaosMonitor::outage_begins(double t_s) {
 void ChaosMonitor::outage_ends(double t_s) {
   if (latency_pending_) {  // commands came back before the pulse ever went neutral
     latency_pending_ = false;
-    findings_.neutral_latency_s.push_back(t_s - last_fresh_s_);
-    ++findings_.late_neutral;
+    record_latency(t_s - last_fresh_s_);
   }
   for (size_t i = 0; i < watch_.size(); ++i) {
     FaultOutcome& f = findings_.faults[i];

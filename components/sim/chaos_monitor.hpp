@@ -20,6 +20,9 @@ struct ChaosMonitorConfig {
   double steering_gap_s = 0.3;   ///< [s] a fresh command at least this often: steering
   double grace_s = 1.0;          ///< [s] an outage starting this long after a fault's end is its
   uint16_t neutral_us = 1500;    ///< [us] the neutral pulse
+  /// [s] a gap between ticks this long: the simulator (and its firmware) was not scheduled;
+  /// an outage measured across one is reported apart, not judged
+  double stall_s = 0.05;
 };
 
 /// One injected fault and what it did to the steering.
@@ -38,14 +41,17 @@ struct ChaosFindings {
   /// [s] one per outage whose last command steered (a non-neutral pulse): that command's
   /// arrival -> the neutral pulse
   std::vector<double> neutral_latency_s;
-  uint32_t already_neutral = 0;           ///< outages whose last command asked for no yaw
-  uint32_t late_neutral = 0;              ///< outages whose latency exceeded the bound
+  uint32_t already_neutral = 0;  ///< outages whose last command asked for no yaw
+  /// [s] latencies measured across a stall of the simulator (an overloaded host): not judged
+  std::vector<double> stalled_latency_s;
+  uint32_t stalls = 0;          ///< gaps of stall_s or more between ticks
+  uint32_t late_neutral = 0;    ///< outages whose latency exceeded the bound
   uint32_t foreign_pulses = 0;  ///< pulse changes to a value that is not the newest command's
   uint32_t fresh_commands = 0;  ///< fresh navigator set-points seen by the firmware
   uint32_t old_commands = 0;    ///< navigator set-points older than the newest seen (replays)
   uint32_t stale_commands = 0;  ///< navigator set-points older than neutral_bound_s on arrival
   std::vector<double> command_age_s;  ///< [s] age of every fresh command on arrival
-  uint32_t outages = 0;         ///< times fresh commands stopped for steering_gap_s
+  uint32_t outages = 0;               ///< times fresh commands stopped for steering_gap_s
   std::vector<FaultOutcome> faults;
 };
 
@@ -92,6 +98,11 @@ class ChaosMonitor {
   double neutral_since_s_ = 0.0;
   bool steering_ = false;
   bool latency_pending_ = false;
+  bool ticked_ = false;
+  double last_tick_s_ = 0.0;
+  bool stalled_ = false;  // a stall since the last fresh command
+
+  void record_latency(double latency_s);
 };
 
 }  // namespace simproc

@@ -32,10 +32,10 @@ size_t FaultyLinkPort::spoil(uint8_t* bytes, size_t n) {
 }
 
 void FaultyLinkPort::observe(const uint8_t* bytes, size_t n) {
-  const uint32_t now_ms = static_cast<uint32_t>(
-      std::chrono::duration_cast<std::chrono::milliseconds>(
-          std::chrono::steady_clock::now().time_since_epoch())
-          .count());
+  const uint32_t now_ms =
+      static_cast<uint32_t>(std::chrono::duration_cast<std::chrono::milliseconds>(
+                                std::chrono::steady_clock::now().time_since_epoch())
+                                .count());
   for (size_t i = 0; i < n; ++i) {
     if (!parser_.feed(bytes[i], now_ms)) continue;
     const uint8_t* rf = nullptr;
@@ -61,9 +61,7 @@ size_t FaultyLinkPort::read(uint8_t* out, size_t capacity) {
     if (n == 0) return 0;
     switch (fault_) {
       case LinkFault::kNone: break;
-      case LinkFault::kSilence:
-        stats_.silenced += n;
-        return 0;
+      case LinkFault::kSilence: stats_.silenced += n; return 0;
       case LinkFault::kDuplicate:
         if (std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < 0.3) {
           replay_.insert(replay_.end(), out, out + n);

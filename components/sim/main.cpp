@@ -165,7 +165,8 @@ int main(int argc, char** argv) {
           r.status.outcome, r.status.success, r.status.time_s, r.status.distance_m,
           r.status.min_clearance_m, r.status.collision ? 1 : 0, r.status.progress,
           r.realtime_factor, r.wait_s, r.scans, r.setpoints, r.pwm_writes, r.watchdog_trips,
-          r.late_skips, r.pilot_takeovers, r.pilot_s, options.trajectory_path.empty() ? "-" : options.trajectory_path);
+          r.late_skips, r.pilot_takeovers, r.pilot_s,
+          options.trajectory_path.empty() ? "-" : options.trajectory_path);
       code = r.status.success ? 0 : 1;
     }
   } catch (const simproc::SetupError& e) {

@@ -100,23 +100,23 @@ void SimFlight::open() {
   firmware::hal::SciPort* link_port = link_sci_.get();
   if (chaos()) {
     chaos_epoch_ = std::chrono::steady_clock::now();
-    monitor_ = std::make_unique<ChaosMonitor>(ChaosMonitorConfig{
-        0.3, 0.3, 1.0, firmware_config_.pwm.neutral_us});
+    ChaosMonitorConfig monitor_config;
+    monitor_config.neutral_us = firmware_config_.pwm.neutral_us;
+    monitor_ = std::make_unique<ChaosMonitor>(monitor_config);
     faulty_link_ = std::make_unique<FaultyLinkPort>(
         *link_sci_, options_.seed * 7919u + 17u, [this](const core::link::Message& m) {
           const bool navigator =
               m.yaw_setpoint.situation != static_cast<uint8_t>(core::Situation::kNoValidData);
           // The stamp is the scan's, on this host's wall clock (low 32 bits of epoch ms).
-          const uint32_t wall_ms = static_cast<uint32_t>(
-              std::chrono::duration_cast<std::chrono::milliseconds>(
-                  std::chrono::system_clock::now().time_since_epoch())
-                  .count());
+          const uint32_t wall_ms =
+              static_cast<uint32_t>(std::chrono::duration_cast<std::chrono::milliseconds>(
+                                        std::chrono::system_clock::now().time_since_epoch())
+                                        .count());
           const double age_s =
               static_cast<double>(static_cast<int32_t>(wall_ms - m.yaw_setpoint.stamp_ms)) / 1e3;
-          monitor_->on_setpoint(since_start_s(), m.yaw_setpoint.stamp_ms, navigator,
-                                firmware::yaw_to_pulse_us(firmware_config_.pwm,
-                                                          m.yaw_setpoint.yaw_rad),
-                                age_s);
+          monitor_->on_setpoint(
+              since_start_s(), m.yaw_setpoint.stamp_ms, navigator,
+              firmware::yaw_to_pulse_us(firmware_config_.pwm, m.yaw_setpoint.yaw_rad), age_s);
         });
     link_port = faulty_link_.get();
     if (!options_.chaos_fifo.empty() && !control_.open(options_.chaos_fifo, &error)) {
@@ -145,7 +145,7 @@ void SimFlight::open() {
     laser_sci_ = std::make_unique<firmware::host::FdSciPort>(laser_port_.fd());
   }
   firmware::hal::Hal hal{&clock_, link_port, laser_sci_.get(), pwm_.get(),
-                         &gate_,  nullptr,         nullptr};
+                         &gate_,  nullptr,   nullptr};
   app_ = std::make_unique<firmware::App>(firmware_config_, hal);
   const core::ConfigCheck started = app_->start();
   if (!started.is_ok()) {
@@ -242,19 +242,20 @@ void SimFlight::write_chaos_report(const FlightReport& report) const {
   }
   const ChaosFindings& c = monitor_->findings();
   const LinkFaultStats& l = faulty_link_->stats();
-  std::fprintf(f,
-               "findings fresh=%u old=%u stale=%u foreign=%u outages=%u late_neutral=%u "
-               "already_neutral=%u "
-               "pilot_takeovers=%u pilot_s=%.2f corrupted=%llu dropped=%llu duplicated=%llu "
-               "silenced=%llu\n",
-               c.fresh_commands, c.old_commands, c.stale_commands, c.foreign_pulses, c.outages, c.late_neutral,
-               c.already_neutral,
-               report.pilot_takeovers, report.pilot_s, static_cast<unsigned long long>(l.corrupted),
-               static_cast<unsigned long long>(l.dropped),
-               static_cast<unsigned long long>(l.duplicated),
-               static_cast<unsigned long long>(l.silenced));
+  std::fprintf(
+      f,
+      "findings fresh=%u old=%u stale=%u foreign=%u outages=%u late_neutral=%u "
+      "already_neutral=%u stalls=%u late_skips=%llu "
+      "pilot_takeovers=%u pilot_s=%.2f corrupted=%llu dropped=%llu duplicated=%llu "
+      "silenced=%llu\n",
+      c.fresh_commands, c.old_commands, c.stale_commands, c.foreign_pulses, c.outages,
+      c.late_neutral, c.already_neutral, c.stalls,
+      static_cast<unsigned long long>(report.late_skips), report.pilot_takeovers, report.pilot_s,
+      static_cast<unsigned long long>(l.corrupted), static_cast<unsigned long long>(l.dropped),
+      static_cast<unsigned long long>(l.duplicated), static_cast<unsigned long long>(l.silenced));
   for (double v : c.neutral_latency_s) std::fprintf(f, "neutral %.4f\n", v);
   for (double v : c.command_age_s) std::fprintf(f, "age %.4f\n", v);
+  for (double v : c.stalled_latency_s) std::fprintf(f, "stalled_neutral %.4f\n", v);
   for (const FaultOutcome& o : c.faults) {
     std::fprintf(f, "fault %u %s %.3f %.3f %d %d %.4f\n", o.id, o.kind.c_str(), o.start_s, o.end_s,
                  o.outage ? 1 : 0, o.recovered ? 1 : 0, o.recovery_s);

@@ -138,7 +138,7 @@ class SimFlight {
   serial::PseudoTerminal link_pty_;
   std::unique_ptr<firmware::host::FdSciPort> link_sci_;
   std::unique_ptr<FaultyLinkPort> faulty_link_;  // chaos: link_sci_ behind the injector
-  serial::SerialPort laser_port_;  // standalone: the firmware's end of the URG pty
+  serial::SerialPort laser_port_;                // standalone: the firmware's end of the URG pty
   std::unique_ptr<firmware::host::FdSciPort> laser_sci_;
   uint32_t navigated_seen_ = 0;  // standalone: app scans_navigated already judged
   firmware::host::MonotonicClock clock_;

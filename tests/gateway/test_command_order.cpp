@@ -18,7 +18,7 @@ TEST(CommandOrder, AResumedOwnersBacklogIsRefused) {
   EXPECT_TRUE(order.accept(1200));   // nav_standby, scan 1200
   EXPECT_FALSE(order.accept(1010));  // nav_active resumes with its backlog of old scans
   EXPECT_FALSE(order.accept(1110));
-  EXPECT_TRUE(order.accept(1300));   // its first fresh scan
+  EXPECT_TRUE(order.accept(1300));  // its first fresh scan
   EXPECT_EQ(order.rejected(), 2u);
 }
 

@@ -29,7 +29,9 @@ std::string program_dir() {
   return path.substr(0, path.find_last_of('/'));
 }
 
-void on_stop_signal(int) { chaos::request_stop(); }
+void on_stop_signal(int) {
+  chaos::request_stop();
+}
 
 std::string source_dir(const ChaosOptions& o) {
   if (!o.source_dir.empty()) return o.source_dir;
@@ -97,8 +99,8 @@ int run_chaos(const ChaosOptions& o) {
   s.flights = o.first_flight + o.flights;
   s.faults_per_flight = o.faults_per_flight;
   s.families = o.families.empty()
-                   ? std::vector<std::string>{"gallery", "pipe",  "t_junction",   "l_corner",
-                                              "cross",   "gap",   "two_obstacles"}
+                   ? std::vector<std::string>{"gallery", "pipe", "t_junction",   "l_corner",
+                                              "cross",   "gap",  "two_obstacles"}
                    : o.families;
   s.variant_seeds = o.variant_seeds;
   s.kinds = o.kinds.empty() ? chaos::all_fault_kinds() : o.kinds;

@@ -16,26 +16,26 @@ namespace cli {
 
 /// Options of `pasillo chaos`.
 struct ChaosOptions {
-  uint64_t seed = 1;                  ///< the one seed of the schedule
-  int flights = 3;                    ///< flights to fly
-  int faults_per_flight = 3;          ///< faults in each flight
-  int first_flight = 0;               ///< replay from this flight index (same schedule)
+  uint64_t seed = 1;          ///< the one seed of the schedule
+  int flights = 3;            ///< flights to fly
+  int faults_per_flight = 3;  ///< faults in each flight
+  int first_flight = 0;       ///< replay from this flight index (same schedule)
   /// default: gallery, pipe, t_junction, l_corner, cross, gap, two_obstacles
   std::vector<std::string> families;
-  std::vector<uint64_t> variant_seeds;  ///< scenario seeds drawn from (default 1..20)
-  std::vector<std::string> kinds;       ///< fault kinds (default: all)
-  bool no_viewer = false;               ///< no viewer process
-  double pilot_reaction_s = 1.0;        ///< [s]
-  double time_limit_s = 0.0;            ///< [s] 0: the scenario's
-  double neutral_bound_ms = 300.0;      ///< [ms]
-  double recovery_bound_s = 15.0;       ///< [s]
-  std::string json_path;                ///< JSON report ("" : none)
+  std::vector<uint64_t> variant_seeds;               ///< scenario seeds drawn from (default 1..20)
+  std::vector<std::string> kinds;                    ///< fault kinds (default: all)
+  bool no_viewer = false;                            ///< no viewer process
+  double pilot_reaction_s = 1.0;                     ///< [s]
+  double time_limit_s = 0.0;                         ///< [s] 0: the scenario's
+  double neutral_bound_ms = 300.0;                   ///< [ms]
+  double recovery_bound_s = 15.0;                    ///< [s]
+  std::string json_path;                             ///< JSON report ("" : none)
   std::string logs_dir = "/tmp/pasillo-chaos-logs";  ///< logs of failed flights
-  bool keep_logs = false;               ///< keep every flight's logs
-  std::string source_dir;               ///< checkout ("" : $PASILLO_SOURCE_DIR, else the build's)
-  bool no_netns = false;                ///< stay in the caller's network namespace (no DDS faults)
-  bool list_kinds = false;              ///< print the fault kinds and exit
-  bool no_faults = false;               ///< fly the schedule's scenarios without its faults
+  bool keep_logs = false;                            ///< keep every flight's logs
+  std::string source_dir;   ///< checkout ("" : $PASILLO_SOURCE_DIR, else the build's)
+  bool no_netns = false;    ///< stay in the caller's network namespace (no DDS faults)
+  bool list_kinds = false;  ///< print the fault kinds and exit
+  bool no_faults = false;   ///< fly the schedule's scenarios without its faults
 };
 
 /// Adds `chaos` to app; returns the subcommand (selected when parsed).

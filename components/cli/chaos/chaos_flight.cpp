@@ -279,8 +279,7 @@ void Flight::run() {
   r_.outcome = "error";
   if (setup()) {
     // The flight clock starts when the sim says so (the chain is steering).
-    const auto wait_end =
-        Clock::now() + std::chrono::duration<double>(env_.wait_for_link_s + 10.0);
+    const auto wait_end = Clock::now() + std::chrono::duration<double>(env_.wait_for_link_s + 10.0);
     bool started = false;
     while (!started && Clock::now() < wait_end && !stop_requested()) {
       if (wait_for(sim_pid_, 0.0, &sim_status_)) {
@@ -379,6 +378,8 @@ void Flight::collect() {
         if (k == "foreign") r_.foreign_pulses = static_cast<uint32_t>(v);
         if (k == "old") r_.old_commands = static_cast<uint32_t>(v);
         if (k == "stale") r_.stale_commands = static_cast<uint32_t>(v);
+        if (k == "stalls") r_.stalls = static_cast<uint32_t>(v);
+        if (k == "late_skips") r_.late_skips = static_cast<uint32_t>(v);
         if (k == "outages") r_.outages = static_cast<uint32_t>(v);
         if (k == "late_neutral") r_.late_neutral = static_cast<uint32_t>(v);
         if (k == "pilot_takeovers") r_.pilot_takeovers = static_cast<uint32_t>(v);
@@ -387,6 +388,9 @@ void Flight::collect() {
     } else if (word == "neutral") {
       double v = 0.0;
       if (in >> v) r_.neutral_latency_s.push_back(v);
+    } else if (word == "stalled_neutral") {
+      double v = 0.0;
+      if (in >> v) r_.stalled_latency_s.push_back(v);
     } else if (word == "age") {
       double v = 0.0;
       if (in >> v) r_.command_age_s.push_back(v);
@@ -410,9 +414,13 @@ void Flight::collect() {
 
 }  // namespace
 
-void request_stop() { g_stop = 1; }
+void request_stop() {
+  g_stop = 1;
+}
 
-bool stop_requested() { return g_stop != 0; }
+bool stop_requested() {
+  return g_stop != 0;
+}
 
 FlightResult fly(const FlightPlan& plan, const FlightEnvironment& env, const Bounds& bounds) {
   FlightResult result;

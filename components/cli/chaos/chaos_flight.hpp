@@ -18,15 +18,15 @@ namespace chaos {
 
 /// Where things are and how a flight runs.
 struct FlightEnvironment {
-  std::string bin_dir;         ///< the pasillo programs (the folder of `pasillo`)
-  std::string source_dir;      ///< checkout: sim/scenarios, deploy/launch, deploy/config
-  std::string logs_dir;        ///< a failed flight's logs are kept under it ("" : /tmp)
-  bool viewer = true;          ///< run the headless viewer
+  std::string bin_dir;            ///< the pasillo programs (the folder of `pasillo`)
+  std::string source_dir;         ///< checkout: sim/scenarios, deploy/launch, deploy/config
+  std::string logs_dir;           ///< a failed flight's logs are kept under it ("" : /tmp)
+  bool viewer = true;             ///< run the headless viewer
   double pilot_reaction_s = 1.0;  ///< [s]
-  double time_limit_s = 0.0;   ///< [s] 0: the scenario's
+  double time_limit_s = 0.0;      ///< [s] 0: the scenario's
   double wait_for_link_s = 60.0;  ///< [s] chain start-up allowance
-  NetCapabilities net;         ///< what the DDS faults may use
-  bool keep_logs = false;      ///< keep the logs of passing flights too
+  NetCapabilities net;            ///< what the DDS faults may use
+  bool keep_logs = false;         ///< keep the logs of passing flights too
 };
 
 /// Asks the flight in progress to stop (async-signal-safe: for a SIGINT/SIGTERM handler).

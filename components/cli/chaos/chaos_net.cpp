@@ -89,8 +89,7 @@ bool start_net_fault(const std::string& kind, std::string* error) {
   if (kind == "dds_loss") rc = run_command({"nft", "-f", "-"}, loss_rules(30));
   if (kind == "dds_blackout") rc = run_command({"nft", "-f", "-"}, loss_rules(100));
   if (kind == "dds_delay") {
-    rc = run_command(
-        {"tc", "qdisc", "add", "dev", "lo", "root", "netem", "delay", "80ms", "20ms"});
+    rc = run_command({"tc", "qdisc", "add", "dev", "lo", "root", "netem", "delay", "80ms", "20ms"});
   }
   if (kind == "dds_reorder") {
     rc = run_command({"tc", "qdisc", "add", "dev", "lo", "root", "netem", "delay", "50ms",

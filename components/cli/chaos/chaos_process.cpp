@@ -31,8 +31,7 @@ std::vector<char*> c_argv(const std::vector<std::string>& argv) {
 
 }  // namespace
 
-pid_t spawn(const std::vector<std::string>& argv, const std::string& log_path,
-            std::string* error) {
+pid_t spawn(const std::vector<std::string>& argv, const std::string& log_path, std::string* error) {
   const int log = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (log < 0) {
     *error = log_path + ": " + std::strerror(errno);

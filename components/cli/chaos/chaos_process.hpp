@@ -16,8 +16,7 @@ namespace chaos {
 
 /// Starts argv (argv[0] a path) in its own process group, stdout and stderr appended to
 /// log_path; the pid, or -1 with *error.
-pid_t spawn(const std::vector<std::string>& argv, const std::string& log_path,
-            std::string* error);
+pid_t spawn(const std::vector<std::string>& argv, const std::string& log_path, std::string* error);
 /// Runs argv (looked up in PATH) to completion with `input` on its stdin and its output
 /// discarded; the exit status, or -1 if it could not run.
 int run_command(const std::vector<std::string>& argv, const std::string& input = "");

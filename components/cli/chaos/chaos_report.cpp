@@ -114,9 +114,9 @@ std::vector<std::string> violations(const FlightResult& flight, const Bounds& bo
       v.push_back("fault " + std::to_string(r.planned.id) + " " + r.planned.kind +
                   ": not steering again before the flight ended");
     } else if (r.recovery_s > bounds.recovery_s) {
-      v.push_back("fault " + std::to_string(r.planned.id) + " " + r.planned.kind +
-                  ": recovery " + fmt("%.2f", r.recovery_s) + " s (bound " +
-                  fmt("%.1f", bounds.recovery_s) + " s)");
+      v.push_back("fault " + std::to_string(r.planned.id) + " " + r.planned.kind + ": recovery " +
+                  fmt("%.2f", r.recovery_s) + " s (bound " + fmt("%.1f", bounds.recovery_s) +
+                  " s)");
     }
   }
   for (const std::string& l : flight.leftovers) v.push_back("left behind: " + l);
@@ -136,8 +136,8 @@ std::string format_text(const std::vector<FlightResult>& flights, const Bounds& 
     out << "flight " << f.plan.index << " " << f.plan.family << " seed " << f.plan.variant_seed
         << ": " << f.outcome << " t=" << fmt("%.1f", f.time_s) << " s, min clearance "
         << fmt("%.3f", f.min_clearance_m) << " m, outages " << f.outages << ", pilot "
-        << f.pilot_takeovers << "x " << fmt("%.1f", f.pilot_s) << " s, "
-        << (v.empty() ? "PASS" : "FAIL") << "\n";
+        << f.pilot_takeovers << "x " << fmt("%.1f", f.pilot_s) << " s, sim stalls " << f.stalls
+        << ", " << (v.empty() ? "PASS" : "FAIL") << "\n";
     for (const FaultResult& r : f.faults) {
       out << "  fault " << r.planned.id << " " << r.planned.kind << " at "
           << fmt("%.1f", r.planned.at_s) << " s for " << fmt("%.1f", r.planned.duration_s)
@@ -160,10 +160,16 @@ std::string format_text(const std::vector<FlightResult>& flights, const Bounds& 
       << " failed; goal " << goals << "/" << flights.size() << " ("
       << fmt("%.1f", flights.empty() ? 0.0 : 100.0 * goals / static_cast<double>(flights.size()))
       << " %), collisions " << collisions << "\n";
-  out << "neutral latency (last command -> neutral pulse, " << lat.n
-      << " outages): p50 " << fmt("%.1f", lat.p50 * 1e3) << " ms, p99 "
-      << fmt("%.1f", lat.p99 * 1e3) << " ms, max " << fmt("%.1f", lat.max * 1e3) << " ms (bound "
-      << fmt("%.0f", bounds.neutral_s * 1e3) << " ms)\n";
+  out << "neutral latency (last command -> neutral pulse, " << lat.n << " outages): p50 "
+      << fmt("%.1f", lat.p50 * 1e3) << " ms, p99 " << fmt("%.1f", lat.p99 * 1e3) << " ms, max "
+      << fmt("%.1f", lat.max * 1e3) << " ms (bound " << fmt("%.0f", bounds.neutral_s * 1e3)
+      << " ms)\n";
+  size_t stalled = 0;
+  for (const FlightResult& f : flights) stalled += f.stalled_latency_s.size();
+  if (stalled > 0) {
+    out << "  (" << stalled
+        << " outage(s) measured across a stall of the simulator, an overloaded host: not judged)\n";
+  }
   const Stats age = stats_of(all_ages(flights));
   uint32_t stale = 0, old = 0;
   for (const FlightResult& f : flights) {
@@ -175,7 +181,8 @@ std::string format_text(const std::vector<FlightResult>& flights, const Bounds& 
       << fmt("%.1f", age.max * 1e3) << " ms; stale (older than the bound) " << stale
       << ", out of order " << old << "\n";
   out << "recovery (fault lifted -> steering again) per kind:\n";
-  out << "  kind                 injected outages  p50[s]  p99[s]  max[s]  not-recovered  skipped\n";
+  out << "  kind                 injected outages  p50[s]  p99[s]  max[s]  not-recovered  "
+         "skipped\n";
   for (const auto& kv : by_kind(flights)) {
     const Stats s = stats_of(kv.second.recovery_s);
     char line[200];
@@ -225,6 +232,9 @@ std::string format_json(const std::vector<FlightResult>& flights, const Bounds& 
                   {"foreign_pulses", f.foreign_pulses},
                   {"old_commands", f.old_commands},
                   {"stale_commands", f.stale_commands},
+                  {"stalled_neutral_latency_s", f.stalled_latency_s},
+                  {"sim_stalls", f.stalls},
+                  {"sim_late_skips", f.late_skips},
                   {"command_age_s", stats_json(f.command_age_s)},
                   {"outages", f.outages},
                   {"pilot_takeovers", f.pilot_takeovers},

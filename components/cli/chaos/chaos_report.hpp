@@ -35,9 +35,13 @@ struct FlightResult {
   double min_clearance_m = 0.0;
   std::vector<double> neutral_latency_s;  ///< [s] one per outage
   uint32_t late_neutral = 0;
+  /// [s] latencies measured while the simulator stalled (host overloaded): reported, not judged
+  std::vector<double> stalled_latency_s;
+  uint32_t stalls = 0;      ///< the simulator's loop gaps of 50 ms or more
+  uint32_t late_skips = 0;  ///< the simulator fell 0.5 s behind
   uint32_t foreign_pulses = 0;
-  uint32_t old_commands = 0;    ///< navigator set-points older than the newest (out of order)
-  uint32_t stale_commands = 0;  ///< navigator set-points older than the bound on arrival
+  uint32_t old_commands = 0;          ///< navigator set-points older than the newest (out of order)
+  uint32_t stale_commands = 0;        ///< navigator set-points older than the bound on arrival
   std::vector<double> command_age_s;  ///< [s] age of each fresh command at the firmware
   uint32_t outages = 0;
   uint32_t pilot_takeovers = 0;

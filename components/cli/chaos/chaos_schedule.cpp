@@ -13,7 +13,8 @@ namespace chaos {
 
 namespace {
 
-const char* const kTargets[] = {"laser", "filter", "nav_active", "nav_standby", "gateway", "viewer"};
+const char* const kTargets[] = {"laser",       "filter",  "nav_active",
+                                "nav_standby", "gateway", "viewer"};
 const char* const kActions[] = {"kill9", "stop", "restart"};
 
 double uniform(std::mt19937_64& rng, double lo, double hi) {
@@ -41,8 +42,8 @@ const std::vector<std::string>& all_fault_kinds() {
       for (const char* target : kTargets) k.push_back(std::string(action) + ":" + target);
     }
     for (const char* s : {"laser_hangup", "laser_noise", "link_corrupt", "link_drop",
-                          "link_duplicate", "link_silence", "dds_loss", "dds_blackout",
-                          "dds_delay", "dds_reorder", "supervisor_kill", "supervisor_restart"}) {
+                          "link_duplicate", "link_silence", "dds_loss", "dds_blackout", "dds_delay",
+                          "dds_reorder", "supervisor_kill", "supervisor_restart"}) {
       k.push_back(s);
     }
     return k;

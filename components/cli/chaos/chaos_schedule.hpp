@@ -39,12 +39,12 @@ struct FlightPlan {
 
 /// How the run is drawn.
 struct ScheduleOptions {
-  uint64_t seed = 1;                  ///< the one seed
-  int flights = 3;                    ///< flights to plan
-  int faults_per_flight = 3;          ///< faults in each flight
-  double first_fault_s = 4.0;         ///< [s] first fault this long after the start (+ 0..1 s)
-  double spacing_s = 8.0;             ///< [s] between fault starts (+ 0..2 s)
-  std::vector<std::string> families;  ///< flown in turn
+  uint64_t seed = 1;                    ///< the one seed
+  int flights = 3;                      ///< flights to plan
+  int faults_per_flight = 3;            ///< faults in each flight
+  double first_fault_s = 4.0;           ///< [s] first fault this long after the start (+ 0..1 s)
+  double spacing_s = 8.0;               ///< [s] between fault starts (+ 0..2 s)
+  std::vector<std::string> families;    ///< flown in turn
   std::vector<uint64_t> variant_seeds;  ///< drawn from (empty: 1..20)
   std::vector<std::string> kinds;       ///< drawn from, every kind before any repeats
 };

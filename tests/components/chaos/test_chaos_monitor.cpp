@@ -50,6 +50,21 @@ TEST(ChaosMonitor, APulseHeldPastTheBoundIsLate) {
   EXPECT_EQ(m.findings().late_neutral, 1u);
 }
 
+TEST(ChaosMonitor, AnOutageAcrossAStallOfTheSimulatorIsReportedApart) {
+  ChaosMonitor m(ChaosMonitorConfig{});
+  steer(&m, 0.0, 1.0);
+  m.tick(1.0, 1600);
+  m.tick(1.6, 1600);  // the simulated firmware was not scheduled for 0.6 s
+  m.tick(1.602, kNeutral);
+  EXPECT_TRUE(m.findings().neutral_latency_s.empty());
+  ASSERT_EQ(m.findings().stalled_latency_s.size(), 1u);
+  EXPECT_EQ(m.findings().late_neutral, 0u);
+  EXPECT_EQ(m.findings().stalls, 1u);
+  steer(&m, 2.0, 3.0);  // a fresh command: the next outage is judged again
+  for (double t = 3.0; t < 3.5; t += 0.002) m.tick(t, t < 3.17 ? 1600 : kNeutral);
+  EXPECT_EQ(m.findings().neutral_latency_s.size(), 1u);
+}
+
 TEST(ChaosMonitor, AnOutageAfterANeutralCommandHasNoLatency) {
   ChaosMonitor m(ChaosMonitorConfig{});
   steer(&m, 0.0, 1.0, kNeutral);
@@ -186,9 +201,8 @@ std::vector<uint8_t> setpoint_frame(uint32_t stamp_ms) {
 TEST(FaultyLinkPort, TapsEverySetpointAndSilenceSwallowsBothWays) {
   BytesPort inner;
   std::vector<uint32_t> stamps;
-  FaultyLinkPort port(inner, 1, [&](const core::link::Message& m) {
-    stamps.push_back(m.yaw_setpoint.stamp_ms);
-  });
+  FaultyLinkPort port(
+      inner, 1, [&](const core::link::Message& m) { stamps.push_back(m.yaw_setpoint.stamp_ms); });
   inner.in = setpoint_frame(42);
   uint8_t buf[256];
   EXPECT_GT(port.read(buf, sizeof buf), 0u);
