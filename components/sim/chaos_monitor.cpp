@@ -133,7 +133,10 @@ void ChaosMonitor::on_fault(uint32_t id, const std::string& kind, double t_s, do
 void ChaosMonitor::finish(double t_s) {
   for (size_t i = 0; i < watch_.size(); ++i) {
     FaultOutcome& f = findings_.faults[i];
-    if (watch_[i].state == FaultState::kInOutage) {
+    if (watch_[i].state == FaultState::kInOutage && t_s <= f.end_s + config_.grace_s) {
+      f.recovered = true;  // the flight ended during the fault's outage: nothing to judge
+      f.recovery_s = -1.0;
+    } else if (watch_[i].state == FaultState::kInOutage) {
       f.recovered = false;
       f.recovery_s = t_s - f.end_s;
     } else if (watch_[i].state == FaultState::kWatching) {

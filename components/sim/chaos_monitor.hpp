@@ -29,11 +29,13 @@ struct ChaosMonitorConfig {
 struct FaultOutcome {
   uint32_t id = 0;
   std::string kind;
-  double start_s = 0.0;     ///< [s] injected (monitor clock)
-  double end_s = 0.0;       ///< [s] lifted (= start for a kill or a restart)
-  bool outage = false;      ///< the chain stopped steering because of it
-  bool recovered = false;   ///< steering again after the outage
-  double recovery_s = 0.0;  ///< [s] fault lifted -> the first fresh command after the outage
+  double start_s = 0.0;    ///< [s] injected (monitor clock)
+  double end_s = 0.0;      ///< [s] lifted (= start for a kill or a restart)
+  bool outage = false;     ///< the chain stopped steering because of it
+  bool recovered = false;  ///< steering again after the outage
+  /// [s] fault lifted -> the first fresh command after the outage; -1 when the flight ended
+  /// during the outage before the fault's end + grace (not judged)
+  double recovery_s = 0.0;
 };
 
 /// What the monitor found.

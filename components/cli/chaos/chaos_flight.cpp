@@ -404,7 +404,8 @@ void Flight::collect() {
       FaultResult& fr = r_.faults[by_id[id]];
       fr.outage = outage != 0;
       fr.recovered = recovered != 0;
-      fr.recovery_s = recovery;
+      fr.cut_short = recovery < 0.0;
+      fr.recovery_s = fr.cut_short ? 0.0 : recovery;
     }
   }
   if (!r_.outcome.empty() && r_.outcome != "error" && !exists(run_dir_ + "/report.txt")) {

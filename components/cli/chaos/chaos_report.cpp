@@ -59,7 +59,7 @@ std::map<std::string, KindFigures> by_kind(const std::vector<FlightResult>& flig
       if (r.outage) ++k.outages;
       if (!r.recovered) {
         ++k.not_recovered;
-      } else if (r.outage) {
+      } else if (r.outage && !r.cut_short) {
         k.recovery_s.push_back(r.recovery_s);
       }
     }
@@ -146,6 +146,8 @@ std::string format_text(const std::vector<FlightResult>& flights, const Bounds& 
         out << "not injected" << (r.skipped.empty() ? " (flight over)" : " (" + r.skipped + ")");
       } else if (!r.outage) {
         out << "masked (kept steering)";
+      } else if (r.cut_short) {
+        out << "the flight ended during its outage";
       } else {
         out << (r.recovered ? "steering again after " + fmt("%.2f", r.recovery_s) + " s"
                             : std::string("NOT recovered"));
@@ -217,7 +219,8 @@ std::string format_json(const std::vector<FlightResult>& flights, const Bounds& 
                         {"skipped", r.skipped},
                         {"outage", r.outage},
                         {"recovered", r.recovered},
-                        {"recovery_s", r.recovery_s}});
+                        {"recovery_s", r.recovery_s},
+                        {"cut_short", r.cut_short}});
     }
     fl.push_back({{"index", f.plan.index},
                   {"family", f.plan.family},

@@ -23,6 +23,7 @@ struct FaultResult {
   bool outage = false;      ///< the chain stopped steering because of it
   bool recovered = false;   ///< steering again afterwards
   double recovery_s = 0.0;  ///< [s] fault lifted -> steering again (0 when masked)
+  bool cut_short = false;   ///< the flight ended during the fault's outage (not judged)
 };
 
 /// One flight.

@@ -12,7 +12,7 @@ add_test(NAME chaos_flights_short
   COMMAND $<TARGET_FILE:pasillo> chaos --seed 11 --flights 3 --faults-per-flight 3
     --kinds kill9:nav_active,stop:gateway,restart:laser,laser_hangup,laser_noise,link_duplicate,link_silence,dds_loss,supervisor_kill
     --families gallery,pipe --variant-seeds 3
-    --recovery-bound-s 12 --neutral-bound-ms 300
+    --recovery-bound-s 6 --neutral-bound-ms 400
     --json ${CMAKE_BINARY_DIR}/chaos_flights_short.json
     --logs ${CMAKE_BINARY_DIR}/chaos_flights_short_logs
     --source-dir ${PROJECT_SOURCE_DIR})

@@ -135,6 +135,16 @@ TEST(ChaosMonitor, AnOutageStillOpenAtTheEndIsNotRecovered) {
   EXPECT_FALSE(m.findings().faults[0].recovered);
 }
 
+TEST(ChaosMonitor, AFlightEndingDuringTheFaultIsNotJudged) {
+  ChaosMonitor m(ChaosMonitorConfig{});
+  steer(&m, 0.0, 1.0);
+  m.on_fault(4, "dds_blackout", 1.0, 1.5);
+  for (double t = 1.0; t < 2.0; t += 0.002) m.tick(t, kNeutral);
+  m.finish(2.0);  // the goal, half-way through the blackout
+  EXPECT_TRUE(m.findings().faults[0].recovered);
+  EXPECT_EQ(m.findings().faults[0].recovery_s, -1.0);
+}
+
 TEST(PilotModel, TakesOverAfterTheReactionTimeBrakesAndHandsBack) {
   PilotConfig c;  // 1 s reaction, 1 m/s^2 braking, 1 s hand-back, 0.5 m/s^2
   PilotModel p(c, 0.5);
