@@ -202,7 +202,8 @@ void Flight::announce(const PlannedFault& f) {
   char line[128];
   const int n = std::snprintf(line, sizeof line, "fault %u %s %.0f\n", f.id, f.kind.c_str(),
                               f.duration_s * 1e3);
-  if (fifo_fd_ < 0 || ::write(fifo_fd_, line, static_cast<size_t>(n)) != n) {
+  if ((fifo_fd_ < 0 || ::write(fifo_fd_, line, static_cast<size_t>(n)) != n) &&
+      !wait_for(sim_pid_, 0.0, &sim_status_)) {
     error("fault " + std::to_string(f.id) + ": the sim's FIFO did not take the line");
   }
 }
@@ -210,6 +211,10 @@ void Flight::announce(const PlannedFault& f) {
 void Flight::inject(size_t index) {
   FaultResult& fr = r_.faults[index];
   const PlannedFault& f = fr.planned;
+  if (wait_for(sim_pid_, 0.0, &sim_status_)) {  // the flight ended a moment ago
+    sim_ended_ = true;
+    return;
+  }
   const std::string family = fault_family(f.kind);
   const auto lift_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                           std::chrono::duration<double>(f.duration_s));
@@ -364,6 +369,7 @@ void Flight::collect() {
   std::ifstream report(run_dir_ + "/report.txt");
   std::string line;
   std::map<uint32_t, size_t> by_id;
+  std::set<size_t> reported;
   for (size_t i = 0; i < r_.faults.size(); ++i) by_id[r_.faults[i].planned.id] = i;
   while (std::getline(report, line)) {
     std::istringstream in(line);
@@ -402,10 +408,16 @@ void Flight::collect() {
       if (!(in >> id >> kind >> start >> end >> outage >> recovered >> recovery)) continue;
       if (by_id.count(id) == 0) continue;
       FaultResult& fr = r_.faults[by_id[id]];
+      reported.insert(by_id[id]);
       fr.outage = outage != 0;
       fr.recovered = recovered != 0;
       fr.cut_short = recovery < 0.0;
       fr.recovery_s = fr.cut_short ? 0.0 : recovery;
+    }
+  }
+  for (size_t i = 0; i < r_.faults.size(); ++i) {
+    if (r_.faults[i].injected && reported.count(i) == 0) {
+      r_.faults[i].injected = false;  // the sim ended before it read the line: flight over
     }
   }
   if (!r_.outcome.empty() && r_.outcome != "error" && !exists(run_dir_ + "/report.txt")) {
