@@ -5,6 +5,7 @@
 #ifndef PASILLO_COMPONENTS_URG_EMULATOR_URG_EMULATOR_HPP
 #define PASILLO_COMPONENTS_URG_EMULATOR_URG_EMULATOR_HPP
 
+#include <atomic>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -80,6 +81,9 @@ class UrgEmulator : private core::scip::ResponderPort, private core::scip::Respo
   uint32_t baud() const { return baud_; }
   /// Counters.
   UrgEmulatorStats stats() const;
+  /// A burst of line noise while on (any thread): random bytes before every reply, 1 % of
+  /// the bytes lost and a bad checksum in half the scans (the chaos flights' fault).
+  void set_line_noise(bool on) { line_noise_.store(on); }
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -110,6 +114,7 @@ class UrgEmulator : private core::scip::ResponderPort, private core::scip::Respo
   std::string client_path_;
   uint32_t baud_;
   std::mt19937_64 rng_;
+  std::atomic<bool> line_noise_{false};
   Clock::time_point start_;
   UrgEmulatorStats stats_;
   std::unique_ptr<core::scip::Responder> responder_;
