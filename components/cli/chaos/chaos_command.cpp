@@ -1,7 +1,6 @@
 // `pasillo chaos`: options, the network namespace, the plan, the flights, the report.
 #include "components/cli/chaos/chaos_command.hpp"
 
-#include <limits.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <unistd.h>
@@ -15,19 +14,12 @@
 #include "components/cli/chaos/chaos_net.hpp"
 #include "components/cli/chaos/chaos_report.hpp"
 #include "components/cli/chaos/chaos_schedule.hpp"
+#include "components/cli/launch/supervisor.hpp"
 
 namespace pasillo {
 namespace cli {
 
 namespace {
-
-std::string program_dir() {
-  char buffer[PATH_MAX];
-  const ssize_t n = ::readlink("/proc/self/exe", buffer, sizeof(buffer) - 1);
-  if (n <= 0) return ".";
-  std::string path(buffer, static_cast<size_t>(n));
-  return path.substr(0, path.find_last_of('/'));
-}
 
 void on_stop_signal(int) {
   chaos::request_stop();
@@ -115,7 +107,8 @@ int run_chaos(const ChaosOptions& o) {
     for (chaos::FlightPlan& p : plans) p.faults.clear();
   }
   chaos::FlightEnvironment env;
-  env.bin_dir = program_dir();
+  env.bin_dir = launch::executable_dir();
+  if (env.bin_dir.empty()) env.bin_dir = ".";
   env.source_dir = source_dir(o);
   for (const std::string& f : s.families) {
     if (!std::ifstream(env.source_dir + "/sim/scenarios/" + f + ".yaml")) {

@@ -1,7 +1,6 @@
 // `pasillo launch`: loads the launch file, makes the run folder, supervises.
 #include "components/cli/launch/launch_command.hpp"
 
-#include <limits.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -15,15 +14,6 @@
 namespace pasillo {
 namespace cli {
 namespace {
-
-// Folder of the running pasillo executable (the component programs live beside it).
-std::string program_dir() {
-  char buffer[PATH_MAX];
-  const ssize_t n = ::readlink("/proc/self/exe", buffer, sizeof(buffer) - 1);
-  if (n <= 0) return "";
-  const std::string exe(buffer, static_cast<std::size_t>(n));
-  return exe.substr(0, exe.find_last_of('/'));
-}
 
 // Removes the run folder and what the processes left in it (symlinks, logs).
 void remove_tree(const std::string& dir) {
@@ -61,7 +51,7 @@ int run_launch(const LaunchOptions& options) {
     return 0;
   }
   launch::SupervisorOptions supervisor;
-  supervisor.program_dir = program_dir();
+  supervisor.program_dir = launch::executable_dir();
   const int status = launch::supervise(file, supervisor);
   remove_tree(run_dir);
   return status;

@@ -3,6 +3,7 @@
 #include "components/cli/launch/supervisor.hpp"
 
 #include <fcntl.h>
+#include <limits.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -378,6 +379,14 @@ double Backoff::delay_s(int consecutive) const {
 int supervise(const LaunchFile& launch, const SupervisorOptions& options) {
   Supervisor supervisor(launch, options);
   return supervisor.run();
+}
+
+std::string executable_dir() {
+  char buffer[PATH_MAX];
+  const ssize_t n = ::readlink("/proc/self/exe", buffer, sizeof(buffer) - 1);
+  if (n <= 0) return "";
+  const std::string exe(buffer, static_cast<std::size_t>(n));
+  return exe.substr(0, exe.find_last_of('/'));
 }
 
 }  // namespace launch

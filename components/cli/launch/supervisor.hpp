@@ -36,6 +36,10 @@ struct SupervisorOptions {
 /// ready or could not be started.
 int supervise(const LaunchFile& launch, const SupervisorOptions& options);
 
+/// Folder of the running executable (the component programs live beside pasillo);
+/// "" when /proc/self/exe cannot be read.
+std::string executable_dir();
+
 }  // namespace launch
 }  // namespace pasillo
 
