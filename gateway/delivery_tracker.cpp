@@ -64,6 +64,7 @@ DeliveryOutcome DeliveryTracker::fail(Entry* e, Resend* resend) {
   ++counters_.retries;
   resend->type = e->type;
   resend->attempts = e->attempts;
+  resend->sent_ms = e->sent_ms;
   resend->length = e->length;
   std::memcpy(resend->message, e->message, e->length);
   return DeliveryOutcome::kRetry;

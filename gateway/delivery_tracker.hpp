@@ -17,6 +17,7 @@ namespace gateway {
 struct Resend {
   core::link::MessageType type;
   uint8_t attempts;  ///< transmissions so far (1 = the first one)
+  uint32_t sent_ms;  ///< time of the last transmission [ms]
   size_t length;     ///< [bytes]
   uint8_t message[core::link::kMaxRfPayload];
 };

@@ -49,6 +49,10 @@ const ParamEntry kTimingEntries[] = {
                 core::counts(20u, 10000u), "heartbeat period (each echo gives a round-trip time)"),
     core::param(PASILLO_PARAM_SLOT(GatewayConfig, deadline_ms), "ms", core::counts(50u, 10000u),
                 "no valid rt/yaw_cmd for this long: neutral set-point and an alarm"),
+    core::param(PASILLO_PARAM_SLOT(GatewayConfig, max_command_age_ms), "ms",
+                core::counts(0u, 10000u),
+                "a command whose scan stamp is older than this on the gateway's clock steers "
+                "nothing: sent as neutral (0: off; the laser's host clock, or one synchronised)"),
     core::param(PASILLO_PARAM_SLOT(GatewayConfig, status_period_ms), "ms",
                 core::counts(20u, 10000u), "rt/link_status period"),
     core::param(PASILLO_PARAM_SLOT(GatewayConfig, frame_timeout_ms), "ms", core::counts(5u, 10000u),

@@ -37,6 +37,7 @@ struct GatewayConfig {
   uint32_t setpoint_period_ms = 100;   ///< re-send of the last set-point (>= 10 Hz) [ms]
   uint32_t heartbeat_period_ms = 200;  ///< heartbeat period [ms]
   uint32_t deadline_ms = 300;          ///< no valid command for this long: neutral [ms]
+  uint32_t max_command_age_ms = 300;   ///< a command's scan older than this: neutral, 0 off [ms]
   uint32_t status_period_ms = 200;     ///< rt/link_status period [ms]
   uint32_t frame_timeout_ms = 100;     ///< inter-byte timeout of a partial frame [ms]
   uint32_t backoff_min_ms = 200;       ///< first reconnect delay [ms]

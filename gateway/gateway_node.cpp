@@ -13,6 +13,7 @@
 #include "components/common/dds/conversions.hpp"
 #include "components/common/dds/link_conversions.hpp"
 #include "components/common/dds/topics.hpp"
+#include "core/link/neutral_setpoint.hpp"
 
 namespace pasillo {
 namespace gateway {
@@ -118,10 +119,10 @@ GatewayNode::GatewayNode(const GatewayConfig& config, const dds::NodeOptions& op
   }
   log_->info(
       "started transport={} device={} baud={} api_mode={} destination64={:016X} deadline_ms={} "
-      "setpoint_period_ms={} domain={}",
+      "max_command_age_ms={} setpoint_period_ms={} domain={}",
       transport_name(config_.transport), config_.device, config_.baud,
       static_cast<int>(config_.api_mode), config_.destination64, config_.deadline_ms,
-      config_.setpoint_period_ms, node_->domain_id());
+      config_.max_command_age_ms, config_.setpoint_period_ms, node_->domain_id());
   if (config_.signing.enabled) {
     log_->info("signing on link_id={} peer_link_id={} key_file={} state_file={}",
                config_.signing.link_id, config_.signing.peer_link_id, config_.signing_key_file,
@@ -156,11 +157,12 @@ GatewayNode::~GatewayNode() {
   const DeliveryCounters& d = session_->delivery();
   log_->info(
       "stopped setpoints={} neutral={} heartbeats={} frames_sent={} frames_good={} "
-      "frames_bad={} messages_bad={} commands={} rejected={} retries={} tx_failures={} "
+      "frames_bad={} messages_bad={} commands={} rejected={} stale={} retries={} tx_failures={} "
       "reconnects={}",
       c.setpoints_sent, c.neutral_sent, c.heartbeats_sent, c.frames_sent,
       session_->frame_stats().good, session_->frame_stats().total_rejected(), c.messages_bad(),
-      commands_received_.load(), commands_rejected_.load(), d.retries, d.given_up, reconnects_);
+      commands_received_.load(), commands_rejected_.load(), commands_stale_.load(), d.retries,
+      d.given_up, reconnects_);
 }
 
 uint32_t GatewayNode::now_ms() const {
@@ -202,6 +204,7 @@ void GatewayNode::on_yaw_command(const pasillo::msg::YawCommand& msg,
     return;
   }
   ++commands_received_;
+  neutralise_if_stale(msg, &setpoint);
   const int32_t strength = strengths_.strength_of(info.publication_handle);
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -211,6 +214,20 @@ void GatewayNode::on_yaw_command(const pasillo::msg::YawCommand& msg,
     yaw_mail_.strength = strength;
   }
   wake();
+}
+
+void GatewayNode::neutralise_if_stale(const pasillo::msg::YawCommand& msg,
+                                      link::YawSetpoint* setpoint) {
+  if (config_.max_command_age_ms == 0u) return;
+  // The stamp is the scan's, on the laser's host clock: the board this gateway runs on.
+  const int32_t age_ms = static_cast<int32_t>(wall_ms() - setpoint->stamp_ms);
+  if (age_ms <= static_cast<int32_t>(config_.max_command_age_ms)) return;
+  *setpoint = link::neutral_setpoint(setpoint->stamp_ms);
+  const uint32_t n = ++commands_stale_;
+  if (worth_logging(n - 1, n)) {
+    log_->warn("command_stale source={} age_ms={} max_command_age_ms={} neutral=yes stale_total={}",
+               msg.source(), age_ms, config_.max_command_age_ms, n);
+  }
 }
 
 void GatewayNode::on_laser_command(const pasillo::msg::LaserCommand& msg) {
@@ -332,6 +349,7 @@ void GatewayNode::publish_status(uint32_t now_ms) {
   node.reconnects = reconnects_;
   node.commands_received = commands_received_.load();
   node.commands_rejected = commands_rejected_.load();
+  node.commands_stale = commands_stale_.load();
   node.laser_commands_rejected = laser_rejected_.load();
   node.owner_source = owner_source_;
   node.owner_strength = owner_strength_;

@@ -74,6 +74,9 @@ class GatewayNode {
   void on_yaw_command(const pasillo::msg::YawCommand& msg,
                       const eprosima::fastdds::dds::SampleInfo& info);
   void on_laser_command(const pasillo::msg::LaserCommand& msg);
+  /// A command from a scan older than timing.max_command_age_ms becomes the neutral
+  /// set-point (it still shows a live navigator: the deadline is not its business).
+  void neutralise_if_stale(const pasillo::msg::YawCommand& msg, core::link::YawSetpoint* setpoint);
   void wake();
   void run();
   void drain_mail(uint32_t now_ms);
@@ -95,6 +98,7 @@ class GatewayNode {
   std::deque<core::link::LaserAction> laser_mail_;
   std::atomic<uint32_t> commands_received_{0};
   std::atomic<uint32_t> commands_rejected_{0};
+  std::atomic<uint32_t> commands_stale_{0};
   CommandOrder order_;  // under mutex_
   std::atomic<uint32_t> laser_rejected_{0};
   std::atomic<bool> stop_{false};

@@ -101,6 +101,24 @@ bool LinkSession::send_bytes(link::MessageType type, const uint8_t* message, siz
   return true;
 }
 
+void LinkSession::send_again(const Resend& r, uint32_t now_ms) {
+  // The same message, but a set-point's age_ms grows by the time since it was last sent.
+  link::Message msg{};
+  link::MessageReject why = link::MessageReject::kTooShort;
+  uint8_t aged[link::kMaxRfPayload];
+  size_t aged_n = 0;
+  if (r.type == link::MessageType::kYawSetpoint &&
+      link::decode_message(r.message, r.length, &msg, &why) == core::Status::kOk) {
+    const uint32_t age = msg.yaw_setpoint.age_ms + elapsed_ms(r.sent_ms, now_ms);
+    msg.yaw_setpoint.age_ms = static_cast<uint16_t>(std::min<uint32_t>(age, 0xFFFFu));
+    if (link::encode_message(msg, aged, sizeof(aged), &aged_n) == core::Status::kOk) {
+      send_bytes(r.type, aged, aged_n, static_cast<uint8_t>(r.attempts + 1), now_ms);
+      return;
+    }
+  }
+  send_bytes(r.type, r.message, r.length, static_cast<uint8_t>(r.attempts + 1), now_ms);
+}
+
 bool LinkSession::send_message(link::Message* msg, uint32_t now_ms) {
   msg->flags = 0;
   msg->sequence = sequence_++;
@@ -136,9 +154,7 @@ void LinkSession::tick(uint32_t now_ms, uint32_t wall_ms) {
     if (send_message(&msg, now_ms)) ++counters_.heartbeats_sent;
   }
   if (config_.transport == Transport::kXbee) {
-    tracker_.expire(now_ms, [&](const Resend& r) {
-      send_bytes(r.type, r.message, r.length, static_cast<uint8_t>(r.attempts + 1), now_ms);
-    });
+    tracker_.expire(now_ms, [&](const Resend& r) { send_again(r, now_ms); });
   }
 }
 
@@ -179,8 +195,7 @@ void LinkSession::on_frame(const uint8_t* frame, size_t n, uint32_t now_ms) {
     Resend resend;
     if (tracker_.on_status(status.frame_id, status.delivery_status, &resend) ==
         DeliveryOutcome::kRetry) {
-      send_bytes(resend.type, resend.message, resend.length,
-                 static_cast<uint8_t>(resend.attempts + 1), now_ms);
+      send_again(resend, now_ms);
     }
     return;
   }

@@ -105,6 +105,7 @@ class LinkSession {
 
  private:
   bool send_message(core::link::Message* msg, uint32_t now_ms);
+  void send_again(const Resend& r, uint32_t now_ms);
   bool send_bytes(core::link::MessageType type, const uint8_t* message, size_t length,
                   uint8_t attempts, uint32_t now_ms);
   void on_frame(const uint8_t* frame, size_t n, uint32_t now_ms);

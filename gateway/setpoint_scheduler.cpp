@@ -33,6 +33,12 @@ SetpointDecision SetpointScheduler::poll(uint32_t now_ms, uint32_t neutral_stamp
     d.send = true;
     d.neutral = alarm_;
     d.setpoint = alarm_ ? core::link::neutral_setpoint(neutral_stamp_ms) : current_;
+    // A re-send says how old its command is: the firmware's watchdog never mistakes it for
+    // a new one (the neutral set-point is the gateway's own new command: age 0).
+    if (!alarm_) {
+      const uint32_t age = elapsed_ms(last_command_ms_, now_ms);
+      d.setpoint.age_ms = static_cast<uint16_t>(std::min<uint32_t>(age, 0xFFFFu));
+    }
     pending_ = false;
     last_sent_ms_ = now_ms;
   }

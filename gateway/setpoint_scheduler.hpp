@@ -1,7 +1,8 @@
 // When the gateway sends a YawSetpoint: at once on every valid command, again
-// every period while commands are slower, and a NEUTRAL set-point with the
-// alarm raised once no valid command arrived within the deadline (also at
-// start, before any command). Pure logic on a millisecond clock (wraps allowed).
+// every period while commands are slower (each re-send carries the command's
+// age_ms), and a NEUTRAL set-point with the alarm raised once no valid command
+// arrived within the deadline (also at start, before any command). Pure logic
+// on a millisecond clock (wraps allowed).
 #ifndef PASILLO_GATEWAY_SETPOINT_SCHEDULER_HPP
 #define PASILLO_GATEWAY_SETPOINT_SCHEDULER_HPP
 

@@ -11,7 +11,7 @@ namespace link {
 namespace {
 
 // Payload bytes of each type (fixed) [bytes].
-constexpr size_t kYawSetpointPayload = 14u;
+constexpr size_t kYawSetpointPayload = 16u;
 constexpr size_t kHeartbeatPayload = 8u;
 constexpr size_t kLaserCommandPayload = 1u;
 constexpr size_t kFirmwareTelemetryPayload = 21u;
@@ -160,6 +160,7 @@ void encode_payload(const Message& msg, uint8_t* p) {
       put_u32(m.stamp_ms, p + 8);
       p[12] = m.situation;
       p[13] = m.method;
+      put_u16(m.age_ms, p + 14);
       return;
     }
     case MessageType::kHeartbeat:
@@ -213,6 +214,7 @@ bool decode_payload(MessageType type, const uint8_t* p, Message* out) {
       m.stamp_ms = get_u32(p + 8);
       m.situation = p[12];
       m.method = p[13];
+      m.age_ms = get_u16(p + 14);
       break;
     }
     case MessageType::kHeartbeat:

@@ -18,7 +18,7 @@ namespace core {
 namespace link {
 
 /// Version byte of this layout.
-constexpr uint8_t kProtocolVersion = 1u;
+constexpr uint8_t kProtocolVersion = 2u;  // 2: YawSetpoint.age_ms
 /// Largest RF payload of one message [bytes] (XBee 802.15.4 / ZigBee limit kept).
 constexpr size_t kMaxRfPayload = 84u;
 /// Header bytes before the payload, and CRC bytes after it [bytes].
@@ -45,6 +45,10 @@ struct YawSetpoint {
   uint32_t stamp_ms;           ///< ground time of the command (low 32 bits) [ms]
   uint8_t situation;           ///< core::nav situation code
   uint8_t method;              ///< 0 axis, 1 potential, 2 nd
+  /// Time since the gateway accepted the command this set-point carries, saturated at
+  /// 65535 (0: a new command; the gateway's re-sends of it count up) [ms]. The firmware's
+  /// watchdog runs on the newest command's time, so re-sends never keep it alive.
+  uint16_t age_ms;
 };
 
 /// Heartbeat: the sender's clock and the last heartbeat time it heard (for RTT).

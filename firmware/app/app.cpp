@@ -332,7 +332,7 @@ void App::handle_message(const link::Message& msg, uint32_t now_ms) {
         return;
       }
       navigation_.yaw_rad = msg.yaw_setpoint.yaw_rad;
-      failsafe_.on_valid_setpoint(now_ms);
+      failsafe_.on_valid_setpoint(now_ms, msg.yaw_setpoint.age_ms);
       update_output(now_ms);
       return;
     }

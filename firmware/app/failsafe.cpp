@@ -1,4 +1,4 @@
-// Failsafe: set-point age against the timeout, state check, trip counting.
+// Failsafe: the newest command's age against the timeout, state check, trip counting.
 #include "firmware/app/failsafe.hpp"
 
 #include "core/link/messages.hpp"
@@ -21,9 +21,11 @@ core::ConfigCheck FailsafeConfig::validate() const {
   return core::params_check(kFailsafeParams, this, "failsafe.");
 }
 
-void Failsafe::on_valid_setpoint(uint32_t now_ms) {
+void Failsafe::on_valid_setpoint(uint32_t now_ms, uint16_t age_ms) {
+  const uint32_t command_ms = now_ms - age_ms;
+  if (have_setpoint_ && static_cast<int32_t>(command_ms - last_ms_) <= 0) return;
   have_setpoint_ = true;
-  last_ms_ = now_ms;
+  last_ms_ = command_ms;
 }
 
 FailsafeDecision Failsafe::evaluate(uint32_t now_ms, bool state_ok) {

@@ -1,6 +1,8 @@
-// Failsafe of the yaw output: the neutral pulse when no valid set-point came
-// for timeout_ms or the state forbids driving, with telemetry flags and a
-// count of watchdog trips; a valid stream resumes the output.
+// Failsafe of the yaw output: the neutral pulse when the newest valid command
+// is timeout_ms old or the state forbids driving, with telemetry flags and a
+// count of watchdog trips; a valid stream resumes the output. A command's time
+// is its set-point's arrival minus the age the set-point carries, so re-sends
+// of an old command never keep the output alive.
 #ifndef PASILLO_FIRMWARE_APP_FAILSAFE_HPP
 #define PASILLO_FIRMWARE_APP_FAILSAFE_HPP
 
@@ -36,8 +38,9 @@ class Failsafe {
  public:
   explicit Failsafe(const FailsafeConfig& config) : config_(config) {}
 
-  /// A valid set-point arrived at now_ms [ms].
-  void on_valid_setpoint(uint32_t now_ms);
+  /// A valid set-point arrived at now_ms carrying a command age_ms old [ms]; only a command
+  /// newer than the newest so far moves the watchdog.
+  void on_valid_setpoint(uint32_t now_ms, uint16_t age_ms = 0u);
   /// Decides at now_ms [ms]; state_ok is false when the state forbids driving.
   FailsafeDecision evaluate(uint32_t now_ms, bool state_ok);
   /// Forgets the last set-point (e.g. on a state change): the next one is needed.
@@ -49,7 +52,7 @@ class Failsafe {
  private:
   FailsafeConfig config_;
   bool have_setpoint_ = false;
-  uint32_t last_ms_ = 0u;
+  uint32_t last_ms_ = 0u;  // time of the newest command [ms]
   bool driving_ = false;
   uint16_t trips_ = 0u;
 };

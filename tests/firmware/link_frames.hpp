@@ -25,6 +25,7 @@ inline core::link::Message make_setpoint(float yaw_rad, uint16_t sequence = 0) {
   m.yaw_setpoint.stamp_ms = 1234;
   m.yaw_setpoint.situation = 0;
   m.yaw_setpoint.method = 2;
+  m.yaw_setpoint.age_ms = 0;  // a new command
   return m;
 }
 

@@ -108,6 +108,33 @@ TEST_F(CompanionApp, AnswersHeartbeatsWithTheirSenderTime) {
   EXPECT_TRUE(found);
 }
 
+TEST_F(CompanionApp, GatewayReSendsOfAnOldCommandNeverHoldTheYawPastTheTripAge) {
+  // Found by the chaos flights (docs/RELIABILITY.md): the new commands' frames lost, the
+  // gateway's re-sends of the last one get through. They carry its age: neutral at 266 ms
+  // after the command as if nothing came.
+  send(make_setpoint(0.5f));
+  for (uint16_t age = 50; age <= 250; age = static_cast<uint16_t>(age + 50)) {
+    run_ms(50);
+    link::Message resend = make_setpoint(0.5f);
+    resend.yaw_setpoint.age_ms = age;
+    send(resend);
+    EXPECT_EQ(app_->status().pulse_us, 1745u) << "age " << age;
+  }
+  board_.clock.advance_ms(16);  // 266 ms after the command
+  app_->step();
+  EXPECT_EQ(app_->status().pulse_us, 1745u);
+  board_.clock.advance_ms(1);
+  app_->step();
+  EXPECT_EQ(app_->status().pulse_us, 1500u);
+  EXPECT_EQ(app_->status().flags, link::kTelemetryFailsafe);
+  link::Message late = make_setpoint(0.5f);
+  late.yaw_setpoint.age_ms = 300;
+  send(late);
+  EXPECT_EQ(app_->status().pulse_us, 1500u) << "a re-send 300 ms old revives nothing";
+  send(make_setpoint(0.25f));  // a new command
+  EXPECT_EQ(app_->status().pulse_us, 1620u);
+}
+
 TEST_F(CompanionApp, TelemetryAtFiveHertzWithTheCounters) {
   board_.link.take_tx();
   std::vector<uint8_t> bad = frame_message(make_setpoint(0.1f));

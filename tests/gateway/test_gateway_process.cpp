@@ -100,12 +100,17 @@ TEST_F(GatewayProcess, CommandArrivesAsSetpointAtLeastTenTimesASecond) {
       << " bad_frames=" << firmware_->frames_rejected();
   stop_publishing();
   const auto got = with_yaw(firmware_->received(), yaw);
+  size_t resends = 0;
   for (const Received& r : got) {
     EXPECT_EQ(r.api_id, 0x10u);
     EXPECT_EQ(r.frame_id, 0u) << "uart: no status wanted";
     EXPECT_FLOAT_EQ(r.message.yaw_setpoint.yaw_rate_limit_rad_s, 3.0f);
     EXPECT_EQ(r.message.yaw_setpoint.method, 2u);
+    // A re-send says how old its command is (the period is 100 ms; the deadline 300 ms).
+    EXPECT_LT(r.message.yaw_setpoint.age_ms, 300u);
+    if (r.message.yaw_setpoint.age_ms >= 100u) ++resends;
   }
+  EXPECT_GE(resends, got.size() / 3) << "4 Hz commands: most set-points are re-sends";
   // Every set-point between the first and the last of this yaw (a neutral one may slip in
   // when the 4 Hz publisher is late past the 300 ms deadline on a busy machine).
   std::vector<Received> window;
@@ -255,6 +260,34 @@ TEST_F(GatewayProcess, NanYawIsRejectedCountedAndNeverSent) {
   }
   EXPECT_NE(gateway_->stderr_text().find("command_rejected reason=non_finite_yaw"),
             std::string::npos);
+}
+
+TEST_F(GatewayProcess, CommandFromAnOldScanIsSentAsNeutralYetShowsALiveNavigator) {
+  open_uart_line();
+  start_gateway({"--port", link_, "--transport", "uart"});
+  // A navigator's backlog after a hang: commands for scans 1 s old (max_command_age_ms 300).
+  for (uint32_t i = 0; i < 20; ++i) {
+    pasillo::msg::YawCommand c = command(0.4f, i);
+    c.stamp(dds::time_from_seconds(dds::to_seconds(dds::now_time()) - 1.0));
+    yaw_writer_->write(c);
+    std::this_thread::sleep_for(std::chrono::milliseconds(40));
+  }
+  ASSERT_TRUE(wait_status([](const auto& s) { return s.commands_stale() >= 10; }, 10.0))
+      << gateway_->stderr_text();
+  EXPECT_FALSE(last_status()->deadline_alarm()) << "the navigator is alive";
+  EXPECT_EQ(last_status()->deadline_alarms(), 0u);
+  for (const Received& r : test::setpoints(firmware_->received())) {
+    EXPECT_EQ(r.message.yaw_setpoint.yaw_rad, 0.0f) << "a stale command never steers";
+    EXPECT_EQ(r.message.yaw_setpoint.situation, 5u) << "no valid data";
+  }
+  EXPECT_NE(gateway_->stderr_text().find("command_stale source=nav-test age_ms="),
+            std::string::npos);
+  // Commands for fresh scans steer again at once.
+  publish_every(0.4f, 50);
+  ASSERT_TRUE(
+      firmware_->wait([](const auto& all) { return with_yaw(all, 0.4f).size() >= 3; }, 10.0))
+      << gateway_->stderr_text();
+  stop_publishing();
 }
 
 TEST_F(GatewayProcess, LaserCommandsAreForwarded) {

@@ -122,7 +122,7 @@ TEST(LinkConversions, LinkStatusFromSessionAndNode) {
   EXPECT_TRUE(std::isinf(m.last_command_age_ms()));
 
   // A command clears the alarm and starts the age; garbage bytes are counted by reason.
-  session.on_yaw_command(core::link::YawSetpoint{0.5f, 1.0f, 9, 0, 2}, 10);
+  session.on_yaw_command(core::link::YawSetpoint{0.5f, 1.0f, 9, 0, 2, 0}, 10);
   session.tick(10, 510);
   const uint8_t garbage[] = {0x01, 0x02, 0x03};
   session.on_bytes(garbage, sizeof(garbage), 20);

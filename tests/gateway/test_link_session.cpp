@@ -169,6 +169,7 @@ TEST_F(Session, XbeeRetriesAFailedDeliveryThenGivesUp) {
   EXPECT_NE(frames[0].frame_id, first_id);
   EXPECT_FLOAT_EQ(frames[0].message.yaw_setpoint.yaw_rad, 0.5f);
   EXPECT_EQ(frames[0].message.sequence, 0u) << "a retry re-sends the same message";
+  EXPECT_EQ(frames[0].message.yaw_setpoint.age_ms, 4u) << "older by the time since it was sent";
   feed(status_frame(frames[0].frame_id, 0x21), 6);
   frames = take();
   ASSERT_EQ(frames.size(), 1u);

@@ -112,7 +112,7 @@ TEST_F(GatewaySignedSession, EverythingSentIsSignedWithTheWallClockAndAccepted) 
   make(Transport::kUart);
   session_->tick(1, 0);
   clock_ += 1000;
-  session_->on_yaw_command(link::YawSetpoint{0.25f, 1.0f, 5, 0, 2}, 10);
+  session_->on_yaw_command(link::YawSetpoint{0.25f, 1.0f, 5, 0, 2, 0}, 10);
   session_->tick(10, 0);
   const auto sent = take();
   ASSERT_GE(sent.size(), 3u);  // neutral, heartbeat, set-point
@@ -134,7 +134,7 @@ TEST_F(GatewaySignedSession, RetriesAreReSignedWithAFreshTimestamp) {
   config_.max_retries = 1;
   config_.status_timeout_ms = 50;
   make(Transport::kXbee);
-  session_->on_yaw_command(link::YawSetpoint{0.5f, 1.0f, 5, 0, 2}, 1);
+  session_->on_yaw_command(link::YawSetpoint{0.5f, 1.0f, 5, 0, 2, 0}, 1);
   session_->tick(1, 0);
   auto first = take();
   ASSERT_FALSE(first.empty());

@@ -82,6 +82,25 @@ TEST(SetpointScheduler, EveryCommandAtOnceAndResentWhenSlow) {
   for (size_t i = 1; i < times.size(); ++i) EXPECT_LE(times[i] - times[i - 1], 100u);
 }
 
+TEST(SetpointScheduler, ReSendsCarryTheirCommandsAgeAndNeutralIsNew) {
+  SetpointScheduler s = started();
+  s.on_command(command(0.1f), 10);
+  std::vector<uint16_t> ages;
+  for (uint32_t t = 10; t <= 400; ++t) {
+    const SetpointDecision d = s.poll(t, 777);
+    if (d.send) ages.push_back(d.neutral ? 0xAAAAu : d.setpoint.age_ms);
+  }
+  // The command at once (age 0), its re-sends 100 and 200 ms old, neutral at the deadline.
+  const std::vector<uint16_t> want = {0u, 100u, 200u, 0xAAAAu};
+  EXPECT_EQ(ages, want);
+  SetpointScheduler late = started();
+  late.on_command(command(0.2f), 5);
+  EXPECT_EQ(late.poll(5, 777).setpoint.age_ms, 0u);
+  late.send_now();
+  EXPECT_EQ(late.poll(42, 777).setpoint.age_ms, 37u);  // a send asked for later: its age
+  EXPECT_EQ(late.poll(310, 777).setpoint.age_ms, 0u);  // neutral: the gateway's own, new
+}
+
 TEST(SetpointScheduler, FastCommandsAreAllSent) {
   SetpointScheduler s = started();
   std::vector<std::pair<uint32_t, float>> cmds;

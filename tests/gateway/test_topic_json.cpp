@@ -30,7 +30,7 @@ const char* kStatus =
     R"("messages_rejected_unsigned":7,"messages_rejected_unknown_link":8,)"
     R"("messages_rejected_bad_tag":9,"messages_rejected_replay":10,"setpoints_sent":60,)"
     R"("neutral_sent":10,"heartbeats_sent":30,"laser_commands_sent":2,)"
-    R"("commands_received":50,"commands_rejected":3,"laser_commands_rejected":1,)"
+    R"("commands_received":50,"commands_rejected":3,"commands_stale":4,"laser_commands_rejected":1,)"
     R"("retries":12,"tx_failures":1,"tx_status_timeouts":2,"tx_delivered":88,)"
     R"("rtt_last_ms":12.5,"rtt_mean_ms":"nan","rtt_samples":0,)"
     R"("yaw_owner_source":"nav-a","yaw_owner_strength":-1,"deadline_alarm":true,)"

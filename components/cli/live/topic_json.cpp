@@ -220,6 +220,7 @@ struct Fields<pasillo::msg::LinkStatus> {
     v("laser_commands_sent", m.laser_commands_sent());
     v("commands_received", m.commands_received());
     v("commands_rejected", m.commands_rejected());
+    v("commands_stale", m.commands_stale());
     v("laser_commands_rejected", m.laser_commands_rejected());
     v("retries", m.retries());
     v("tx_failures", m.tx_failures());

@@ -47,6 +47,7 @@ YawCheck to_yaw_setpoint(const pasillo::msg::YawCommand& cmd, core::link::YawSet
   out->stamp_ms = stamp_ms(cmd.stamp());
   out->situation = cmd.situation();
   out->method = cmd.method();
+  out->age_ms = 0u;  // a new command; the gateway's re-sends count up
   return YawCheck::kOk;
 }
 
@@ -156,6 +157,7 @@ void to_link_status(const gateway::LinkSession& session, const LinkNodeStatus& n
   m.laser_commands_sent(c.laser_commands_sent);
   m.commands_received(node.commands_received);
   m.commands_rejected(node.commands_rejected);
+  m.commands_stale(node.commands_stale);
   m.laser_commands_rejected(node.laser_commands_rejected);
   m.retries(d.retries);
   m.tx_failures(d.given_up);

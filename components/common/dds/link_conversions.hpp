@@ -67,6 +67,7 @@ struct LinkNodeStatus {
   uint32_t reconnects = 0;               ///< re-opens after a loss
   uint32_t commands_received = 0;        ///< valid rt/yaw_cmd samples
   uint32_t commands_rejected = 0;        ///< rt/yaw_cmd samples refused (YawCheck)
+  uint32_t commands_stale = 0;           ///< accepted but from a scan too old: sent as neutral
   uint32_t laser_commands_rejected = 0;  ///< rt/laser_cmd samples with an unknown code
   std::string_view owner_source;         ///< YawCommand.source of the rt/yaw_cmd owner
   int32_t owner_strength = -1;           ///< its ownership strength, -1 unknown

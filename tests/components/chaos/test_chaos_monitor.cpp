@@ -194,7 +194,7 @@ std::vector<uint8_t> setpoint_frame(uint32_t stamp_ms) {
   m.type = core::link::MessageType::kYawSetpoint;
   m.flags = 0;
   m.sequence = 1;
-  m.yaw_setpoint = core::link::YawSetpoint{0.2f, 0.0f, stamp_ms, 0u, 2u};
+  m.yaw_setpoint = core::link::YawSetpoint{0.2f, 0.0f, stamp_ms, 0u, 2u, 0u};
   uint8_t msg[96], frame_data[128], frame[300];
   size_t n = 0, fd = 0, fn = 0;
   EXPECT_EQ(core::link::encode_message(m, msg, sizeof msg, &n), core::Status::kOk);

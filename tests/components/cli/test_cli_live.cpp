@@ -192,7 +192,7 @@ const RoundTrip kRoundTrips[] = {
          "messages_rejected_unsigned":7,"messages_rejected_unknown_link":8,
          "messages_rejected_bad_tag":9,"messages_rejected_replay":10,"setpoints_sent":60,
          "neutral_sent":10,"heartbeats_sent":30,"laser_commands_sent":2,
-         "commands_received":50,"commands_rejected":3,"laser_commands_rejected":1,
+         "commands_received":50,"commands_rejected":3,"commands_stale":4,"laser_commands_rejected":1,
          "retries":12,"tx_failures":1,"tx_status_timeouts":2,"tx_delivered":88,
          "rtt_last_ms":12.5,"rtt_mean_ms":13.25,"rtt_samples":9,
          "yaw_owner_source":"nav-a","yaw_owner_strength":-1,"deadline_alarm":true,

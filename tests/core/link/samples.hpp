@@ -29,6 +29,7 @@ inline std::vector<plink::Message> sample_messages(bool nasty) {
   m.yaw_setpoint.stamp_ms = nasty ? 0x7E7D1113u : 123456u;
   m.yaw_setpoint.situation = 2;
   m.yaw_setpoint.method = 2;
+  m.yaw_setpoint.age_ms = nasty ? 0x137Du : 40u;
   out.push_back(m);
   m = make(plink::MessageType::kHeartbeat, static_cast<uint16_t>(seq + 1));
   m.heartbeat.sender_ms = nasty ? 0x11137E7Du : 5000u;
@@ -84,6 +85,7 @@ inline void expect_same(const plink::Message& a, const plink::Message& b) {
                 bits(b.yaw_setpoint.yaw_rate_limit_rad_s));
       EXPECT_EQ(a.yaw_setpoint.stamp_ms, b.yaw_setpoint.stamp_ms);
       EXPECT_EQ(a.yaw_setpoint.situation, b.yaw_setpoint.situation);
+      EXPECT_EQ(a.yaw_setpoint.age_ms, b.yaw_setpoint.age_ms);
       EXPECT_EQ(a.yaw_setpoint.method, b.yaw_setpoint.method);
       break;
     case plink::MessageType::kHeartbeat:

@@ -47,6 +47,7 @@ plink::Message random_message(Rng* r, uint16_t sequence) {
       m.yaw_setpoint.yaw_rate_limit_rad_s = r->real(0.0f, 2.0f);
       m.yaw_setpoint.stamp_ms = r->u32();
       m.yaw_setpoint.situation = static_cast<uint8_t>(r->below(6));
+      m.yaw_setpoint.age_ms = r->u16();
       m.yaw_setpoint.method = static_cast<uint8_t>(r->below(3));
       break;
     case plink::MessageType::kHeartbeat:

@@ -54,23 +54,24 @@ TEST(LinkSigning, GoldenLayoutAndTagIsTruncatedHmac) {
   plink::LinkSigner gateway(config_with_key(0x00, 0, 1));
   const plink::Message y = sample_messages(false)[0];
   const std::vector<uint8_t> s = signed_bytes(gateway, y, 0x0123456789ABull);
-  ASSERT_EQ(s.size(), 22u + plink::kSignatureSize);
-  EXPECT_EQ(to_hex(s.data(), 20), "01 01 01 02 01 0E 00 00 80 3E 00 00 C0 3F 40 E2 01 00 02 02");
-  EXPECT_EQ(to_hex(s.data() + 20, 7), "00 AB 89 67 45 23 01");
+  ASSERT_EQ(s.size(), 24u + plink::kSignatureSize);
+  EXPECT_EQ(to_hex(s.data(), 22),
+            "02 01 01 02 01 10 00 00 80 3E 00 00 C0 3F 40 E2 01 00 02 02 28 00");
+  EXPECT_EQ(to_hex(s.data() + 22, 7), "00 AB 89 67 45 23 01");
   uint8_t key[32];
   for (int i = 0; i < 32; ++i) key[i] = static_cast<uint8_t>(i);
   uint8_t ref[EVP_MAX_MD_SIZE];
   unsigned int ref_n = 0;
-  HMAC(EVP_sha256(), key, 32, s.data(), 27, ref, &ref_n);
-  EXPECT_EQ(to_hex(s.data() + 27, 8), to_hex(ref, 8));
-  EXPECT_EQ(to_hex(s.data() + 27, 8), "F0 4C 75 EA EC 3B 37 EE");
+  HMAC(EVP_sha256(), key, 32, s.data(), 29, ref, &ref_n);
+  EXPECT_EQ(to_hex(s.data() + 29, 8), to_hex(ref, 8));
+  EXPECT_EQ(to_hex(s.data() + 29, 8), "10 7F 85 7F C6 EF 2C C1");
   // The whole message, as docs/LINK.md "Signing" shows it (also checked with Python's hmac).
   EXPECT_EQ(to_hex(s.data(), s.size()),
-            "01 01 01 02 01 0E 00 00 80 3E 00 00 C0 3F 40 E2 01 00 02 02 00 AB 89 67 45 23 01 "
-            "F0 4C 75 EA EC 3B 37 EE AC 78");
-  const uint16_t crc = plink::crc16(s.data(), 35);
-  EXPECT_EQ(s[35], crc & 0xFFu);
-  EXPECT_EQ(s[36], crc >> 8);
+            "02 01 01 02 01 10 00 00 80 3E 00 00 C0 3F 40 E2 01 00 02 02 28 00 00 AB 89 67 45 23 "
+            "01 10 7F 85 7F C6 EF 2C C1 F7 C6");
+  const uint16_t crc = plink::crc16(s.data(), 37);
+  EXPECT_EQ(s[37], crc & 0xFFu);
+  EXPECT_EQ(s[38], crc >> 8);
   // decode_message reads it as the same message, flags bit 0 set.
   plink::Message back{};
   MessageReject why = MessageReject::kTooShort;

@@ -32,28 +32,31 @@ MessageReject reject_of(const std::vector<uint8_t>& bytes, Status expected = Sta
 
 TEST(Messages, GoldenLayoutLittleEndian) {
   const auto msgs = sample_messages(false);
-  // YawSetpoint: seq 0x0102, 0.25f = 0x3E800000, 1.5f = 0x3FC00000, 123456 = 0x0001E240.
+  // YawSetpoint: seq 0x0102, 0.25f = 0x3E800000, 1.5f = 0x3FC00000, 123456 = 0x0001E240,
+  // age 40 ms.
   const auto y = encode(msgs[0]);
-  ASSERT_EQ(y.size(), 22u);
-  EXPECT_EQ(to_hex(y.data(), 20), "01 00 01 02 01 0E 00 00 80 3E 00 00 C0 3F 40 E2 01 00 02 02");
-  const uint16_t crc = plink::crc16(y.data(), 20);
-  EXPECT_EQ(y[20], crc & 0xFFu);
-  EXPECT_EQ(y[21], crc >> 8);
+  ASSERT_EQ(y.size(), 24u);
+  EXPECT_EQ(to_hex(y.data(), 22),
+            "02 00 01 02 01 10 00 00 80 3E 00 00 C0 3F 40 E2 01 00 02 02 28 00");
+  const uint16_t crc = plink::crc16(y.data(), 22);
+  EXPECT_EQ(crc, 0xE644u);  // CRC-16/CCITT-FALSE computed apart (Python, bit by bit)
+  EXPECT_EQ(y[22], crc & 0xFFu);
+  EXPECT_EQ(y[23], crc >> 8);
   // Heartbeat: 5000 = 0x1388, 4990 = 0x137E.
-  EXPECT_EQ(to_hex(encode(msgs[1]).data(), 14), "01 00 02 03 01 08 88 13 00 00 7E 13 00 00");
-  EXPECT_EQ(to_hex(encode(msgs[2]).data(), 7), "01 00 03 07 00 01 02");
+  EXPECT_EQ(to_hex(encode(msgs[1]).data(), 14), "02 00 02 03 01 08 88 13 00 00 7E 13 00 00");
+  EXPECT_EQ(to_hex(encode(msgs[2]).data(), 7), "02 00 03 07 00 01 02");
   // Telemetry: mode 1, state 2, flags 3, 1500 = 0x05DC, 65535, 3, 100000 = 0x186A0, 12, 3600000 =
   // 0x36EE80.
   EXPECT_EQ(to_hex(encode(msgs[3]).data(), 27),
-            "01 00 04 08 00 15 01 02 03 DC 05 FF FF 03 00 A0 86 01 00 0C 00 00 00 80 EE 36 00");
+            "02 00 04 08 00 15 01 02 03 DC 05 FF FF 03 00 A0 86 01 00 0C 00 00 00 80 EE 36 00");
   // NavSummary: -0.5f = 0xBF000000, 0.1f = 0x3DCCCCCD, 1.0f = 0x3F800000, 850 = 0x0352,
   // situation 5, method 1 (potential).
   EXPECT_EQ(to_hex(encode(msgs[4]).data(), 22),
-            "01 00 05 09 00 10 00 00 00 BF CD CC CC 3D 00 00 80 3F 52 03 05 01");
+            "02 00 05 09 00 10 00 00 00 BF CD CC CC 3D 00 00 80 3F 52 03 05 01");
 }
 
 TEST(Messages, EveryTypeFitsTheRfPayload) {
-  const size_t expected_sizes[] = {22u, 16u, 9u, 29u, 24u, 69u};
+  const size_t expected_sizes[] = {24u, 16u, 9u, 29u, 24u, 69u};
   size_t i = 0;
   for (const auto& m : sample_messages(true)) {
     const auto bytes = encode(m);
@@ -73,7 +76,7 @@ TEST(Messages, NavObstaclesGoldenLayoutAndLengthRule) {
   m.nav_obstacles.point[1] = plink::ObstaclePoint{-300, 128};  // 0xFED4, 0x0080
   const auto bytes = encode(m);
   ASSERT_EQ(bytes.size(), 6u + 9u + 2u);  // 1 + 2 * 4 payload bytes
-  EXPECT_EQ(to_hex(bytes.data(), 15), "01 00 06 04 03 09 02 FA 00 FF FF D4 FE 80 00");
+  EXPECT_EQ(to_hex(bytes.data(), 15), "02 00 06 04 03 09 02 FA 00 FF FF D4 FE 80 00");
   plink::Message back{};
   MessageReject why{};
   ASSERT_EQ(plink::decode_message(bytes.data(), bytes.size(), &back, &why), Status::kOk);
@@ -82,8 +85,9 @@ TEST(Messages, NavObstaclesGoldenLayoutAndLengthRule) {
   m.nav_obstacles.count = 0;
   EXPECT_EQ(encode(m).size(), 9u);
   // A count that disagrees with the length, or above 15, is rejected.
-  EXPECT_EQ(reject_of(with_crc({1, 0, 6, 0, 0, 5, 2, 1, 2, 3, 4})), MessageReject::kLength);
-  std::vector<uint8_t> big = {1, 0, 6, 0, 0, 65, 16};
+  EXPECT_EQ(reject_of(with_crc({plink::kProtocolVersion, 0, 6, 0, 0, 5, 2, 1, 2, 3, 4})),
+            MessageReject::kLength);
+  std::vector<uint8_t> big = {plink::kProtocolVersion, 0, 6, 0, 0, 65, 16};
   big.resize(6 + 65, 0);
   EXPECT_EQ(reject_of(with_crc(big)), MessageReject::kLength);
   m.nav_obstacles.count = 16;
@@ -112,7 +116,7 @@ TEST(Messages, EveryRejectionReason) {
   EXPECT_EQ(reject_of(std::vector<uint8_t>(good.begin(), good.begin() + 7)),
             MessageReject::kTooShort);
   auto v = body;
-  v[0] = 2;
+  v[0] = 1;  // the layout before YawSetpoint.age_ms
   EXPECT_EQ(reject_of(with_crc(v)), MessageReject::kVersion);
   auto c = good;
   c[10] ^= 0x01;
@@ -128,7 +132,7 @@ TEST(Messages, EveryRejectionReason) {
   EXPECT_EQ(reject_of(with_crc(v)), MessageReject::kUnknownType);
   v = body;
   v.pop_back();
-  v[5] = 13;  // consistent length byte, but a YawSetpoint payload is 14 bytes
+  v[5] = 15;  // consistent length byte, but a YawSetpoint payload is 16 bytes
   EXPECT_EQ(reject_of(with_crc(v)), MessageReject::kLength);
 
   // Values: NaN and inf floats, enum codes out of range, unknown flag bits.
@@ -201,6 +205,7 @@ TEST(Messages, WorkedExampleOfLinkDoc) {
   m.yaw_setpoint.stamp_ms = 123456u;
   m.yaw_setpoint.situation = 2;  // gap
   m.yaw_setpoint.method = 2;     // nd
+  m.yaw_setpoint.age_ms = 100u;  // a re-send, 100 ms after the gateway took the command
   const auto rf = encode(m);
   plink::TransmitRequest tx{};
   tx.frame_id = 0x01;
@@ -225,14 +230,14 @@ TEST(Messages, WorkedExampleOfLinkDoc) {
   ASSERT_EQ(plink::decode_message(frames[0].data() + 14, frames[0].size() - 14, &back, &why),
             Status::kOk);
   expect_same(m, back);
-  EXPECT_EQ(to_hex(rf), "01 00 01 7E 00 0E 00 00 00 3F 00 00 80 3F 40 E2 01 00 02 02 D5 02");
+  EXPECT_EQ(to_hex(rf), "02 00 01 7E 00 10 00 00 00 3F 00 00 80 3F 40 E2 01 00 02 02 64 00 61 77");
   EXPECT_EQ(
       to_hex(data),
-      "10 01 00 13 A2 00 40 52 2B AA FF FE 00 00 01 00 01 7E 00 0E 00 00 00 3F 00 00 80 3F 40 E2 "
-      "01 00 02 02 D5 02");
+      "10 01 00 13 A2 00 40 52 2B AA FF FE 00 00 02 00 01 7E 00 10 00 00 00 3F 00 00 80 3F 40 E2 "
+      "01 00 02 02 64 00 61 77");
   EXPECT_EQ(to_hex(wire),
-            "7E 00 24 10 01 00 7D 33 A2 00 40 52 2B AA FF FE 00 00 01 00 01 7D 5E 00 0E 00 00 00 "
-            "3F 00 00 80 3F 40 E2 01 00 02 02 D5 02 4B");
+            "7E 00 26 10 01 00 7D 33 A2 00 40 52 2B AA FF FE 00 00 02 00 01 7D 5E 00 10 00 00 00 "
+            "3F 00 00 80 3F 40 E2 01 00 02 02 64 00 61 77 E3");
 }
 
 }  // namespace
