@@ -32,6 +32,7 @@
 #include "components/common/dds/node.hpp"
 #include "pasillo/msg/YawCommandPubSubTypes.h"
 #include "sensor_msgs/msg/LaserScanPubSubTypes.h"
+#include "tests/bench/chain/corridor_scan.hpp"
 #include "tests/kit/child_process.hpp"
 
 namespace {
@@ -419,32 +420,6 @@ int run_latency(int scans, int warmup, int period_ms, const std::string& method,
   return 0;
 }
 
-// A UTM-30LX-class scan: 1081 readings over -135..+135 deg, a 2 m wide corridor with
-// walls at y = +-1 m and a small pillar ahead, gently swaying with k.
-void fill_scan(std::size_t readings, uint64_t k, sensor_msgs::msg::LaserScan* scan) {
-  constexpr double kPi = 3.14159265358979323846;
-  const double inc = 0.25 * kPi / 180.0;
-  const double amin = -0.5 * static_cast<double>(readings - 1) * inc;
-  scan->angle_min(static_cast<float>(amin));
-  scan->angle_increment(static_cast<float>(inc));
-  scan->angle_max(static_cast<float>(amin + static_cast<double>(readings - 1) * inc));
-  scan->range_min(0.023f);
-  scan->range_max(30.0f);
-  scan->scan_time(0.025f);
-  scan->time_increment(static_cast<float>(0.025 / 1440.0));
-  scan->header().frame_id("laser");
-  std::vector<float>& r = scan->ranges();
-  r.resize(readings);
-  const double sway = 0.1 * std::sin(0.05 * static_cast<double>(k));
-  for (std::size_t i = 0; i < readings; ++i) {
-    const double a = amin + static_cast<double>(i) * inc + sway;
-    const double s = std::sin(a);
-    double range = std::fabs(s) > 1e-3 ? 1.0 / std::fabs(s) : INFINITY;
-    if (std::fabs(a - sway - 0.3) < 0.05) range = std::min(range, 1.5);
-    r[i] = range > 30.0 ? INFINITY : static_cast<float>(range);
-  }
-}
-
 int run_stream(double rate_hz, std::size_t readings, double seconds, const std::string& method,
                int fifo) {
   if (!make_this_process_fifo(fifo)) {
@@ -470,7 +445,7 @@ int run_stream(double rate_hz, std::size_t readings, double seconds, const std::
     ChildProcess filter(with_priority(fifo, {PASILLO_FILTER}), env);
     // Ready when the filter reads rt/scan and the navigator's commands reach this reader.
     sensor_msgs::msg::LaserScan scan;
-    fill_scan(readings, 0, &scan);
+    pasillo::bench::fill_corridor_scan(readings, 0, &scan);
     const bool ready = wait_until(
         [&] {
           if (writer->matched() < 1) return false;
@@ -491,7 +466,7 @@ int run_stream(double rate_hz, std::size_t readings, double seconds, const std::
     for (std::size_t k = 0; k < total; ++k) {
       std::this_thread::sleep_until(next);
       next += period;
-      fill_scan(readings, k + 1, &scan);
+      pasillo::bench::fill_corridor_scan(readings, k + 1, &scan);
       const int64_t stamp = real_ns();
       scan.header().stamp().sec(static_cast<int32_t>(stamp / 1000000000LL));
       scan.header().stamp().nanosec(static_cast<uint32_t>(stamp % 1000000000LL));
