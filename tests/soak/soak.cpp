@@ -173,7 +173,11 @@ bool judge_csv(const std::string& csv, double warmup_s, const GrowthLimits& limi
         v.threads_start, v.threads_max, v.cpu_mean_pct, v.cpu_p99_pct, verdict.c_str());
   }
   const std::string png = csv.substr(0, csv.rfind('.')) + ".png";
-  const std::string title = fmt("pasillo soak: RSS and CPU per process (%s)", csv.c_str());
+  double end_s = 0.0;
+  for (const auto& [name, r] : rows) end_s = std::max(end_s, r.empty() ? 0.0 : r.back().t_s);
+  const std::string title =
+      fmt("pasillo soak: RSS and CPU per process, one sample a second, %.0f s (warm-up %.0f s)",
+          end_s, warmup_s);
   if (!write_plot(png, order, rows, warmup_s, title, &error)) {
     *report += "soak: plot: " + error + "\n";
     return false;

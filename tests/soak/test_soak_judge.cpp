@@ -42,6 +42,9 @@ TEST(SoakJudge, FlagsALeakOfOneMibPerMinuteInTheShortRun) {
   EXPECT_NEAR(v.rss_slope_kib_per_min, 1024.0, 10.0);
   ASSERT_FALSE(v.reasons.empty());
   EXPECT_NE(v.reasons[0].find("RSS slope"), std::string::npos) << v.reasons[0];
+  // The smallest leak per scan: one malloc chunk (32 B) at 40 Hz, 75 KiB/min.
+  const auto per_scan = series(60.0, [](double t) { return 30000.0 + 32.0 * 40.0 * t / 1024.0; });
+  EXPECT_FALSE(judge_process("per-scan", per_scan, 15.0, limits).pass);
 }
 
 TEST(SoakJudge, FlagsASlowLeakInTheHourRun) {
