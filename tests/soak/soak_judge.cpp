@@ -56,13 +56,14 @@ ProcessVerdict judge_process(const std::string& name, const std::vector<Row>& ro
   v.samples = rss.size();
   if (v.samples < 20) {
     v.reasons.push_back("only " + std::to_string(v.samples) + " samples after the warm-up");
-    return v;
   }
+  if (v.samples == 0) return v;
+  const long ends = static_cast<long>(std::min<std::size_t>(10, (v.samples + 1) / 2));
   v.rss_start_kib = rss.front();
   v.rss_end_kib = rss.back();
   v.rss_max_kib = *std::max_element(rss.begin(), rss.end());
   v.rss_slope_kib_per_min = least_squares_slope(t_min, rss);
-  v.rss_growth_kib = mean(rss.end() - 10, rss.end()) - mean(rss.begin(), rss.begin() + 10);
+  v.rss_growth_kib = mean(rss.end() - ends, rss.end()) - mean(rss.begin(), rss.begin() + ends);
   v.cpu_mean_pct = mean(cpu.begin(), cpu.end());
   std::sort(cpu.begin(), cpu.end());
   const double rank = std::ceil(0.99 * static_cast<double>(cpu.size()));
