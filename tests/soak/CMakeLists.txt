@@ -2,9 +2,6 @@
 # processes at its highest rate, sampled from /proc once a second and judged for
 # growth, drops and restarts. The judgment, the ledger and the CSV are unit-tested;
 # soak_short runs the tool for 60 s (label soak: ctest -L soak).
-find_package(CLI11 CONFIG REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
-
 add_library(pasillo_soak_judge STATIC soak_judge.cpp soak_csv.cpp scan_ledger.cpp proc_sample.cpp)
 target_include_directories(pasillo_soak_judge PUBLIC ${PROJECT_SOURCE_DIR})
 pasillo_target_warnings(pasillo_soak_judge)
@@ -15,6 +12,8 @@ pasillo_add_test(test_soak_judge SOURCES test_soak_judge.cpp LIBS pasillo_soak_j
 if(NOT (TARGET pasillo_testkit_dds AND TARGET pasillo-viewer AND TARGET pasillo-firmware-host))
   return()
 endif()
+find_package(CLI11 CONFIG REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 add_executable(soak soak.cpp soak_chain.cpp chain_watch.cpp soak_plot.cpp)
 target_include_directories(soak SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(soak PRIVATE pasillo_soak_judge pasillo::dds pasillo_testkit pasillo_serial
