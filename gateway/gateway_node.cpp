@@ -72,7 +72,7 @@ GatewayNode::GatewayNode(const GatewayConfig& config, const dds::NodeOptions& op
   LinkHandlers handlers;
   handlers.on_telemetry = [this](const link::FirmwareTelemetry& t, uint16_t sequence) {
     const LinkCounters& c = session_->counters();
-    dds::to_firmware_telemetry(t, sequence, dds::now_time(), c.telemetry_received, c.telemetry_gaps,
+    dds::to_firmware_telemetry(t, sequence, dds::now_time(), c.telemetry_received, c.sequence_gaps,
                                &telemetry_msg_);
     telemetry_writer_->write(telemetry_msg_);
   };

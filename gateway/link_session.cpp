@@ -215,6 +215,13 @@ void LinkSession::on_frame(const uint8_t* frame, size_t n, uint32_t now_ms) {
     return;
   }
   ++counters_.messages_good;
+  // The firmware numbers every message it sends, whatever its type.
+  if (have_peer_sequence_) {
+    const uint16_t skipped = static_cast<uint16_t>(msg.sequence - peer_sequence_ - 1u);
+    if (skipped < 0x8000u) counters_.sequence_gaps += skipped;
+  }
+  have_peer_sequence_ = true;
+  peer_sequence_ = msg.sequence;
   on_message(msg, now_ms);
 }
 
@@ -222,12 +229,6 @@ void LinkSession::on_message(const link::Message& msg, uint32_t now_ms) {
   switch (msg.type) {
     case link::MessageType::kFirmwareTelemetry:
       ++counters_.telemetry_received;
-      if (have_telemetry_sequence_) {
-        const uint16_t skipped = static_cast<uint16_t>(msg.sequence - telemetry_sequence_ - 1u);
-        if (skipped < 0x8000u) counters_.telemetry_gaps += skipped;
-      }
-      have_telemetry_sequence_ = true;
-      telemetry_sequence_ = msg.sequence;
       if (handlers_.on_telemetry) handlers_.on_telemetry(msg.firmware_telemetry, msg.sequence);
       break;
     case link::MessageType::kNavObstacles:

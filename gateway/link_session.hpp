@@ -40,7 +40,9 @@ struct LinkCounters {
   uint32_t heartbeats_sent = 0;         ///< Heartbeat messages
   uint32_t laser_commands_sent = 0;     ///< LaserCommand messages
   uint32_t telemetry_received = 0;      ///< FirmwareTelemetry messages
-  uint32_t telemetry_gaps = 0;          ///< FirmwareTelemetry sequence numbers skipped
+  /// Sequence numbers skipped by the firmware's messages (one counter for every type the
+  /// firmware sends: telemetry, heartbeat replies, navigation) [messages]
+  uint32_t sequence_gaps = 0;
   uint32_t nav_summaries_received = 0;  ///< NavSummary messages
   uint32_t nav_obstacles_received = 0;  ///< NavObstacles messages
   uint32_t heartbeats_received = 0;     ///< Heartbeat messages
@@ -117,8 +119,8 @@ class LinkSession {
   bool connected_ = false;
   uint16_t sequence_ = 0;
   uint32_t peer_heartbeat_ms_ = 0;
-  bool have_telemetry_sequence_ = false;
-  uint16_t telemetry_sequence_ = 0;
+  bool have_peer_sequence_ = false;
+  uint16_t peer_sequence_ = 0;  // of the firmware's last message
   core::link::MessageReject last_message_reject_ = core::link::MessageReject::kTooShort;
   core::link::FrameParser parser_;
   core::link::LinkSigner signer_;

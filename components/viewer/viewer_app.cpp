@@ -5,6 +5,7 @@
 #include <opencv2/highgui.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
@@ -54,22 +55,40 @@ double seconds(Clock::duration d) {
   return std::chrono::duration<double>(d).count();
 }
 
-// Render times [ms] for the summary.
-struct RenderTimes {
-  std::vector<double> ms;
-  double mean() const {
-    double sum = 0.0;
-    for (double v : ms) sum += v;
-    return ms.empty() ? 0.0 : sum / static_cast<double>(ms.size());
+// Render times [ms] for the summary, in fixed memory (a viewer runs for hours): a
+// histogram of 0.1 ms bins up to 1 s (percentiles to the bin's upper edge), with the
+// exact mean and maximum.
+class RenderTimes {
+ public:
+  RenderTimes() : bins_(kBins, 0u) {}
+  void add(double ms) {
+    const double v = std::max(0.0, ms);
+    const size_t bin = std::min(kBins - 1, static_cast<size_t>(v / kBinMs));
+    ++bins_[bin];
+    ++count_;
+    sum_ += v;
+    max_ = std::max(max_, v);
   }
+  double mean() const { return count_ == 0 ? 0.0 : sum_ / static_cast<double>(count_); }
+  double max() const { return max_; }
   double percentile(double p) const {
-    if (ms.empty()) return 0.0;
-    std::vector<double> sorted = ms;
-    std::sort(sorted.begin(), sorted.end());
-    const size_t i = std::min(sorted.size() - 1,
-                              static_cast<size_t>(p * static_cast<double>(sorted.size() - 1)));
-    return sorted[i];
+    if (count_ == 0) return 0.0;
+    const uint64_t rank = static_cast<uint64_t>(p * static_cast<double>(count_ - 1)) + 1;
+    uint64_t seen = 0;
+    for (size_t i = 0; i < kBins; ++i) {
+      seen += bins_[i];
+      if (seen >= rank) return std::min(max_, static_cast<double>(i + 1) * kBinMs);
+    }
+    return max_;
   }
+
+ private:
+  static constexpr size_t kBins = 10000;
+  static constexpr double kBinMs = 0.1;
+  std::vector<uint32_t> bins_;
+  uint64_t count_ = 0;
+  double sum_ = 0.0;
+  double max_ = 0.0;
 };
 
 }  // namespace
@@ -213,7 +232,7 @@ int run_viewer(const ViewerSettings& settings, const dds::NodeOptions& options,
       const Clock::time_point t0 = Clock::now();
       frame = render_view(model, render);
       const double render_ms = 1e3 * seconds(Clock::now() - t0);
-      times.ms.push_back(render_ms);
+      times.add(render_ms);
       model.stats.render_ms = render_ms;
       model.stats.frames_rendered = ++frames;
       if (model.stats.scans_received != last_scan_drawn) {
@@ -243,7 +262,7 @@ int run_viewer(const ViewerSettings& settings, const dds::NodeOptions& options,
         "render_ms_mean={:.2f} render_ms_p95={:.2f} render_ms_max={:.2f} duration_s={:.2f} "
         "video_frames={} signal={}",
         frames, c.scans, scans_rendered, c.telemetry, times.mean(), times.percentile(0.95),
-        times.percentile(1.0), seconds(Clock::now() - start), video.frames(),
+        times.max(), seconds(Clock::now() - start), video.frames(),
         shutdown.signal_number());
     return exit_status;
   } catch (const dds::DdsError& e) {

@@ -253,7 +253,7 @@ TEST_F(Session, InboundTelemetrySummaryAndHeartbeatReplies) {
   EXPECT_EQ(telemetry_[0].pulse_us, 1520u);
   EXPECT_EQ(telemetry_[0].uptime_ms, 123456u);
   EXPECT_EQ(sequences_[1], 10u);
-  EXPECT_EQ(session_->counters().telemetry_gaps, 2u);
+  EXPECT_EQ(session_->counters().sequence_gaps, 2u);
 
   link::Message s{};
   s.type = link::MessageType::kNavSummary;
@@ -262,6 +262,7 @@ TEST_F(Session, InboundTelemetrySummaryAndHeartbeatReplies) {
   s.nav_summary.confidence = 0.9f;
   s.nav_summary.compute_us = 28000;
   s.nav_summary.situation = 2;
+  s.sequence = 11;
   feed(inbound(s, true), 130);
   ASSERT_EQ(summaries_.size(), 1u);
   EXPECT_FLOAT_EQ(summaries_[0].yaw_rad, -0.2f);
@@ -271,7 +272,11 @@ TEST_F(Session, InboundTelemetrySummaryAndHeartbeatReplies) {
   h.type = link::MessageType::kHeartbeat;
   h.heartbeat.sender_ms = 5000;
   h.heartbeat.echo_ms = 100;
+  h.sequence = 12;
   feed(inbound(h, true), 137);
+  t.sequence = 13;  // the firmware numbers every message: the summary and heartbeat are no gap
+  feed(inbound(t, true), 138);
+  EXPECT_EQ(session_->counters().sequence_gaps, 2u);
   EXPECT_EQ(session_->round_trip().samples(), 1u);
   EXPECT_DOUBLE_EQ(session_->round_trip().last_ms(), 37.0);
   // The next heartbeat echoes the firmware's clock.

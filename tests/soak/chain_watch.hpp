@@ -33,7 +33,7 @@ struct LinkSnapshot {
   uint32_t gateway_frames_bad = 0;   ///< LinkStatus.frames_bad + messages_bad
   uint32_t watchdog_trips = 0;       ///< FirmwareTelemetry.watchdog_trips
   uint32_t firmware_frames_bad = 0;  ///< FirmwareTelemetry.frames_bad
-  uint32_t telemetry_gaps = 0;       ///< FirmwareTelemetry.sequence_gaps
+  uint32_t telemetry_gaps = 0;       ///< FirmwareTelemetry.sequence_gaps (every message type)
 };
 
 /// Counts while the judged window is open.

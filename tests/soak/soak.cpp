@@ -361,7 +361,7 @@ int run(Options o) {
   const double window_s = ran_s - o.warmup_s;
   report += fmt(
       "after the warm-up (%.0f s): firmware telemetry %llu (failsafe %llu), watchdog trips +%u, "
-      "sequence_gaps +%u (not judged), firmware frames bad +%u; link status %llu (disconnected "
+      "sequence_gaps +%u, firmware frames bad +%u; link status %llu (disconnected "
       "%llu), "
       "deadline alarms +%u, neutral set-points +%u, gateway frames bad +%u\n",
       window_s, static_cast<unsigned long long>(w.telemetry),
@@ -372,12 +372,12 @@ int run(Options o) {
       at_end.deadline_alarms - at_warm.deadline_alarms, at_end.neutral_sent - at_warm.neutral_sent,
       at_end.gateway_frames_bad - at_warm.gateway_frames_bad);
   // Telemetry and status are 5 Hz: at least 80 % of them (best effort, sampled by DDS).
-  // (sequence_gaps is not judged: the firmware numbers every message it sends, so each
-  // heartbeat reply between two telemetry messages counts as a gap.)
+  // No message of the firmware lost on the way back either (sequence_gaps).
   checks.require(static_cast<double>(w.telemetry) >= 0.8 * 5.0 * window_s && w.failsafe == 0 &&
                      at_end.watchdog_trips == at_warm.watchdog_trips &&
+                     at_end.telemetry_gaps == at_warm.telemetry_gaps &&
                      at_end.firmware_frames_bad == at_warm.firmware_frames_bad,
-                 "the firmware's telemetry is missing or shows a failsafe or a bad frame");
+                 "the firmware's telemetry is missing or shows a failsafe, a lost message or a bad frame");
   checks.require(static_cast<double>(w.statuses) >= 0.8 * 5.0 * window_s && w.disconnected == 0 &&
                      at_end.deadline_alarms == at_warm.deadline_alarms &&
                      at_end.neutral_sent == at_warm.neutral_sent &&
