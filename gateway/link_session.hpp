@@ -33,13 +33,13 @@ struct LinkCounters {
   uint32_t frames_ignored = 0;  ///< good frames of other API ids (AT responses, ...)
   uint32_t messages_good = 0;   ///< application messages decoded
   uint32_t messages_rejected[core::link::kMessageRejectCount] =
-      {};                               ///< by MessageReject, signing too
-  uint32_t messages_unexpected = 0;     ///< good messages of a ground -> firmware type
-  uint32_t setpoints_sent = 0;          ///< YawSetpoint messages (first transmissions)
-  uint32_t neutral_sent = 0;            ///< of which neutral
-  uint32_t heartbeats_sent = 0;         ///< Heartbeat messages
-  uint32_t laser_commands_sent = 0;     ///< LaserCommand messages
-  uint32_t telemetry_received = 0;      ///< FirmwareTelemetry messages
+      {};                            ///< by MessageReject, signing too
+  uint32_t messages_unexpected = 0;  ///< good messages of a ground -> firmware type
+  uint32_t setpoints_sent = 0;       ///< YawSetpoint messages (first transmissions)
+  uint32_t neutral_sent = 0;         ///< of which neutral
+  uint32_t heartbeats_sent = 0;      ///< Heartbeat messages
+  uint32_t laser_commands_sent = 0;  ///< LaserCommand messages
+  uint32_t telemetry_received = 0;   ///< FirmwareTelemetry messages
   /// Sequence numbers skipped by the firmware's messages (one counter for every type the
   /// firmware sends: telemetry, heartbeat replies, navigation) [messages]
   uint32_t sequence_gaps = 0;

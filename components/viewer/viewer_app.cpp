@@ -5,9 +5,9 @@
 #include <opencv2/highgui.hpp>
 
 #include <algorithm>
-#include <cstdint>
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <cstdlib>
 #include <exception>
 #include <vector>
@@ -262,8 +262,7 @@ int run_viewer(const ViewerSettings& settings, const dds::NodeOptions& options,
         "render_ms_mean={:.2f} render_ms_p95={:.2f} render_ms_max={:.2f} duration_s={:.2f} "
         "video_frames={} signal={}",
         frames, c.scans, scans_rendered, c.telemetry, times.mean(), times.percentile(0.95),
-        times.max(), seconds(Clock::now() - start), video.frames(),
-        shutdown.signal_number());
+        times.max(), seconds(Clock::now() - start), video.frames(), shutdown.signal_number());
     return exit_status;
   } catch (const dds::DdsError& e) {
     return dds::usage_error(kName, e.what(), false);

@@ -373,11 +373,12 @@ int run(Options o) {
       at_end.gateway_frames_bad - at_warm.gateway_frames_bad);
   // Telemetry and status are 5 Hz: at least 80 % of them (best effort, sampled by DDS).
   // No message of the firmware lost on the way back either (sequence_gaps).
-  checks.require(static_cast<double>(w.telemetry) >= 0.8 * 5.0 * window_s && w.failsafe == 0 &&
-                     at_end.watchdog_trips == at_warm.watchdog_trips &&
-                     at_end.telemetry_gaps == at_warm.telemetry_gaps &&
-                     at_end.firmware_frames_bad == at_warm.firmware_frames_bad,
-                 "the firmware's telemetry is missing or shows a failsafe, a lost message or a bad frame");
+  checks.require(
+      static_cast<double>(w.telemetry) >= 0.8 * 5.0 * window_s && w.failsafe == 0 &&
+          at_end.watchdog_trips == at_warm.watchdog_trips &&
+          at_end.telemetry_gaps == at_warm.telemetry_gaps &&
+          at_end.firmware_frames_bad == at_warm.firmware_frames_bad,
+      "the firmware's telemetry is missing or shows a failsafe, a lost message or a bad frame");
   checks.require(static_cast<double>(w.statuses) >= 0.8 * 5.0 * window_s && w.disconnected == 0 &&
                      at_end.deadline_alarms == at_warm.deadline_alarms &&
                      at_end.neutral_sent == at_warm.neutral_sent &&
