@@ -21,6 +21,9 @@ packages=(
   gcc-arm-none-eabi binutils-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
   # deployment: two-host test (network namespaces, veth, loss), unit checks, DDS Security material
   iproute2 nftables systemd openssl libssl-dev
+  # chaos flights' dds_delay / dds_reorder without sch_netem: iptables' NFQUEUE target and a
+  # userspace delayer on libnetfilter_queue (components/cli/chaos/packet_delayer.cpp)
+  iptables libnetfilter-queue-dev
 )
 
 missing=()

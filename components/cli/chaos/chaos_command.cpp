@@ -128,6 +128,10 @@ int run_chaos(const ChaosOptions& o) {
     env.net = chaos::enter_private_network();
   }
   if (!env.net.why.empty()) std::fprintf(stderr, "pasillo chaos: %s\n", env.net.why.c_str());
+  if (!env.net.delayer.empty()) {
+    std::fprintf(stderr, "pasillo chaos: dds_delay and dds_reorder by %s\n",
+                 env.net.delayer.c_str());
+  }
   // Orphans of a killed supervisor are reparented here, so that none outlives the run.
   ::prctl(PR_SET_CHILD_SUBREAPER, 1);
   ::signal(SIGPIPE, SIG_IGN);

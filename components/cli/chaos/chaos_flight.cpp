@@ -246,17 +246,30 @@ void Flight::inject(size_t index) {
     }
   } else if (family == "dds") {
     const bool nft_kind = f.kind == "dds_loss" || f.kind == "dds_blackout";
-    if (!env_.net.namespace_ok || (nft_kind && !env_.net.nft) || (!nft_kind && !env_.net.netem)) {
+    if (!env_.net.namespace_ok || (nft_kind && !env_.net.nft) ||
+        (!nft_kind && !env_.net.can_delay())) {
       fr.skipped = env_.net.why.empty() ? "no network namespace" : env_.net.why;
       return;
     }
     std::string e;
-    if (!start_net_fault(f.kind, &e)) {
+    // Same run seed, same fault ids and variant seeds: the same delays.
+    if (!start_net_fault(f.kind, (plan_.variant_seed << 32) ^ f.id, &e)) {
       fr.skipped = e;
       return;
     }
     announce(f);
-    events_.push_back(Event{lift_at, [] { clear_net_faults(); }});
+    events_.push_back(Event{lift_at, [f] {
+                              const DelayerStats d = clear_net_faults();
+                              if (d.queued == 0) return;
+                              std::fprintf(stderr,
+                                           "pasillo chaos: fault %u %s by the NFQUEUE delayer: "
+                                           "%llu datagrams, %llu at once, %llu dropped, "
+                                           "at most %zu held\n",
+                                           f.id, f.kind.c_str(),
+                                           static_cast<unsigned long long>(d.queued),
+                                           static_cast<unsigned long long>(d.immediate),
+                                           static_cast<unsigned long long>(d.dropped), d.max_held);
+                            }});
   } else if (family == "supervisor") {
     announce(f);
     if (f.kind == "supervisor_kill") {

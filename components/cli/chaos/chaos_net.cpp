@@ -1,4 +1,5 @@
-// Network namespace, loopback up (SIOCSIFFLAGS), nft and tc through their programs.
+// Network namespace, loopback up (SIOCSIFFLAGS), nft, tc and iptables through their
+// programs, and the NFQUEUE delayer of the fault in progress (one at a time).
 #include "components/cli/chaos/chaos_net.hpp"
 
 #include <fcntl.h>
@@ -11,14 +12,29 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <memory>
 
 #include "components/cli/chaos/chaos_process.hpp"
+#include "components/cli/chaos/nfqueue_rule.hpp"
 
 namespace pasillo {
 namespace cli {
 namespace chaos {
 
 namespace {
+
+constexpr uint16_t kQueue = 13;  // the namespace is ours: any queue number is free
+
+// This process's namespace (one per process): what it offers, the fault's delayer.
+struct NetState {
+  bool netem = false;
+  std::string iptables;  // whose NFQUEUE rule works ("" : none)
+  std::unique_ptr<PacketDelayer> delayer;
+};
+NetState& state() {
+  static NetState s;
+  return s;
+}
 
 bool write_file(const std::string& path, const std::string& text) {
   std::ofstream f(path);
@@ -76,15 +92,66 @@ NetCapabilities enter_private_network() {
   caps.netem =
       run_command({"tc", "qdisc", "add", "dev", "lo", "root", "netem", "delay", "1ms"}) == 0;
   if (caps.netem) run_command({"tc", "qdisc", "del", "dev", "lo", "root"});
+  std::string no_nfqueue;
+  state().iptables = find_nfqueue_iptables(kQueue, &no_nfqueue);
+  state().netem = caps.netem;
+  caps.nfqueue = !state().iptables.empty();
+  if (caps.netem) {
+    caps.delayer = "tc netem";
+  } else if (caps.nfqueue) {
+    caps.delayer = "the NFQUEUE delayer (" + state().iptables + ", no sch_netem in this kernel)";
+  }
   if (!caps.nft) caps.why = "nft does not work in the namespace: dds_loss and dds_blackout skipped";
-  if (!caps.netem) {
+  if (!caps.can_delay()) {
     caps.why += std::string(caps.why.empty() ? "" : "; ") +
-                "no sch_netem in this kernel: dds_delay and dds_reorder skipped";
+                "no sch_netem in this kernel and no NFQUEUE delayer (" + no_nfqueue +
+                "): dds_delay and dds_reorder skipped";
   }
   return caps;
 }
 
-bool start_net_fault(const std::string& kind, std::string* error) {
+DelaySpec delay_spec_of(const std::string& kind) {
+  DelaySpec d;
+  if (kind == "dds_delay") {  // netem delay 80ms 20ms
+    d.delay_s = 0.080;
+    d.jitter_s = 0.020;
+  } else if (kind == "dds_reorder") {  // netem delay 50ms reorder 50% 50%
+    d.delay_s = 0.050;
+    d.immediate_share = 0.5;
+    d.immediate_correlation = 0.5;
+  }
+  return d;
+}
+
+namespace {
+
+bool start_delayer(const std::string& kind, uint64_t seed, std::string* error) {
+  NetState& s = state();
+  s.delayer = std::make_unique<PacketDelayer>(kQueue, delay_spec_of(kind), seed);
+  if (!s.delayer->start(error)) {
+    s.delayer.reset();
+    return false;
+  }
+  if (!add_nfqueue_rule(s.iptables, kQueue)) {
+    s.delayer.reset();
+    *error = kind + ": the NFQUEUE rule could not be installed";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool start_net_fault(const std::string& kind, uint64_t seed, std::string* error) {
+  const bool delay_kind = kind == "dds_delay" || kind == "dds_reorder";
+  if (delay_kind && !state().netem) {
+    if (state().iptables.empty()) {
+      *error = kind + ": neither netem nor the NFQUEUE delayer works here";
+      return false;
+    }
+    clear_net_faults();  // one fault at a time
+    return start_delayer(kind, seed, error);
+  }
   int rc = -1;
   if (kind == "dds_loss") rc = run_command({"nft", "-f", "-"}, loss_rules(30));
   if (kind == "dds_blackout") rc = run_command({"nft", "-f", "-"}, loss_rules(100));
@@ -99,9 +166,19 @@ bool start_net_fault(const std::string& kind, std::string* error) {
   return rc == 0;
 }
 
-void clear_net_faults() {
+DelayerStats clear_net_faults() {
+  NetState& s = state();
+  DelayerStats totals;
+  if (s.delayer) {
+    // The held datagrams go now; until the rule is gone, --queue-bypass lets the new ones
+    // pass the unbound queue.
+    totals = s.delayer->stop();
+    s.delayer.reset();
+    remove_nfqueue_rule(s.iptables, kQueue);
+  }
   run_command({"nft", "delete", "table", "inet", "pasillo_chaos"});
   run_command({"tc", "qdisc", "del", "dev", "lo", "root"});
+  return totals;
 }
 
 }  // namespace chaos

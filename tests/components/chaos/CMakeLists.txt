@@ -5,6 +5,9 @@ find_package(nlohmann_json 3 REQUIRED)
 pasillo_add_test(test_chaos_monitor SOURCES test_chaos_monitor.cpp LIBS pasillo_sim_coupling)
 pasillo_add_test(test_chaos_schedule SOURCES test_chaos_schedule.cpp
   LIBS pasillo_cli_chaos nlohmann_json::nlohmann_json)
+# dds_delay / dds_reorder measured in a private network namespace of its own (skips
+# without one): netem where the kernel has it, else the NFQUEUE PacketDelayer.
+pasillo_add_test(test_packet_delayer SOURCES test_packet_delayer.cpp LIBS pasillo_cli_chaos)
 
 # The short chaos run: 3 flights of the gallery (seed 3) and the pipe, 3 faults each, from a
 # fixed schedule seed; bounds from the measured distribution (docs/RELIABILITY.md).
