@@ -148,6 +148,7 @@ void PacketDelayer::run() {
     while (!in.heap.empty() && (all || in.heap.top().due <= now)) {
       nfq_set_verdict(in.queue, in.heap.top().id, NF_ACCEPT, 0, nullptr);
       released_.fetch_add(1, std::memory_order_relaxed);
+      if (all && in.heap.top().due > now) at_stop_.fetch_add(1, std::memory_order_relaxed);
       in.heap.pop();
     }
   };
@@ -208,6 +209,7 @@ DelayerStats PacketDelayer::stats() const {
   s.queued = queued_.load();
   s.immediate = immediate_.load();
   s.released = released_.load();
+  s.released_at_stop = at_stop_.load();
   s.dropped = dropped_.load();
   s.lost_notifications = lost_.load();
   s.max_held = max_held_.load();

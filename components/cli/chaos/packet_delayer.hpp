@@ -34,6 +34,7 @@ struct DelayerStats {
   uint64_t queued = 0;              ///< datagrams the kernel handed over
   uint64_t immediate = 0;           ///< of them, released at once
   uint64_t released = 0;            ///< NF_ACCEPT given (at once, when due or at stop)
+  uint64_t released_at_stop = 0;    ///< of them, still held when stop() came
   uint64_t dropped = 0;             ///< NF_DROP: more than `cap` held
   uint64_t lost_notifications = 0;  ///< ENOBUFS on the netlink socket (kernel drops those)
   size_t max_held = 0;              ///< most datagrams held at once
@@ -69,7 +70,7 @@ class PacketDelayer {
   std::unique_ptr<Impl> impl_;
   std::thread thread_;
   std::atomic<bool> stopping_{false};
-  std::atomic<uint64_t> queued_{0}, immediate_{0}, released_{0}, dropped_{0}, lost_{0};
+  std::atomic<uint64_t> queued_{0}, immediate_{0}, released_{0}, at_stop_{0}, dropped_{0}, lost_{0};
   std::atomic<size_t> max_held_{0};
 };
 

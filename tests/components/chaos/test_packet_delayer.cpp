@@ -225,12 +225,13 @@ void print(const std::string& what, const Measured& m) {
   std::printf(
       "%s (%s): %d/%d delivered, latency [ms] min %.1f p10 %.1f p50 %.1f mean %.1f p90 %.1f "
       "max %.1f; < 20 ms %d, > 45 ms %d, out of order %d; delayer: queued %llu at once %llu "
-      "dropped %llu max held %zu lost notifications %llu\n",
+      "dropped %llu max held %zu released at stop %llu lost notifications %llu\n",
       what.c_str(), m.by_nfqueue ? "NFQUEUE delayer" : "netem", m.delivered, m.sent, m.min_ms,
       m.p10_ms, m.p50_ms, m.mean_ms, m.p90_ms, m.max_ms, m.under_20ms, m.over_45ms, m.inversions,
       static_cast<unsigned long long>(m.stats.queued),
       static_cast<unsigned long long>(m.stats.immediate),
       static_cast<unsigned long long>(m.stats.dropped), m.stats.max_held,
+      static_cast<unsigned long long>(m.stats.released_at_stop),
       static_cast<unsigned long long>(m.stats.lost_notifications));
 }
 
@@ -266,7 +267,9 @@ TEST(PacketDelayer, DdsReorderSendsHalfAtOnceSoTheyOvertake) {
   EXPECT_GE(m.under_20ms, m.sent * 35 / 100);
   EXPECT_LE(m.under_20ms, m.sent * 65 / 100);
   EXPECT_GE(m.over_45ms, m.sent * 35 / 100);
-  EXPECT_EQ(m.under_20ms + m.over_45ms, m.sent) << "a datagram neither at once nor delayed";
+  // A busy machine may stall a datagram sent at once past 20 ms, rarely.
+  EXPECT_GE(m.under_20ms + m.over_45ms, m.sent * 95 / 100)
+      << "datagrams neither at once nor delayed";
   EXPECT_GT(m.inversions, m.sent / 10) << "too few datagrams overtook";
   expect_clean_after(m);
 }
@@ -303,9 +306,10 @@ TEST(PacketDelayer, ClearReleasesWhatIsHeldAtOnce) {
   if (m.by_nfqueue) {
     EXPECT_EQ(m.stats.released, m.stats.queued);
     EXPECT_EQ(m.stats.dropped, 0u);
-    // Released at the stop, not when due: no datagram waited the full delay after the
-    // clear began (the clear itself runs iptables a few times).
-    EXPECT_LT(m.max_ms, 10.0 + m.after_clear_max_ms + 20.0);
+    // Released at the stop, not when due: the clear comes right after the 10 ms of sends,
+    // long before the first one is due (60 ms), unless the machine stalled it.
+    EXPECT_GE(m.stats.released_at_stop, static_cast<uint64_t>(m.sent) / 2);
+    EXPECT_LT(m.max_ms, 10.0 + m.after_clear_max_ms + 40.0);
   }
 }
 
