@@ -16,7 +16,8 @@ namespace chaos {
 /// (kill9, stop, restart of laser, filter, nav_active, nav_standby, gateway, viewer), the
 /// simulator's laser_hangup, laser_noise, link_corrupt, link_drop, link_duplicate,
 /// link_silence, the network's dds_loss and dds_blackout (nftables) and dds_delay and
-/// dds_reorder (netem), and supervisor_kill, supervisor_restart.
+/// dds_reorder (netem, else the NFQUEUE delayer: chaos_net.hpp), and supervisor_kill,
+/// supervisor_restart.
 const std::vector<std::string>& all_fault_kinds();
 /// The family of a kind: "process", "laser", "link", "dds" or "supervisor".
 std::string fault_family(const std::string& kind);
