@@ -9,17 +9,17 @@ pasillo_add_test(test_chaos_schedule SOURCES test_chaos_schedule.cpp
 # without one): netem where the kernel has it, else the NFQUEUE PacketDelayer.
 pasillo_add_test(test_packet_delayer SOURCES test_packet_delayer.cpp LIBS pasillo_cli_chaos)
 
-# The short chaos run: 3 flights of the gallery (seed 3) and the pipe, 3 faults each, from a
+# The short chaos run: 4 flights of the gallery (seed 3) and the pipe, 3 faults each, from a
 # fixed schedule seed; bounds from the measured distribution (docs/RELIABILITY.md).
 add_test(NAME chaos_flights_short
-  COMMAND $<TARGET_FILE:pasillo> chaos --seed 11 --flights 3 --faults-per-flight 3
-    --kinds kill9:nav_active,stop:gateway,restart:laser,laser_hangup,laser_noise,link_duplicate,link_silence,dds_loss,supervisor_kill
+  COMMAND $<TARGET_FILE:pasillo> chaos --seed 11 --flights 4 --faults-per-flight 3
+    --kinds kill9:nav_active,stop:gateway,restart:laser,laser_hangup,laser_noise,link_duplicate,link_silence,link_drop,dds_loss,dds_delay,dds_reorder,supervisor_kill
     --families gallery,pipe --variant-seeds 3
-    --recovery-bound-s 6 --neutral-bound-ms 400
+    --recovery-bound-s 6 --neutral-bound-ms 300
     --json ${CMAKE_BINARY_DIR}/chaos_flights_short.json
     --logs ${CMAKE_BINARY_DIR}/chaos_flights_short_logs
     --source-dir ${PROJECT_SOURCE_DIR})
-set_tests_properties(chaos_flights_short PROPERTIES LABELS "chaos" TIMEOUT 400
+set_tests_properties(chaos_flights_short PROPERTIES LABELS "chaos" TIMEOUT 500
   RUN_SERIAL TRUE)
 add_custom_target(chaos_programs DEPENDS pasillo pasillo-sim pasillo-laser pasillo-filter
   pasillo-navigator pasillo-gateway pasillo-viewer)
