@@ -13,6 +13,14 @@
 namespace pasillo {
 namespace gateway {
 
+/// True when a command stamped `stamp_ms` is more than `max_age_ms` old at `now_ms` (its
+/// scan is stale: chaos finding 4); 0 = never. A stamp ahead of the clock is not stale.
+inline bool command_is_stale(uint32_t stamp_ms, uint32_t now_ms, uint32_t max_age_ms) {
+  if (max_age_ms == 0u) return false;
+  const int32_t age_ms = static_cast<int32_t>(now_ms - stamp_ms);
+  return age_ms > static_cast<int32_t>(max_age_ms);
+}
+
 /// Accepts commands whose stamps never go back.
 class CommandOrder {
  public:

@@ -218,10 +218,10 @@ void GatewayNode::on_yaw_command(const pasillo::msg::YawCommand& msg,
 
 void GatewayNode::neutralise_if_stale(const pasillo::msg::YawCommand& msg,
                                       link::YawSetpoint* setpoint) {
-  if (config_.max_command_age_ms == 0u) return;
   // The stamp is the scan's, on the laser's host clock: the board this gateway runs on.
-  const int32_t age_ms = static_cast<int32_t>(wall_ms() - setpoint->stamp_ms);
-  if (age_ms <= static_cast<int32_t>(config_.max_command_age_ms)) return;
+  const uint32_t now = wall_ms();
+  if (!command_is_stale(setpoint->stamp_ms, now, config_.max_command_age_ms)) return;
+  const int32_t age_ms = static_cast<int32_t>(now - setpoint->stamp_ms);
   *setpoint = link::neutral_setpoint(setpoint->stamp_ms);
   const uint32_t n = ++commands_stale_;
   if (worth_logging(n - 1, n)) {

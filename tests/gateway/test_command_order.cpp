@@ -31,6 +31,15 @@ TEST(CommandOrder, EqualStampsPassAndTheClockWraps) {
   EXPECT_EQ(order.rejected(), 1u);
 }
 
+TEST(CommandAge, OlderThanTheBoundIsStaleAcrossTheWrapAndZeroTurnsItOff) {
+  EXPECT_FALSE(command_is_stale(1000, 1300, 300));  // exactly the bound: still fresh
+  EXPECT_TRUE(command_is_stale(1000, 1301, 300));
+  EXPECT_TRUE(command_is_stale(0xFFFFFF00u, 0x00000100u, 300));   // 512 ms, across the wrap
+  EXPECT_FALSE(command_is_stale(0xFFFFFF00u, 0x00000010u, 300));  // 272 ms
+  EXPECT_FALSE(command_is_stale(2000, 1000, 300)) << "a stamp ahead of the clock";
+  EXPECT_FALSE(command_is_stale(0, 100000, 0)) << "0: off";
+}
+
 }  // namespace
 }  // namespace gateway
 }  // namespace pasillo
