@@ -8,6 +8,8 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   # host libraries
   libeigen3-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
+  # the MCAP codec's chunk compression (components/common/mcap)
+  libzstd-dev liblz4-dev
   # tests, fuzzing, benchmarks, instruction counts
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
   clang-format valgrind ccache
