@@ -90,9 +90,15 @@ bool McapReader::start(const std::string& name, const ReaderOptions& options) {
 
 void McapReader::read_summary() {
   const uint64_t size = file_.size();
-  if (size < 2 * sizeof(kMagic) + kFooterRecordSize) return;
+  if (size < 2 * sizeof(kMagic) + kFooterRecordSize) {
+    problem(summary_problems_, size, "file too short for Footer and magic (cut?)");
+    return;
+  }
   const uint8_t* end_magic = file_.data() + size - sizeof(kMagic);
-  if (!std::equal(kMagic, kMagic + sizeof(kMagic), end_magic)) return;  // cut: scan instead
+  if (!std::equal(kMagic, kMagic + sizeof(kMagic), end_magic)) {  // cut: scan instead
+    problem(summary_problems_, size, "file does not end with Footer and magic (cut?)");
+    return;
+  }
   const uint64_t footer_pos = size - sizeof(kMagic) - kFooterRecordSize;
   RecordAt r;
   Footer footer;
