@@ -48,7 +48,11 @@ void sort_by_log_time(std::vector<RecordedMessage>& messages) {
 
 void McapReader::problem(std::vector<std::string>& problems, uint64_t offset,
                          const std::string& what) {
-  problems.push_back(name_ + ": offset " + std::to_string(offset) + ": " + what);
+  std::string line = name_ + ": offset " + std::to_string(offset) + ": " + what;
+  for (char& c : line) {
+    if (static_cast<unsigned char>(c) < 0x20) c = '?';  // strings from the file stay one line
+  }
+  problems.push_back(line);
 }
 
 bool McapReader::open(const std::string& path, const ReaderOptions& options) {

@@ -6,10 +6,11 @@
 // against manifest.json; then that one flipped byte is refused. Exit 1 on any
 // difference. Usage: node read_with_mcap_core.mjs NPM_DIR SAMPLES_DIR
 import { readFileSync } from "node:fs";
+import { resolve } from "node:path";
 import { createRequire } from "node:module";
 
 const [npmDir, samplesDir] = process.argv.slice(2);
-const require = createRequire(`${npmDir}/package.json`);
+const require = createRequire(resolve(npmDir, "package.json"));
 const { McapIndexedReader, McapStreamReader } = require("@mcap/core");
 const { crc32 } = require("@foxglove/crc");
 const zstd = require("@foxglove/wasm-zstd");

@@ -164,6 +164,25 @@ TEST(McapReader, NotAnMcapFileIsOneLine) {
   EXPECT_EQ(reader.error(), "/nonexistent/x.mcap: cannot open");
 }
 
+// Strings from the file (here a compression name) cannot break a problem's line
+// (found by fuzz_mcap_reader).
+TEST(McapReader, ProblemsStayOneLine) {
+  Bytes file(kMagic, kMagic + 8);
+  append_record(file, Header{"ros2", "x"});
+  const uint8_t records[1] = {0};
+  append_record(file, ChunkView{0, 0, 1, 0, "x\ny", records, 1});
+  McapReader reader;
+  ASSERT_TRUE(reader.open_bytes(file, "f.mcap"));
+  const auto problems = reader.check();
+  ASSERT_FALSE(problems.empty());
+  bool found = false;
+  for (const auto& line : problems) {
+    EXPECT_EQ(line.find('\n'), std::string::npos) << line;
+    found = found || line == "f.mcap: offset 30: unsupported compression \"x?y\"";
+  }
+  EXPECT_TRUE(found) << problems.front();
+}
+
 // One corrupted byte, found by the CRC that covers it.
 class McapCorruption : public ::testing::Test {
  protected:
