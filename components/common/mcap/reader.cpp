@@ -38,10 +38,9 @@ std::string hex32(uint32_t v) {
 }
 
 void sort_by_log_time(std::vector<RecordedMessage>& messages) {
-  std::stable_sort(messages.begin(), messages.end(),
-                   [](const RecordedMessage& a, const RecordedMessage& b) {
-                     return a.log_time < b.log_time;
-                   });
+  std::stable_sort(
+      messages.begin(), messages.end(),
+      [](const RecordedMessage& a, const RecordedMessage& b) { return a.log_time < b.log_time; });
 }
 
 }  // namespace
@@ -124,9 +123,9 @@ void McapReader::read_summary() {
     const uint32_t crc = crc32(file_.data() + footer.summary_start,
                                static_cast<std::size_t>(crc_end - footer.summary_start));
     if (crc != footer.summary_crc) {
-      problem(summary_problems_, footer.summary_start,
-              "summary CRC " + hex32(crc) + " differs from the Footer's " +
-                  hex32(footer.summary_crc));
+      problem(
+          summary_problems_, footer.summary_start,
+          "summary CRC " + hex32(crc) + " differs from the Footer's " + hex32(footer.summary_crc));
       return;
     }
   }
@@ -162,8 +161,8 @@ void McapReader::read_summary() {
       default: break;  // attachment and metadata indexes: not used here
     }
     if (!ok) {
-      problem(summary_problems_, pos, "summary record with opcode " + std::to_string(r.opcode) +
-                                          " is malformed");
+      problem(summary_problems_, pos,
+              "summary record with opcode " + std::to_string(r.opcode) + " is malformed");
       return;
     }
   }
@@ -174,8 +173,8 @@ void McapReader::read_summary() {
   has_summary_ = true;
 }
 
-bool McapReader::read_chunk(uint64_t offset, std::vector<RecordedMessage>* out,
-                            ScannedChunk* seen, std::vector<std::string>& problems) {
+bool McapReader::read_chunk(uint64_t offset, std::vector<RecordedMessage>* out, ScannedChunk* seen,
+                            std::vector<std::string>& problems) {
   RecordAt r;
   ChunkView chunk;
   if (!record_at(file_.data(), file_.size(), offset, r) ||
@@ -320,8 +319,7 @@ void McapReader::scan() {
         const uint32_t crc = crc32(file_.data(), static_cast<std::size_t>(pos));
         if (ok && recorded != 0 && crc != recorded) {
           problem(scan_problems_, pos,
-                  "data section CRC " + hex32(crc) + " differs from Data End's " +
-                      hex32(recorded));
+                  "data section CRC " + hex32(crc) + " differs from Data End's " + hex32(recorded));
         }
         data_end = true;
         break;

@@ -25,8 +25,8 @@ struct RecordedMessage {
   uint64_t log_time = 0;      ///< [ns]
   uint64_t publish_time = 0;  ///< [ns]
   Bytes data;
-  uint64_t chunk_offset = 0;     ///< file offset of its Chunk record (0: outside chunks)
-  uint64_t record_offset = 0;    ///< offset of its record in the chunk's records (or the file)
+  uint64_t chunk_offset = 0;   ///< file offset of its Chunk record (0: outside chunks)
+  uint64_t record_offset = 0;  ///< offset of its record in the chunk's records (or the file)
 };
 
 enum class MessageOrder { kFile, kLogTime };

@@ -93,8 +93,8 @@ struct MessageIndex {
 struct ChunkIndex {
   uint64_t message_start_time = 0;
   uint64_t message_end_time = 0;
-  uint64_t chunk_start_offset = 0;  ///< file offset of the Chunk record's opcode
-  uint64_t chunk_length = 0;        ///< whole Chunk record, prefix included
+  uint64_t chunk_start_offset = 0;                     ///< file offset of the Chunk record's opcode
+  uint64_t chunk_length = 0;                           ///< whole Chunk record, prefix included
   std::map<uint16_t, uint64_t> message_index_offsets;  ///< channel -> file offset
   uint64_t message_index_length = 0;  ///< all Message Index records after the chunk
   std::string compression;

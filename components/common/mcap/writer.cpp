@@ -98,7 +98,8 @@ bool McapWriter::write(uint16_t channel_id, uint32_t sequence, uint64_t log_time
   MessageIndex& index = chunk_index_[channel_id];
   index.channel_id = channel_id;
   index.entries.emplace_back(log_time_ns, chunk_.size());
-  append_record(chunk_, MessageView{channel_id, sequence, log_time_ns, publish_time_ns, data, size});
+  append_record(chunk_,
+                MessageView{channel_id, sequence, log_time_ns, publish_time_ns, data, size});
   if (stats_.message_count == 0 || log_time_ns < stats_.message_start_time) {
     stats_.message_start_time = log_time_ns;
   }
@@ -176,8 +177,8 @@ bool McapWriter::close() {
       const std::size_t start = tail.size();
       append_all();
       if (tail.size() == start) return;
-      groups.push_back(SummaryOffset{static_cast<uint8_t>(opcode), offset_ + start,
-                                     tail.size() - start});
+      groups.push_back(
+          SummaryOffset{static_cast<uint8_t>(opcode), offset_ + start, tail.size() - start});
     };
     group(Opcode::kSchema, [&] {
       for (const Schema& s : schemas_) append_record(tail, s);
@@ -197,11 +198,13 @@ bool McapWriter::close() {
     const std::size_t crc_from = static_cast<std::size_t>(summary_start - offset_);
     const std::size_t crc_to = tail.size() - 4;
     const uint32_t crc = crc32(tail.data() + crc_from, crc_to - crc_from);
-    for (int i = 0; i < 4; ++i) tail[crc_to + static_cast<std::size_t>(i)] = (crc >> (8 * i)) & 0xFFu;
+    for (int i = 0; i < 4; ++i)
+      tail[crc_to + static_cast<std::size_t>(i)] = (crc >> (8 * i)) & 0xFFu;
     tail.insert(tail.end(), kMagic, kMagic + sizeof(kMagic));
     ok = put(tail);
   }
-  if (std::fclose(file_) != 0 && ok) ok = fail(std::string("close failed: ") + std::strerror(errno));
+  if (std::fclose(file_) != 0 && ok)
+    ok = fail(std::string("close failed: ") + std::strerror(errno));
   file_ = nullptr;
   return ok;
 }

@@ -45,8 +45,8 @@ class McapWriter {
                        const std::string& message_encoding, const StringMap& metadata = {});
 
   /// Appends one message to the current chunk, which ends when it reaches the chunk size.
-  bool write(uint16_t channel_id, uint32_t sequence, uint64_t log_time_ns,
-             uint64_t publish_time_ns, const uint8_t* data, std::size_t size);
+  bool write(uint16_t channel_id, uint32_t sequence, uint64_t log_time_ns, uint64_t publish_time_ns,
+             const uint8_t* data, std::size_t size);
 
   /// Ends the current chunk and hands everything to the kernel (fsync too when
   /// `sync`): a process killed afterwards leaves a file readable up to here.

@@ -84,22 +84,21 @@ inline SampleMessage sample_message(uint32_t i) {
 // Writes `count` sample messages to `path`; the messages written, in file order.
 // Ends with close() unless `close` is false (the writer is left to the caller).
 inline std::vector<SampleMessage> write_sample(mcap::McapWriter& writer, const std::string& path,
-                                               mcap::Compression compression,
-                                               uint64_t chunk_size, uint32_t count,
-                                               bool close = true) {
+                                               mcap::Compression compression, uint64_t chunk_size,
+                                               uint32_t count, bool close = true) {
   mcap::WriterOptions options;
   options.compression = compression;
   options.chunk_size = chunk_size;
   options.overwrite = true;
   std::vector<SampleMessage> written;
   if (!writer.open(path, options)) return written;
-  const uint16_t scan = writer.add_schema(sample_topics()[0].schema, "ros2msg",
-                                          laser_scan_definition());
-  const uint16_t yaw = writer.add_schema(sample_topics()[1].schema, "ros2msg",
-                                         with_dependency("builtin_interfaces/Time stamp\n"
-                                                         "float32 yaw_rad\nuint8 status\n",
-                                                         "builtin_interfaces/Time",
-                                                         "int32 sec\nuint32 nanosec\n"));
+  const uint16_t scan =
+      writer.add_schema(sample_topics()[0].schema, "ros2msg", laser_scan_definition());
+  const uint16_t yaw =
+      writer.add_schema(sample_topics()[1].schema, "ros2msg",
+                        with_dependency("builtin_interfaces/Time stamp\n"
+                                        "float32 yaw_rad\nuint8 status\n",
+                                        "builtin_interfaces/Time", "int32 sec\nuint32 nanosec\n"));
   const uint16_t link = writer.add_schema(sample_topics()[2].schema, "ros2msg",
                                           "uint32 frames_ok\nuint32 frames_bad\nbool up\n");
   const mcap::StringMap qos{{"offered_qos_profiles", offered_qos_yaml()}};

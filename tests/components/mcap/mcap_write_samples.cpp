@@ -23,8 +23,8 @@ int main(int argc, char** argv) {
   for (Compression c : {Compression::kNone, Compression::kZstd, Compression::kLz4}) {
     const std::string name = c == Compression::kNone ? "none" : pasillo::mcap::compression_name(c);
     pasillo::mcap::McapWriter writer;
-    written = pasillo::mcap_test::write_sample(writer, dir + "/sample_" + name + ".mcap", c, 4096,
-                                               count);
+    written =
+        pasillo::mcap_test::write_sample(writer, dir + "/sample_" + name + ".mcap", c, 4096, count);
     if (written.size() != count) {
       std::fprintf(stderr, "mcap_write_samples: %s\n", writer.error().c_str());
       return 1;

@@ -25,7 +25,9 @@ Bytes read_file(const std::string& path) {
   return Bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-std::string temp_path(const std::string& name) { return ::testing::TempDir() + name; }
+std::string temp_path(const std::string& name) {
+  return ::testing::TempDir() + name;
+}
 
 void expect_same(const std::vector<RecordedMessage>& got, const std::vector<SampleMessage>& want,
                  std::size_t count) {
@@ -42,7 +44,8 @@ void expect_same(const std::vector<RecordedMessage>& got, const std::vector<Samp
 class McapRoundTrip : public ::testing::TestWithParam<Compression> {};
 
 TEST_P(McapRoundTrip, EveryMessageBackByteForByte) {
-  const std::string path = temp_path(std::string("round_") + compression_name(GetParam()) + ".mcap");
+  const std::string path =
+      temp_path(std::string("round_") + compression_name(GetParam()) + ".mcap");
   McapWriter writer;
   const auto written = write_sample(writer, path, GetParam(), 4096, 900);
   ASSERT_EQ(written.size(), 900u) << writer.error();
@@ -87,9 +90,8 @@ INSTANTIATE_TEST_SUITE_P(Compressions, McapRoundTrip,
                          ::testing::Values(Compression::kNone, Compression::kZstd,
                                            Compression::kLz4),
                          [](const ::testing::TestParamInfo<Compression>& p) {
-                           return std::string(p.param == Compression::kNone
-                                                  ? "none"
-                                                  : compression_name(p.param));
+                           return std::string(
+                               p.param == Compression::kNone ? "none" : compression_name(p.param));
                          });
 
 // Cut at every byte from the start of the last chunk to the end of the file:
@@ -116,7 +118,8 @@ TEST_P(McapRoundTrip, CutFileGivesTheCompleteChunks) {
   const uint64_t last_end = last + chunks.back().chunk_length;
   for (uint64_t cut = last; cut < file.size(); ++cut) {
     McapReader reader;
-    ASSERT_TRUE(reader.open_bytes(Bytes(file.begin(), file.begin() + static_cast<long>(cut)), "cut"));
+    ASSERT_TRUE(
+        reader.open_bytes(Bytes(file.begin(), file.begin() + static_cast<long>(cut)), "cut"));
     const std::size_t expected = cut < last_end ? complete_after[chunks.size() - 2] : total;
     const auto got = reader.messages();
     expect_same(got, written, expected);
@@ -223,8 +226,8 @@ TEST_F(McapCorruption, ChunkCrc) {
   const std::size_t at = static_cast<std::size_t>(c.chunk_start_offset + c.chunk_length - 3);
   std::size_t messages = 0;
   const auto problems = problems_after(at, static_cast<uint8_t>(file_[at] ^ 0x40), &messages);
-  EXPECT_TRUE(any_has(problems, "bad.mcap: offset " + std::to_string(c.chunk_start_offset) +
-                                    ": chunk CRC"))
+  EXPECT_TRUE(
+      any_has(problems, "bad.mcap: offset " + std::to_string(c.chunk_start_offset) + ": chunk CRC"))
       << problems.front();
   EXPECT_TRUE(any_has(problems, "data section CRC"));
   EXPECT_LT(messages, written_.size());  // that chunk's messages are not given
@@ -249,8 +252,8 @@ TEST_F(McapCorruption, MessageIndexPointingElsewhere) {
   const uint64_t index = c.message_index_offsets.at(1);
   const std::size_t entry_offset = static_cast<std::size_t>(index + 9 + 2 + 4 + 8);
   const auto problems = problems_after(entry_offset, static_cast<uint8_t>(file_[entry_offset] + 1));
-  EXPECT_TRUE(any_has(problems, "bad.mcap: offset " + std::to_string(c.chunk_start_offset) +
-                                    ": channel 1: "))
+  EXPECT_TRUE(any_has(problems,
+                      "bad.mcap: offset " + std::to_string(c.chunk_start_offset) + ": channel 1: "))
       << problems.back();
   EXPECT_TRUE(any_has(problems, "Message Index"));
 }

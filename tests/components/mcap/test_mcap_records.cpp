@@ -16,7 +16,9 @@ namespace pasillo {
 namespace mcap {
 namespace {
 
-Bytes text(const std::string& s) { return Bytes(s.begin(), s.end()); }
+Bytes text(const std::string& s) {
+  return Bytes(s.begin(), s.end());
+}
 
 Bytes cat(std::initializer_list<Bytes> parts) {
   Bytes out;
@@ -25,17 +27,38 @@ Bytes cat(std::initializer_list<Bytes> parts) {
 }
 
 // Opcode then a u64 length, as the specification lays out every record.
-Bytes prefix(uint8_t opcode, uint8_t length) { return {opcode, length, 0, 0, 0, 0, 0, 0, 0}; }
+Bytes prefix(uint8_t opcode, uint8_t length) {
+  return {opcode, length, 0, 0, 0, 0, 0, 0, 0};
+}
 
-const Bytes kHeaderBytes = cat({prefix(0x01, 19), {4, 0, 0, 0}, text("ros2"), {7, 0, 0, 0},
-                                text("pasillo")});
-const Bytes kSchemaBytes = cat({prefix(0x03, 36), {1, 0}, {7, 0, 0, 0}, text("a/msg/B"),
-                                {7, 0, 0, 0}, text("ros2msg"), {8, 0, 0, 0}, text("int32 x\n")});
-const Bytes kChannelBytes = cat({prefix(0x04, 33), {2, 0}, {1, 0}, {4, 0, 0, 0}, text("rt/x"),
-                                 {3, 0, 0, 0}, text("cdr"), {10, 0, 0, 0}, {1, 0, 0, 0},
-                                 text("k"), {1, 0, 0, 0}, text("v")});
-const Bytes kMessageBytes = cat({prefix(0x05, 24), {2, 0}, {7, 0, 0, 0},
-                                 {8, 7, 6, 5, 4, 3, 2, 1}, {9, 0, 0, 0, 0, 0, 0, 0}, {0xAA, 0xBB}});
+const Bytes kHeaderBytes =
+    cat({prefix(0x01, 19), {4, 0, 0, 0}, text("ros2"), {7, 0, 0, 0}, text("pasillo")});
+const Bytes kSchemaBytes = cat({prefix(0x03, 36),
+                                {1, 0},
+                                {7, 0, 0, 0},
+                                text("a/msg/B"),
+                                {7, 0, 0, 0},
+                                text("ros2msg"),
+                                {8, 0, 0, 0},
+                                text("int32 x\n")});
+const Bytes kChannelBytes = cat({prefix(0x04, 33),
+                                 {2, 0},
+                                 {1, 0},
+                                 {4, 0, 0, 0},
+                                 text("rt/x"),
+                                 {3, 0, 0, 0},
+                                 text("cdr"),
+                                 {10, 0, 0, 0},
+                                 {1, 0, 0, 0},
+                                 text("k"),
+                                 {1, 0, 0, 0},
+                                 text("v")});
+const Bytes kMessageBytes = cat({prefix(0x05, 24),
+                                 {2, 0},
+                                 {7, 0, 0, 0},
+                                 {8, 7, 6, 5, 4, 3, 2, 1},
+                                 {9, 0, 0, 0, 0, 0, 0, 0},
+                                 {0xAA, 0xBB}});
 const uint8_t kPayload[2] = {0xAA, 0xBB};
 
 TEST(McapRecords, HeaderLayout) {
@@ -108,24 +131,32 @@ TEST(McapRecords, TinyFileLayout) {
   const Bytes magic(kMagic, kMagic + 8);
   // Chunk: start and end time, uncompressed size 33, its CRC, compression "", records.
   const uint32_t crc = crc32(kMessageBytes.data(), kMessageBytes.size());
-  const Bytes chunk = cat({prefix(0x06, 8 + 8 + 8 + 4 + 4 + 8 + 33), {8, 7, 6, 5, 4, 3, 2, 1},
-                           {8, 7, 6, 5, 4, 3, 2, 1}, {33, 0, 0, 0, 0, 0, 0, 0},
-                           {static_cast<uint8_t>(crc & 0xFF), static_cast<uint8_t>(crc >> 8 & 0xFF),
-                            static_cast<uint8_t>(crc >> 16 & 0xFF),
-                            static_cast<uint8_t>(crc >> 24 & 0xFF)},
-                           {0, 0, 0, 0}, {33, 0, 0, 0, 0, 0, 0, 0}, kMessageBytes});
+  const Bytes chunk =
+      cat({prefix(0x06, 8 + 8 + 8 + 4 + 4 + 8 + 33),
+           {8, 7, 6, 5, 4, 3, 2, 1},
+           {8, 7, 6, 5, 4, 3, 2, 1},
+           {33, 0, 0, 0, 0, 0, 0, 0},
+           {static_cast<uint8_t>(crc & 0xFF), static_cast<uint8_t>(crc >> 8 & 0xFF),
+            static_cast<uint8_t>(crc >> 16 & 0xFF), static_cast<uint8_t>(crc >> 24 & 0xFF)},
+           {0, 0, 0, 0},
+           {33, 0, 0, 0, 0, 0, 0, 0},
+           kMessageBytes});
   // Message Index for channel 2: one (log time, offset 0) entry.
-  const Bytes index = cat({prefix(0x07, 2 + 4 + 16), {2, 0}, {16, 0, 0, 0},
-                           {8, 7, 6, 5, 4, 3, 2, 1}, {0, 0, 0, 0, 0, 0, 0, 0}});
-  const Bytes data = cat({magic, kHeaderBytes, kSchemaBytes, channel1, kChannelBytes, chunk, index});
+  const Bytes index = cat({prefix(0x07, 2 + 4 + 16),
+                           {2, 0},
+                           {16, 0, 0, 0},
+                           {8, 7, 6, 5, 4, 3, 2, 1},
+                           {0, 0, 0, 0, 0, 0, 0, 0}});
+  const Bytes data =
+      cat({magic, kHeaderBytes, kSchemaBytes, channel1, kChannelBytes, chunk, index});
   ASSERT_GT(file.size(), data.size() + 13 + 29 + 8);
   EXPECT_EQ(Bytes(file.begin(), file.begin() + static_cast<long>(data.size())), data);
   // Data End with the CRC of everything before it.
   const uint32_t data_crc = crc32(data.data(), data.size());
-  const Bytes data_end = cat({prefix(0x0F, 4), {static_cast<uint8_t>(data_crc & 0xFF),
-                                                static_cast<uint8_t>(data_crc >> 8 & 0xFF),
-                                                static_cast<uint8_t>(data_crc >> 16 & 0xFF),
-                                                static_cast<uint8_t>(data_crc >> 24 & 0xFF)}});
+  const Bytes data_end = cat(
+      {prefix(0x0F, 4),
+       {static_cast<uint8_t>(data_crc & 0xFF), static_cast<uint8_t>(data_crc >> 8 & 0xFF),
+        static_cast<uint8_t>(data_crc >> 16 & 0xFF), static_cast<uint8_t>(data_crc >> 24 & 0xFF)}});
   EXPECT_EQ(Bytes(file.begin() + static_cast<long>(data.size()),
                   file.begin() + static_cast<long>(data.size() + 13)),
             data_end);
