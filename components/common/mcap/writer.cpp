@@ -56,6 +56,10 @@ uint16_t McapWriter::add_schema(const std::string& name, const std::string& enco
     fail("not open");
     return 0;
   }
+  if (schemas_.size() >= 0xFFFF) {
+    fail("more than 65535 schemas");
+    return 0;
+  }
   Schema schema;
   schema.id = static_cast<uint16_t>(schemas_.size() + 1);
   schema.name = name;
@@ -73,6 +77,10 @@ uint16_t McapWriter::add_channel(uint16_t schema_id, const std::string& topic,
                                  const std::string& message_encoding, const StringMap& metadata) {
   if (!file_) {
     fail("not open");
+    return 0;
+  }
+  if (channels_.size() >= 0xFFFF) {
+    fail("more than 65535 channels");
     return 0;
   }
   Channel channel;
