@@ -173,6 +173,19 @@ void McapReader::read_summary() {
   has_summary_ = true;
 }
 
+bool McapReader::keep_definition(uint8_t opcode, const uint8_t* content, uint64_t size) {
+  if (static_cast<Opcode>(opcode) == Opcode::kSchema) {
+    Schema s;
+    const bool ok = decode(content, size, s);
+    scan_schemas_[s.id] = s;
+    return ok;
+  }
+  Channel c;
+  const bool ok = decode(content, size, c);
+  scan_channels_[c.id] = c;
+  return ok;
+}
+
 bool McapReader::read_chunk(uint64_t offset, std::vector<RecordedMessage>* out, ScannedChunk* seen,
                             std::vector<std::string>& problems) {
   RecordAt r;
@@ -225,18 +238,8 @@ bool McapReader::read_chunk(uint64_t offset, std::vector<RecordedMessage>* out, 
     }
     bool ok = true;
     switch (static_cast<Opcode>(r.opcode)) {
-      case Opcode::kSchema: {
-        Schema s;
-        ok = decode(r.content, r.size, s);
-        scan_schemas_[s.id] = s;
-        break;
-      }
-      case Opcode::kChannel: {
-        Channel c;
-        ok = decode(r.content, r.size, c);
-        scan_channels_[c.id] = c;
-        break;
-      }
+      case Opcode::kSchema:
+      case Opcode::kChannel: ok = keep_definition(r.opcode, r.content, r.size); break;
       case Opcode::kMessage: {
         MessageView m;
         ok = decode(r.content, r.size, m);
@@ -273,18 +276,8 @@ void McapReader::scan() {
   while (!data_end && record_at(file_.data(), size, pos, r)) {
     bool ok = true;
     switch (static_cast<Opcode>(r.opcode)) {
-      case Opcode::kSchema: {
-        Schema s;
-        ok = decode(r.content, r.size, s);
-        scan_schemas_[s.id] = s;
-        break;
-      }
-      case Opcode::kChannel: {
-        Channel c;
-        ok = decode(r.content, r.size, c);
-        scan_channels_[c.id] = c;
-        break;
-      }
+      case Opcode::kSchema:
+      case Opcode::kChannel: ok = keep_definition(r.opcode, r.content, r.size); break;
       case Opcode::kMessage: {
         MessageView m;
         ok = decode(r.content, r.size, m);

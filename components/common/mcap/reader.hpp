@@ -78,6 +78,8 @@ class McapReader {
   bool start(const std::string& name, const ReaderOptions& options);
   void read_summary();
   void scan();
+  // A Schema or Channel record met by a scan (in a chunk or between them) is kept.
+  bool keep_definition(uint8_t opcode, const uint8_t* content, uint64_t size);
   bool read_chunk(uint64_t offset, std::vector<RecordedMessage>* out, ScannedChunk* seen,
                   std::vector<std::string>& problems);
   void problem(std::vector<std::string>& problems, uint64_t offset, const std::string& what);
