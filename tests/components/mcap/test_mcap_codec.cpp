@@ -3,6 +3,7 @@
 // flushed file read while the writer is still open, and corruption found by
 // the CRCs and the index checks.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -25,8 +26,15 @@ Bytes read_file(const std::string& path) {
   return Bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+// A path of this process and test: CTest runs the tests as parallel processes.
 std::string temp_path(const std::string& name) {
-  return ::testing::TempDir() + name;
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string id = test != nullptr ? test->name() : "none";
+  for (char& c : id) {
+    if (c == '/') c = '_';  // parameterised tests: "Name/param"
+  }
+  return ::testing::TempDir() + "pasillo-mcap-" + std::to_string(::getpid()) + "-" + id + "-" +
+         name;
 }
 
 void expect_same(const std::vector<RecordedMessage>& got, const std::vector<SampleMessage>& want,
