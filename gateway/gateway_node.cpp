@@ -190,16 +190,19 @@ void GatewayNode::on_yaw_command(const pasillo::msg::YawCommand& msg,
     }
     return;
   }
-  bool in_order = false;
+  WriterId writer{};
+  const rtps::octet* handle = info.publication_handle.value;
+  std::copy(handle, handle + writer.size(), writer.begin());
+  OrderCheck order = OrderCheck::kAccepted;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    in_order = order_.accept(setpoint.stamp_ms);
+    order = order_.accept(setpoint.stamp_ms, writer);
   }
-  if (!in_order) {
+  if (order != OrderCheck::kAccepted) {
     const uint32_t n = ++commands_rejected_;
     if (worth_logging(n - 1, n)) {
-      log_->warn("command_rejected reason=out_of_order source={} stamp_ms={} rejected_total={}",
-                 msg.source(), setpoint.stamp_ms, n);
+      log_->warn("command_rejected reason={} source={} stamp_ms={} rejected_total={}",
+                 order_check_name(order), msg.source(), setpoint.stamp_ms, n);
     }
     return;
   }
