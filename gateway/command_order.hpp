@@ -30,9 +30,9 @@ using WriterId = std::array<uint8_t, 16>;
 
 /// Why CommandOrder refused a command.
 enum class OrderCheck {
-  kAccepted,           ///< newer than anything forwarded, or a copy from the same writer
-  kOutOfOrder,         ///< older than the newest stamp forwarded
-  kSameScanOtherWriter ///< the newest stamp again, from another writer
+  kAccepted,            ///< newer than anything forwarded, or a copy from the same writer
+  kOutOfOrder,          ///< older than the newest stamp forwarded
+  kSameScanOtherWriter  ///< the newest stamp again, from another writer
 };
 
 /// The log name of an OrderCheck ("accepted", "out_of_order", "same_scan_other_writer").
