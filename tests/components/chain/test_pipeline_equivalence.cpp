@@ -183,11 +183,12 @@ int64_t ms_of(const pasillo::msg::YawCommand& c) {
 // milliseconds at most, so with the offset of the best-fitting first reply every command's
 // stamp lies within a few ms of its reply's sensor time (replies are ~100 ms apart). A scan
 // lost upstream of the navigator is skipped (the navigator never saw it); sequences the
-// test's reader missed are the replies between their neighbours'. False when ambiguous.
-bool map_chain(const ChainRun& run, std::vector<size_t>* replies_of_seq) {
+// test's reader missed are the replies between their neighbours'. Empty when mapped, else
+// why not (ambiguous), with the figures that decided it.
+std::string map_chain(const ChainRun& run, std::vector<size_t>* replies_of_seq) {
   const auto& cmds = run.commands;
   const auto& sensor = run.sensor_ms;
-  if (cmds.empty() || sensor.empty()) return false;
+  if (cmds.empty() || sensor.empty()) return "no commands or no replies";
   auto nearest = [&](int64_t t, int64_t* residual) {
     size_t best = 0;
     int64_t r = INT64_MAX;
@@ -220,27 +221,40 @@ bool map_chain(const ChainRun& run, std::vector<size_t>* replies_of_seq) {
   for (size_t i = 0; i < cmds.size(); ++i) {
     int64_t r = 0;
     reply[i] = nearest(ms_of(cmds[i]) - offset, &r);
-    if (r > 20) return false;
-    if (i > 0 && reply[i] <= reply[i - 1]) return false;
+    const std::string where =
+        "command " + std::to_string(i) + " of " + std::to_string(cmds.size()) + " (sequence " +
+        std::to_string(cmds[i].sequence_number()) + ", offset " + std::to_string(offset) +
+        " ms, score " + std::to_string(best_score) + "): ";
+    if (r > 20)
+      return where + "residual " + std::to_string(r) + " ms to reply " + std::to_string(reply[i]);
+    if (i > 0 && reply[i] <= reply[i - 1]) {
+      return where + "reply " + std::to_string(reply[i]) + " not after " +
+             std::to_string(reply[i - 1]);
+    }
   }
   const uint32_t last_seq = cmds.back().sequence_number();
   replies_of_seq->assign(last_seq + 1u, SIZE_MAX);
   // Before the first command the reader saw: the replies just before (no loss assumed there).
   const uint32_t q0 = cmds.front().sequence_number();
-  if (reply[0] < q0) return false;
+  if (reply[0] < q0)
+    return "first reply " + std::to_string(reply[0]) + " < sequence " + std::to_string(q0);
   for (uint32_t q = 0; q < q0; ++q) (*replies_of_seq)[q] = reply[0] - (q0 - q);
   for (size_t i = 0; i < cmds.size(); ++i) {
     (*replies_of_seq)[cmds[i].sequence_number()] = reply[i];
     if (i == 0) continue;
     const uint32_t gap = cmds[i].sequence_number() - cmds[i - 1].sequence_number();
     if (gap > 1) {
-      if (reply[i] - reply[i - 1] != gap) return false;  // which scans the navigator saw is unclear
+      if (reply[i] - reply[i - 1] != gap) {  // which scans the navigator saw is unclear
+        return "sequences " + std::to_string(cmds[i - 1].sequence_number()) + " -> " +
+               std::to_string(cmds[i].sequence_number()) + " span replies " +
+               std::to_string(reply[i - 1]) + " -> " + std::to_string(reply[i]);
+      }
       for (uint32_t g = 1; g < gap; ++g) {
         (*replies_of_seq)[cmds[i - 1].sequence_number() + g] = reply[i - 1] + g;
       }
     }
   }
-  return true;
+  return "";
 }
 
 void check_chain(const std::string& log, const std::string& name) {
@@ -254,10 +268,11 @@ void check_chain(const std::string& log, const std::string& name) {
     run = run_chain(log, kScans);
     ASSERT_GE(run.commands.size(), kScans);
     replies.clear();
-    mapped = map_chain(run, &replies);
+    const std::string why = map_chain(run, &replies);
+    mapped = why.empty();
     if (!mapped) {
-      std::printf("%s, navigator process: run %d not matched to the emulator's replies\n",
-                  name.c_str(), attempt);
+      std::printf("%s, navigator process: run %d not matched to the emulator's replies: %s\n",
+                  name.c_str(), attempt, why.c_str());
     }
   }
   ASSERT_TRUE(mapped) << "commands do not match the emulator's replies";
