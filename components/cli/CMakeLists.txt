@@ -1,7 +1,8 @@
 # `pasillo`: the host command line. main.cpp parses and dispatches; each family of
 # subcommands is a library of its own with only what it needs (commands.hpp declares
 # their options and entry points):
-#   offline/  scip decode, nav offline, SVG scenes: the core and the log reader, no DDS
+#   offline/  scip decode, nav offline, SVG scenes: the core and the log reader, no DDS;
+#             recordings (nav offline FILE.mcap, nav replay): MCAP and the IDL types
 #   rta/      response-time analysis: no DDS
 #   sim/      sim batch: the simulation library and the configuration loaders
 #   live/     topic list/echo/hz/pub, laser, nav select: DDS
@@ -19,7 +20,7 @@ add_subdirectory(config)
 add_subdirectory(chaos)
 
 add_executable(pasillo main.cpp)
-target_link_libraries(pasillo PRIVATE pasillo_cli_offline pasillo_cli_rta pasillo_cli_sim
+target_link_libraries(pasillo PRIVATE pasillo_cli_offline pasillo_cli_recording pasillo_cli_rta pasillo_cli_sim
                                       pasillo_cli_live pasillo_cli_launch pasillo_cli_config pasillo_cli_chaos
                                       CLI11::CLI11)
 pasillo_target_warnings(pasillo)

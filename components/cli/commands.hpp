@@ -20,13 +20,29 @@ struct ScipDecodeOptions {
 };
 
 struct NavOfflineOptions {
-  std::string path;                ///< recorded log (format detected)
-  std::string method = "nd";       ///< axis | potential | nd
-  std::string format = "summary";  ///< summary | csv
-  double fov_deg = 0.0;            ///< [deg] CARMEN field of view override, 0 = from beams
-  int median_half_window = 2;      ///< K of the median filter (window 2K+1)
-  std::string svg_path;            ///< write an SVG picture of one scan here ("" = none)
-  std::size_t svg_scan = 0;        ///< index of the scan to draw
+  std::string path;                  ///< recorded log (format detected)
+  std::string method = "nd";         ///< axis | potential | nd
+  std::string format = "summary";    ///< summary | csv
+  double fov_deg = 0.0;              ///< [deg] CARMEN field of view override, 0 = from beams
+  int median_half_window = 2;        ///< K of the median filter (window 2K+1)
+  std::string svg_path;              ///< write an SVG picture of one scan here ("" = none)
+  std::size_t svg_scan = 0;          ///< index of the scan to draw
+  std::string scan_topic = "/scan";  ///< MCAP recordings: /scan (filter + navigator) or
+                                     ///< /scan_filtered (the navigator stage alone)
+};
+
+/// Options of `pasillo nav replay` (docs/RECORDING.md, "What-if replay").
+struct NavReplayOptions {
+  std::string path;                ///< MCAP recording
+  std::string method;              ///< axis | potential | nd; empty: the config's and the
+                                   ///< recorded rt/nav_select changes
+  std::string config_path;         ///< navigator YAML; empty: the recorded one, else defaults
+  std::string source;              ///< navigator id on /yaw_cmd; empty: the only one
+  double tolerance_rad = 0.0;      ///< [rad] |recorded - replayed| up to this agrees
+  std::string feed = "consumed";   ///< consumed (scans the recorded navigator had) | all
+  std::string svg_path;            ///< recorded vs replayed yaw over time ("" = none)
+  std::string png_path;            ///< the same picture as PNG ("" = none)
+  std::string format = "summary";  ///< summary | json | csv
 };
 
 /// Where a live command joins DDS (shared by every live subcommand).
@@ -117,6 +133,8 @@ struct SimBatchOptions {
 int run_scip_decode(const ScipDecodeOptions& options);
 /// `pasillo nav offline`: returns the process exit status.
 int run_nav_offline(const NavOfflineOptions& options);
+/// `pasillo nav replay`: 0 every paired set-point agrees, 1 some diverge, 2 bad input.
+int run_nav_replay(const NavReplayOptions& options);
 /// `pasillo topic list`: returns the process exit status.
 int run_topic_list(const TopicListOptions& options);
 /// `pasillo topic echo`: returns the process exit status.

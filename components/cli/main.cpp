@@ -46,7 +46,9 @@ int main(int argc, char** argv) {
   nav_cmd->require_subcommand(1);
   CLI::App* nav_offline = nav_cmd->add_subcommand(
       "offline", "run the median filter and a navigator over a recorded log");
-  nav_offline->add_option("LOG", nav.path, "BreezySLAM .dat, CARMEN (plain or .gz) or CSV log")
+  nav_offline
+      ->add_option("LOG", nav.path,
+                   "BreezySLAM .dat, CARMEN (plain or .gz), CSV log or MCAP recording")
       ->required();
   nav_offline->add_option("--method", nav.method, "navigation method")
       ->check(CLI::IsMember({"axis", "potential", "nd"}));
@@ -67,6 +69,35 @@ int main(int argc, char** argv) {
                           "write an SVG picture of one scan and what the navigator computed");
   nav_offline->add_option("--svg-scan", nav.svg_scan, "index of the scan the SVG shows (default 0)")
       ->check(pasillo::cli_checks::unsigned_integer());
+  nav_offline
+      ->add_option("--scan-topic", nav.scan_topic,
+                   "MCAP: /scan (filter + navigator, default) or /scan_filtered (navigator only)")
+      ->check(CLI::IsMember({"/scan", "/scan_filtered"}));
+
+  NavReplayOptions replay;
+  CLI::App* nav_replay = nav_cmd->add_subcommand(
+      "replay", "re-run the navigator over a recording and compare with its recorded /yaw_cmd");
+  nav_replay->add_option("FILE", replay.path, "MCAP recording (pasillo record)")->required();
+  nav_replay
+      ->add_option("--method", replay.method,
+                   "fix the method (default: the config's, then the recorded /nav_select)")
+      ->check(CLI::IsMember({"axis", "potential", "nd"}));
+  nav_replay->add_option("--config", replay.config_path,
+                         "navigator YAML (default: the recorded one, else built-in defaults)");
+  nav_replay->add_option("--source", replay.source,
+                         "navigator id on /yaw_cmd to compare with (default: the only one)");
+  nav_replay
+      ->add_option("--tolerance", replay.tolerance_rad,
+                   "|recorded - replayed| that still agrees [rad] (default 0: bit-identical)")
+      ->check(pasillo::cli_checks::non_negative());
+  nav_replay
+      ->add_option("--feed", replay.feed,
+                   "consumed (the scans the recorded navigator navigated, default) or all")
+      ->check(CLI::IsMember({"consumed", "all"}));
+  nav_replay->add_option("--svg", replay.svg_path, "picture of recorded vs replayed yaw (SVG)");
+  nav_replay->add_option("--png", replay.png_path, "the same picture as PNG");
+  nav_replay->add_option("--format", replay.format, "summary (default), json or csv")
+      ->check(CLI::IsMember({"summary", "json", "csv"}));
 
   NavSelectOptions select;
   CLI::App* nav_select = nav_cmd->add_subcommand(
@@ -222,6 +253,7 @@ int main(int argc, char** argv) {
 
   if (*scip_decode) return run_scip_decode(decode);
   if (*nav_offline) return run_nav_offline(nav);
+  if (*nav_replay) return run_nav_replay(replay);
   if (*nav_select) return run_nav_select(select);
   if (*sim_batch_cmd) return run_sim_batch(sim_batch);
   if (*laser_cmd) return run_laser_command(laser);

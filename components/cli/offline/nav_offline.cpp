@@ -1,6 +1,7 @@
 // `pasillo nav offline`: the core scan pipeline (median filter, scan interval
-// from the log's stamps, navigator) over a recorded log, one CSV row per scan
-// or a readable summary.
+// from the log's stamps, navigator) over a scan source (a log, or a recording's
+// scan topic: nav_offline_open.cpp picks it), one CSV row per scan or a readable
+// summary.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,8 +12,8 @@
 #include <vector>
 
 #include "components/cli/commands.hpp"
+#include "components/cli/offline/nav_offline.hpp"
 #include "components/cli/offline/svg_scene.hpp"
-#include "components/common/scan_log.hpp"
 #include "core/nav/scan_pipeline.hpp"
 
 namespace pasillo {
@@ -37,14 +38,19 @@ double percentile(std::vector<double> v, double p) {
   return v[static_cast<std::size_t>(std::lround(pos))];
 }
 
-void print_summary(std::FILE* out, const NavOfflineOptions& options,
-                   const logs::ScanLogReader& reader, const Summary& s) {
+void print_summary(std::FILE* out, const NavOfflineOptions& options, const ScanSource& source,
+                   const Summary& s) {
   constexpr double kDeg = 180.0 / 3.14159265358979323846;
   std::fprintf(out, "pasillo nav offline: %s\n", options.path.c_str());
   std::fprintf(out, "  log format        %s (%zu non-scan lines skipped)\n",
-               logs::log_format_name(reader.format()), reader.skipped_lines());
-  std::fprintf(out, "  method            %s, median filter K=%d\n", options.method.c_str(),
-               options.median_half_window);
+               source.format_name().c_str(), source.skipped());
+  if (source.filtered()) {
+    std::fprintf(out, "  method            %s, median filter skipped (scans already filtered)\n",
+                 options.method.c_str());
+  } else {
+    std::fprintf(out, "  method            %s, median filter K=%d\n", options.method.c_str(),
+                 options.median_half_window);
+  }
   std::fprintf(out, "  scans             %zu over %.1f s\n", s.scans,
                s.last_stamp_s - s.first_stamp_s);
   std::fprintf(out, "  situations       ");
@@ -75,7 +81,7 @@ bool write_text(const std::string& path, const std::string& text) {
 
 }  // namespace
 
-int run_nav_offline(const NavOfflineOptions& options) {
+int run_nav_offline_on(const NavOfflineOptions& options, ScanSource& source) {
   core::PipelineConfig pipeline_config;
   core::NavigatorConfig& config = pipeline_config.navigator;
   if (!core::parse_method(options.method.c_str(), &config.method)) {
@@ -92,16 +98,7 @@ int run_nav_offline(const NavOfflineOptions& options) {
     }
   }
 
-  logs::LogOptions log_options;
-  log_options.fov_deg = options.fov_deg;
   std::string error;
-  std::unique_ptr<logs::ScanLogReader> reader =
-      logs::ScanLogReader::open(options.path, log_options, &error);
-  if (!reader) {
-    std::fprintf(stderr, "pasillo: error: %s\n", error.c_str());
-    return kExitBadInput;
-  }
-
   // The workspace is large (fixed capacity): keep it off the stack.
   auto workspace = std::make_unique<core::NavigatorWorkspace>();
   core::ScanPipeline pipeline(pipeline_config, workspace->nd, &workspace->potential);
@@ -110,17 +107,24 @@ int run_nav_offline(const NavOfflineOptions& options) {
   if (csv) std::printf("index,stamp_s,yaw_rad,situation,compute_us\n");
 
   Summary summary;
-  logs::LoggedScan scan;
-  while (reader->next(&scan, &error)) {
+  SourceScan next;
+  const logs::LoggedScan& scan = next.scan;
+  while (source.next(&next, &error)) {
     const auto start = std::chrono::steady_clock::now();
     core::ScanView raw = scan.view();
     core::NavResult result{};
-    const core::Status status = pipeline.step(raw, core::seconds_to_ms(scan.stamp_s),
-                                              filtered.data(), filtered.size(), &result);
+    core::Status status;
+    if (source.filtered()) {  // a recorded /scan_filtered: the navigator stage alone
+      std::copy_n(scan.range_m.begin(), std::min(scan.range_m.size(), filtered.size()),
+                  filtered.begin());
+      status = pipeline.navigate(raw, next.stamp_ms, &result);
+    } else {
+      status = pipeline.step(raw, next.stamp_ms, filtered.data(), filtered.size(), &result);
+    }
     const auto stop = std::chrono::steady_clock::now();
     if (status != core::Status::kOk) {
-      std::fprintf(stderr, "pasillo: error: %s:%zu: scan rejected by the core: %s\n",
-                   options.path.c_str(), scan.line, core::status_name(status));
+      std::fprintf(stderr, "pasillo: error: %s: scan rejected by the core: %s\n",
+                   source.position(next).c_str(), core::status_name(status));
       return kExitBadInput;
     }
     const double compute_us = std::chrono::duration<double, std::micro>(stop - start).count();
@@ -165,7 +169,7 @@ int run_nav_offline(const NavOfflineOptions& options) {
                  options.svg_scan, options.path.c_str(), summary.scans);
     return kExitBadInput;
   }
-  print_summary(csv ? stderr : stdout, options, *reader, summary);
+  print_summary(csv ? stderr : stdout, options, source, summary);
   return summary.non_finite_yaw == 0 ? 0 : 1;
 }
 
