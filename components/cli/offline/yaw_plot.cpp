@@ -53,8 +53,8 @@ void frame(const Panel& p, const std::string& y_label, YawPlotLayout* out) {
 
 // The series as polylines, broken where a value is missing.
 void series(const Panel& p, const std::vector<double>& t, const std::vector<double>& v,
-            unsigned rgb, bool dashed, YawPlotLayout* out) {
-  PlotLine line{{}, rgb, 1.5, dashed};
+            unsigned rgb, double width, YawPlotLayout* out) {
+  PlotLine line{{}, rgb, width, false};
   for (std::size_t i = 0; i < t.size() && i < v.size(); ++i) {
     if (!std::isfinite(v[i])) {
       if (line.points.size() > 1) out->lines.push_back(line);
@@ -116,14 +116,15 @@ YawPlotLayout layout_yaw_plot(const YawPlot& plot) {
     out.texts.push_back({upper.x(*plot.divergence_t_s) + 4, upper.top + 14,
                          "first divergence " + number(*plot.divergence_t_s) + " s", 12});
   }
-  series(upper, plot.t_s, plot.recorded_deg, kRecorded, false, &out);
-  series(upper, plot.t_s, plot.replayed_deg, kReplayed, true, &out);
-  series(lower, plot.t_s, error, kDivergence, false, &out);
+  // Replayed wide underneath, recorded thin on top: where they agree, blue on orange.
+  series(upper, plot.t_s, plot.replayed_deg, kReplayed, 3, &out);
+  series(upper, plot.t_s, plot.recorded_deg, kRecorded, 1, &out);
+  series(lower, plot.t_s, error, kDivergence, 1.5, &out);
   // The legend, top right.
   const double lx = left + width - 200;
   out.lines.push_back({{{lx, 42}, {lx + 30, 42}}, kRecorded, 2, false});
   out.texts.push_back({lx + 36, 46, "recorded", 12});
-  out.lines.push_back({{{lx + 100, 42}, {lx + 130, 42}}, kReplayed, 2, true});
+  out.lines.push_back({{{lx + 100, 42}, {lx + 130, 42}}, kReplayed, 3, false});
   out.texts.push_back({lx + 136, 46, "replayed", 12});
   return out;
 }

@@ -1,4 +1,5 @@
 // The replay picture as a PNG through OpenCV (core, imgproc, imgcodecs only).
+#include <algorithm>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -15,7 +16,7 @@ bool write_yaw_png(const YawPlotLayout& layout, const std::string& path, std::st
   cv::Mat img(layout.height, layout.width, CV_8UC3, cv::Scalar(255, 255, 255));
   for (const PlotLine& line : layout.lines) {
     const cv::Scalar colour(line.rgb & 0xff, (line.rgb >> 8) & 0xff, (line.rgb >> 16) & 0xff);
-    const int thickness = line.width >= 2 ? 2 : 1;
+    const int thickness = std::max(1, static_cast<int>(line.width + 0.5));
     for (std::size_t i = 1; i < line.points.size(); ++i) {
       if (line.dashed && i % 2 == 0) continue;  // every other segment of a dashed line
       const cv::Point a(static_cast<int>(line.points[i - 1].first),
