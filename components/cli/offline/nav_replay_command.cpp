@@ -99,8 +99,18 @@ int run_nav_replay(const NavReplayOptions& o) {
   setup.feed = feed;
   setup.tolerance_rad = o.tolerance_rad;
 
+  // The picture's file is made now: a path that cannot be written fails before the work.
+  std::ofstream svg;
+  if (!o.svg_path.empty()) {
+    svg.open(o.svg_path);
+    if (!svg) return bad_input("--svg: cannot write " + o.svg_path);
+  }
   ReplayReport report;
   if (!replay_recording(recording, setup, &report, &error)) return bad_input(error);
+  if (report.paired == 0) {
+    return bad_input(o.path + ": no /yaw_cmd of " + one_line(setup.source) +
+                     " carries the stamp of a fed /scan_filtered scan: nothing to compare");
+  }
 
   ReplayContext context{
       o.path, config.origin,  core::method_name(setup.config.method), !o.method.empty(),
@@ -116,7 +126,6 @@ int run_nav_replay(const NavReplayOptions& o) {
   if (!o.svg_path.empty() || !o.png_path.empty()) {
     const YawPlotLayout layout = layout_yaw_plot(replay_plot(context, report));
     if (!o.svg_path.empty()) {
-      std::ofstream svg(o.svg_path);
       svg << render_yaw_svg(layout);
       if (!svg.flush()) return bad_input("--svg: cannot write " + o.svg_path);
     }

@@ -231,6 +231,8 @@ bool replay_recording(const Recording& recording, const ReplaySetup& setup, Repl
         }
         if (e != nullptr && e->paired < e->commands.size()) {
           compare(e->commands[e->paired++], ok, setup.tolerance_rad, &row);
+        } else {
+          ++report->fed_without_command;
         }
         report->rows.push_back(row);
       },

@@ -60,14 +60,15 @@ struct ReplayReport {
   std::vector<std::string> other_sources;  ///< other navigators on /yaw_cmd
   std::vector<ReplayRow> rows;             ///< one per recorded scan
   std::size_t fed = 0;
-  std::size_t not_consumed = 0;       ///< scans skipped: no sign the recorded navigator had them
-  std::size_t rejected = 0;           ///< fed scans the navigator rejected
-  std::size_t commands = 0;           ///< recorded commands of the source (held copies excluded)
-  std::size_t held_copies = 0;        ///< repeated commands (same stamp and sequence) ignored
-  std::size_t unpaired_commands = 0;  ///< recorded commands with no recorded scan of their stamp
-  std::size_t sequence_gaps = 0;      ///< jumps in the navigator's sequence: scans not recorded
-  std::size_t restarts = 0;           ///< the navigator's sequence went back: it restarted
-  std::size_t selections = 0;         ///< recorded /nav_select samples that changed its role
+  std::size_t not_consumed = 0;         ///< scans skipped: no sign the recorded navigator had them
+  std::size_t rejected = 0;             ///< fed scans the navigator rejected
+  std::size_t fed_without_command = 0;  ///< fed, no recorded command (telemetry-only, or lost)
+  std::size_t commands = 0;             ///< recorded commands of the source (held copies excluded)
+  std::size_t held_copies = 0;          ///< repeated commands (same stamp and sequence) ignored
+  std::size_t unpaired_commands = 0;    ///< recorded commands with no recorded scan of their stamp
+  std::size_t sequence_gaps = 0;        ///< jumps in the navigator's sequence: scans not recorded
+  std::size_t restarts = 0;             ///< the navigator's sequence went back: it restarted
+  std::size_t selections = 0;           ///< recorded /nav_select samples that changed its role
   std::size_t paired = 0;
   std::size_t exact = 0;
   std::size_t agrees = 0;

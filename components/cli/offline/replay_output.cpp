@@ -42,10 +42,10 @@ void print_replay_summary(std::FILE* out, const ReplayContext& c, const ReplayRe
   std::fprintf(out, "  method            %s%s, %zu recorded selections applied\n", c.method.c_str(),
                c.method_fixed ? " (--method: recorded selections ignored)" : "", r.selections);
   std::fprintf(out,
-               "  scans             %zu on /scan_filtered: %zu fed (--feed %s), %zu not consumed "
-               "by %s, %zu rejected\n",
-               r.rows.size(), r.fed, c.feed.c_str(), r.not_consumed, one_line(r.source).c_str(),
-               r.rejected);
+               "  scans             %zu on /scan_filtered: %zu fed (--feed %s; %zu without a "
+               "recorded command), %zu not consumed by %s, %zu rejected\n",
+               r.rows.size(), r.fed, c.feed.c_str(), r.fed_without_command, r.not_consumed,
+               one_line(r.source).c_str(), r.rejected);
   std::fprintf(out,
                "  recorded          %zu commands paired, %zu without a recorded scan, %zu held "
                "copies ignored; %zu sequence gaps, %zu restarts\n",
@@ -95,6 +95,7 @@ std::string replay_json(const ReplayContext& c, const ReplayReport& r) {
   j["fed"] = r.fed;
   j["not_consumed"] = r.not_consumed;
   j["rejected"] = r.rejected;
+  j["fed_without_command"] = r.fed_without_command;
   j["commands"] = r.commands;
   j["held_copies"] = r.held_copies;
   j["unpaired_commands"] = r.unpaired_commands;

@@ -38,6 +38,8 @@ struct FlightPlan {
   std::size_t miss_every = 37;           ///< nav_a misses filtered scan i when i % miss_every == 5
   std::size_t hold_copy_every = 100;     ///< a re-sent copy after command i when i % this == 0
   std::optional<std::size_t> switch_at;  ///< /nav_select nav_a to potential before this scan
+  std::size_t telemetry_only_every = 0;  ///< nav_a writes only /nav_telemetry for scan i
+                                         ///< when i % this == 7 (0: never)
   bool with_scans = true;                ///< write /scan and /scan_filtered
   bool with_second_navigator = true;     ///< nav_b (axis) writes /yaw_cmd too
 };
@@ -49,6 +51,7 @@ struct Flight {
   std::size_t scans = 0;              ///< scans in the log
   std::size_t commands = 0;           ///< nav_a's fresh commands
   std::size_t held_copies = 0;
+  std::size_t telemetry_only = 0;  ///< consumed scans with telemetry and no command
 };
 
 template <class PubSub>
@@ -92,6 +95,10 @@ inline bool write_flight(const std::string& path, const FlightPlan& plan, Flight
   const uint16_t filtered_ch = writer.add_channel(scan_schema, "/scan_filtered", "cdr", qos);
   const uint16_t yaw_ch = writer.add_channel(yaw_schema, "/yaw_cmd", "cdr", qos);
   const uint16_t select_ch = writer.add_channel(select_schema, "/nav_select", "cdr", qos);
+  const uint16_t telemetry_schema = writer.add_schema(
+      dds::NavTelemetryTopic::type_name, "ros2msg",
+      "builtin_interfaces/Time stamp\nstring source\n# (abridged)\nuint32 sequence_number\n");
+  const uint16_t telemetry_ch = writer.add_channel(telemetry_schema, "/nav_telemetry", "cdr", qos);
 
   // The navigators: the core pipeline as NavigatorNode builds and calls it.
   auto workspace_a = std::make_unique<core::NavigatorWorkspace>();
@@ -158,12 +165,22 @@ inline bool write_flight(const std::string& path, const FlightPlan& plan, Flight
     }
     if (i % plan.miss_every == 5) continue;  // nav_a never got this scan
     if (nav_a.navigate(filtered_scan, stamp_ms, &result) != core::Status::kOk) return false;
-    pasillo::msg::YawCommand cmd =
-        dds::to_yaw_command(result, plan.config, out.header().stamp(), "nav_a", seq_a++);
-    const mcap::Bytes bytes = serialise<dds::YawCmdTopic::PubSubType>(cmd);
-    writer.write(yaw_ch, 0, ns_of(t + 0.006), ns_of(t + 0.0058), bytes.data(), bytes.size());
     flight->consumed.push_back(i);
     flight->yaw.push_back(result.yaw_rad);
+    const uint32_t sequence = seq_a++;
+    if (plan.telemetry_only_every > 0 && i % plan.telemetry_only_every == 7) {
+      // Telemetry-only (nav select --inactive): navigated, no command written.
+      const mcap::Bytes bytes = serialise<dds::NavTelemetryTopic::PubSubType>(
+          dds::to_nav_telemetry(result, out.header().stamp(), "nav_a", sequence, 100));
+      writer.write(telemetry_ch, 0, ns_of(t + 0.006), ns_of(t + 0.0058), bytes.data(),
+                   bytes.size());
+      ++flight->telemetry_only;
+      continue;
+    }
+    pasillo::msg::YawCommand cmd =
+        dds::to_yaw_command(result, plan.config, out.header().stamp(), "nav_a", sequence);
+    const mcap::Bytes bytes = serialise<dds::YawCmdTopic::PubSubType>(cmd);
+    writer.write(yaw_ch, 0, ns_of(t + 0.006), ns_of(t + 0.0058), bytes.data(), bytes.size());
     if (flight->commands++ % plan.hold_copy_every == 0) {  // the hold re-sends it, faded
       cmd.yaw_rad(0.5f * cmd.yaw_rad());
       const mcap::Bytes copy = serialise<dds::YawCmdTopic::PubSubType>(cmd);

@@ -222,6 +222,31 @@ TEST(NavReplaySelect, RecordedMethodSwitchIsFollowed) {
   std::remove(path.c_str());
 }
 
+// Scans the navigator navigated without writing a command (telemetry-only) are
+// fed: their telemetry proves it, and leaving them out would change the history
+// (rate limit reference, ND hysteresis) the next commands come from. The
+// sequence numbers show no gap.
+TEST(NavReplayTelemetry, TelemetryOnlyScansAreFed) {
+  rt::FlightPlan plan;
+  plan.telemetry_only_every = 50;
+  rt::Flight flight;
+  const std::string path = scratch("telemetry.mcap");
+  ASSERT_TRUE(rt::write_flight(path, plan, &flight));
+  ASSERT_GT(flight.telemetry_only, 10u);
+  const CliRun run = run_cli(
+      {"nav", "replay", path, "--config", kConfigA, "--source", "nav_a", "--format", "json"});
+  EXPECT_EQ(run.status, 0) << run.err << run.out;
+  const json j = json::parse(run.out);
+  EXPECT_EQ(j["fed"], flight.consumed.size());
+  EXPECT_EQ(j["fed_without_command"], flight.telemetry_only);
+  EXPECT_EQ(j["paired"], flight.commands);
+  EXPECT_EQ(j["exact"], flight.commands);
+  EXPECT_EQ(j["sequence_gaps"], 0);
+  std::printf("telemetry-only: %zu scans fed without a command, %zu/%zu commands bit-identical\n",
+              flight.telemetry_only, j["exact"].get<std::size_t>(), flight.commands);
+  std::remove(path.c_str());
+}
+
 // nav offline over the recording's /scan equals nav offline over exp1.dat itself;
 // over /scan_filtered (navigator stage only) too, the filter being the same.
 // Except after a stamp on an exact half millisecond (exp1.dat has four: scans
@@ -302,6 +327,8 @@ TEST(NavReplayBadInput, OneLineNamingTheFileOrOption) {
       {{kCli, "nav", "replay", rt::kExp1}, rt::kExp1 + ": not an MCAP recording"},
       {{kCli, "nav", "replay", "/nonexistent/flight.mcap"}, "/nonexistent/flight.mcap"},
       {{kCli, "nav", "replay", good, "--tolerance", "-1"}, "--tolerance"},
+      {{kCli, "nav", "replay", good, "--source", "nav_a", "--svg", "/nonexistent/yaw.svg"},
+       "--svg: cannot write /nonexistent/yaw.svg"},
   });
   std::remove(no_scans.c_str());
   std::remove(good.c_str());
