@@ -144,8 +144,10 @@ TEST_F(NavReplay, AnotherConfigurationDivergesAtTheFirstScanWhereThePipelineDiff
     found = true;
   }
   ASSERT_TRUE(found) << "configuration B steers exp1.dat like A: choose another B";
-  const CliRun run = run_cli({"nav", "replay", path_, "--config", write_config_b(), "--source",
-                              "nav_a", "--format", "json"});
+  const std::string config_b = write_config_b();
+  const CliRun run = run_cli(
+      {"nav", "replay", path_, "--config", config_b, "--source", "nav_a", "--format", "json"});
+  std::remove(config_b.c_str());
   ASSERT_EQ(run.status, 1) << run.err << run.out;
   const json j = json::parse(run.out);
   const json& d = j["first_divergence"];
@@ -162,8 +164,10 @@ TEST_F(NavReplay, AnotherConfigurationDivergesAtTheFirstScanWhereThePipelineDiff
 
 TEST_F(NavReplay, ToleranceAndPictures) {
   const std::string svg = scratch("yaw.svg"), png = scratch("yaw.png");
-  const CliRun run = run_cli({"nav", "replay", path_, "--config", write_config_b(), "--source",
-                              "nav_a", "--tolerance", "10", "--svg", svg, "--png", png});
+  const std::string config_b = write_config_b();
+  const CliRun run = run_cli({"nav", "replay", path_, "--config", config_b, "--source", "nav_a",
+                              "--tolerance", "10", "--svg", svg, "--png", png});
+  std::remove(config_b.c_str());
   EXPECT_EQ(run.status, 0) << run.err << run.out;  // every error is below 10 rad
   EXPECT_NE(run.out.find("first divergence  none"), std::string::npos) << run.out;
   std::ifstream s(svg);
