@@ -245,6 +245,52 @@ void append_record(Bytes& out, const Footer& r) {
   });
 }
 
+void append_record(Bytes& out, const AttachmentView& r) {
+  const std::size_t start = out.size();
+  record(out, Opcode::kAttachment, [&](FieldWriter& w) {
+    w.u64(r.log_time);
+    w.u64(r.create_time);
+    w.string(r.name);
+    w.string(r.media_type);
+    w.u64(r.size);
+    w.raw(r.data, r.size);
+    const std::size_t content = start + kRecordPrefixSize;
+    w.u32(crc32(out.data() + content, out.size() - content));
+  });
+}
+
+void append_record(Bytes& out, const AttachmentIndex& r) {
+  record(out, Opcode::kAttachmentIndex, [&](FieldWriter& w) {
+    w.u64(r.offset);
+    w.u64(r.length);
+    w.u64(r.log_time);
+    w.u64(r.create_time);
+    w.u64(r.data_size);
+    w.string(r.name);
+    w.string(r.media_type);
+  });
+}
+
+void append_record(Bytes& out, const Metadata& r) {
+  record(out, Opcode::kMetadata, [&](FieldWriter& w) {
+    w.string(r.name);
+    w.length32([&] {
+      for (const auto& kv : r.metadata) {
+        w.string(kv.first);
+        w.string(kv.second);
+      }
+    });
+  });
+}
+
+void append_record(Bytes& out, const MetadataIndex& r) {
+  record(out, Opcode::kMetadataIndex, [&](FieldWriter& w) {
+    w.u64(r.offset);
+    w.u64(r.length);
+    w.string(r.name);
+  });
+}
+
 void append_data_end(Bytes& out, uint32_t data_section_crc) {
   record(out, Opcode::kDataEnd, [&](FieldWriter& w) { w.u32(data_section_crc); });
 }
@@ -373,6 +419,56 @@ bool decode(const uint8_t* content, std::size_t size, Footer& r) {
   r.summary_start = f.u64();
   r.summary_offset_start = f.u64();
   r.summary_crc = f.u32();
+  return f.ok();
+}
+
+bool decode(const uint8_t* content, std::size_t size, AttachmentView& r) {
+  FieldReader f(content, size);
+  r.log_time = f.u64();
+  r.create_time = f.u64();
+  r.name = f.string();
+  r.media_type = f.string();
+  const uint64_t n = f.u64();
+  r.data = f.take(n);
+  r.size = r.data ? static_cast<std::size_t>(n) : 0;
+  r.crc = f.u32();
+  return f.ok();
+}
+
+uint32_t attachment_crc(const uint8_t* content, std::size_t size) {
+  return size < 4 ? 0 : crc32(content, size - 4);
+}
+
+bool decode(const uint8_t* content, std::size_t size, AttachmentIndex& r) {
+  FieldReader f(content, size);
+  r.offset = f.u64();
+  r.length = f.u64();
+  r.log_time = f.u64();
+  r.create_time = f.u64();
+  r.data_size = f.u64();
+  r.name = f.string();
+  r.media_type = f.string();
+  return f.ok();
+}
+
+bool decode(const uint8_t* content, std::size_t size, Metadata& r) {
+  FieldReader f(content, size);
+  r.name = f.string();
+  FieldReader map = f.sub32();
+  r.metadata.clear();
+  while (map.ok() && map.remaining() > 0) {
+    std::string key = map.string();
+    std::string value = map.string();
+    if (map.ok()) r.metadata[key] = value;
+  }
+  return f.ok() && map.ok();
+}
+
+bool decode(const uint8_t* content, std::size_t size, MetadataIndex& r) {
+  FieldReader f(content, size);
+  r.offset = f.u64();
+  r.length = f.u64();
+  r.name = f.string();
   return f.ok();
 }
 

@@ -114,6 +114,43 @@ struct Statistics {
   std::map<uint16_t, uint64_t> channel_message_counts;
 };
 
+/// An Attachment record (outside chunks): a file stored in the recording, such
+/// as a component's configuration. `data` points into the buffer it was decoded
+/// from (or the caller's bytes when writing); `crc` covers every field before it.
+struct AttachmentView {
+  uint64_t log_time = 0;     ///< [ns]
+  uint64_t create_time = 0;  ///< [ns]
+  std::string name;
+  std::string media_type;
+  const uint8_t* data = nullptr;
+  std::size_t size = 0;
+  uint32_t crc = 0;
+};
+
+/// The summary's pointer to an Attachment record.
+struct AttachmentIndex {
+  uint64_t offset = 0;  ///< file offset of the Attachment record's opcode
+  uint64_t length = 0;  ///< whole record, prefix included
+  uint64_t log_time = 0;
+  uint64_t create_time = 0;
+  uint64_t data_size = 0;
+  std::string name;
+  std::string media_type;
+};
+
+/// A Metadata record (outside chunks): a named string map.
+struct Metadata {
+  std::string name;
+  StringMap metadata;
+};
+
+/// The summary's pointer to a Metadata record.
+struct MetadataIndex {
+  uint64_t offset = 0;  ///< file offset of the Metadata record's opcode
+  uint64_t length = 0;  ///< whole record, prefix included
+  std::string name;
+};
+
 struct SummaryOffset {
   uint8_t group_opcode = 0;
   uint64_t group_start = 0;
@@ -139,6 +176,11 @@ void append_record(Bytes& out, const MessageIndex& record);
 void append_record(Bytes& out, const ChunkIndex& record);
 void append_record(Bytes& out, const Statistics& record);
 void append_record(Bytes& out, const SummaryOffset& record);
+/// Fills in the record's CRC (the `crc` given is ignored).
+void append_record(Bytes& out, const AttachmentView& record);
+void append_record(Bytes& out, const AttachmentIndex& record);
+void append_record(Bytes& out, const Metadata& record);
+void append_record(Bytes& out, const MetadataIndex& record);
 void append_record(Bytes& out, const Footer& record);
 void append_data_end(Bytes& out, uint32_t data_section_crc);
 
@@ -153,6 +195,12 @@ bool decode(const uint8_t* content, std::size_t size, MessageIndex& record);
 bool decode(const uint8_t* content, std::size_t size, ChunkIndex& record);
 bool decode(const uint8_t* content, std::size_t size, Statistics& record);
 bool decode(const uint8_t* content, std::size_t size, SummaryOffset& record);
+bool decode(const uint8_t* content, std::size_t size, AttachmentView& record);
+bool decode(const uint8_t* content, std::size_t size, AttachmentIndex& record);
+bool decode(const uint8_t* content, std::size_t size, Metadata& record);
+bool decode(const uint8_t* content, std::size_t size, MetadataIndex& record);
+/// The CRC an Attachment record's content must carry: of every field before the CRC.
+uint32_t attachment_crc(const uint8_t* content, std::size_t size);
 bool decode(const uint8_t* content, std::size_t size, Footer& record);
 bool decode_data_end(const uint8_t* content, std::size_t size, uint32_t& data_section_crc);
 

@@ -97,6 +97,37 @@ uint16_t McapWriter::add_channel(uint16_t schema_id, const std::string& topic,
   return channel.id;
 }
 
+bool McapWriter::add_attachment(const std::string& name, const std::string& media_type,
+                                uint64_t log_time_ns, uint64_t create_time_ns, const Bytes& data) {
+  if (!file_) return fail("not open");
+  AttachmentView attachment;
+  attachment.log_time = log_time_ns;
+  attachment.create_time = create_time_ns;
+  attachment.name = name;
+  attachment.media_type = media_type;
+  attachment.data = data.data();
+  attachment.size = data.size();
+  scratch_.clear();
+  append_record(scratch_, attachment);
+  AttachmentIndex index{offset_, scratch_.size(), log_time_ns, create_time_ns, data.size(),
+                        name,    media_type};
+  if (!put(scratch_)) return false;
+  attachment_indexes_.push_back(index);
+  stats_.attachment_count = static_cast<uint32_t>(attachment_indexes_.size());
+  return true;
+}
+
+bool McapWriter::add_metadata(const std::string& name, const StringMap& metadata) {
+  if (!file_) return fail("not open");
+  scratch_.clear();
+  append_record(scratch_, Metadata{name, metadata});
+  MetadataIndex index{offset_, scratch_.size(), name};
+  if (!put(scratch_)) return false;
+  metadata_indexes_.push_back(index);
+  stats_.metadata_count = static_cast<uint32_t>(metadata_indexes_.size());
+  return true;
+}
+
 bool McapWriter::write(uint16_t channel_id, uint32_t sequence, uint64_t log_time_ns,
                        uint64_t publish_time_ns, const uint8_t* data, std::size_t size) {
   if (!file_) return fail("not open");
@@ -197,6 +228,12 @@ bool McapWriter::close() {
     group(Opcode::kStatistics, [&] { append_record(tail, stats_); });
     group(Opcode::kChunkIndex, [&] {
       for (const ChunkIndex& c : chunk_indexes_) append_record(tail, c);
+    });
+    group(Opcode::kAttachmentIndex, [&] {
+      for (const AttachmentIndex& a : attachment_indexes_) append_record(tail, a);
+    });
+    group(Opcode::kMetadataIndex, [&] {
+      for (const MetadataIndex& m : metadata_indexes_) append_record(tail, m);
     });
     const uint64_t summary_offset_start = offset_ + tail.size();
     for (const SummaryOffset& g : groups) append_record(tail, g);

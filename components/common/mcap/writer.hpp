@@ -2,7 +2,8 @@
 // messages as given (no re-serialisation): chunked and compressed, a Message
 // Index after every chunk, and at close the Data End, the summary (schemas,
 // channels, statistics, chunk indexes), summary offsets and the footer, every
-// CRC filled in. Profile "ros2" by default (schema encoding "ros2msg",
+// CRC filled in; attachments and metadata between chunks, indexed in the
+// summary. Profile "ros2" by default (schema encoding "ros2msg",
 // message encoding "cdr" are the caller's strings).
 #ifndef PASILLO_COMPONENTS_COMMON_MCAP_WRITER_HPP
 #define PASILLO_COMPONENTS_COMMON_MCAP_WRITER_HPP
@@ -44,6 +45,13 @@ class McapWriter {
   uint16_t add_channel(uint16_t schema_id, const std::string& topic,
                        const std::string& message_encoding, const StringMap& metadata = {});
 
+  /// Stores a file (e.g. a component's configuration) as an Attachment record
+  /// between chunks, CRC filled in, and lists it in the summary.
+  bool add_attachment(const std::string& name, const std::string& media_type, uint64_t log_time_ns,
+                      uint64_t create_time_ns, const Bytes& data);
+  /// Stores a named string map as a Metadata record and lists it in the summary.
+  bool add_metadata(const std::string& name, const StringMap& metadata);
+
   /// Appends one message to the current chunk, which ends when it reaches the chunk size.
   bool write(uint16_t channel_id, uint32_t sequence, uint64_t log_time_ns, uint64_t publish_time_ns,
              const uint8_t* data, std::size_t size);
@@ -75,6 +83,8 @@ class McapWriter {
   std::vector<Channel> channels_;
   Statistics stats_;
   std::vector<ChunkIndex> chunk_indexes_;
+  std::vector<AttachmentIndex> attachment_indexes_;
+  std::vector<MetadataIndex> metadata_indexes_;
   // The open chunk: uncompressed records, its time range, its message index.
   Bytes chunk_;
   uint64_t chunk_start_time_ = 0;

@@ -172,7 +172,7 @@ TEST(McapReader, NotAnMcapFileIsOneLine) {
   EXPECT_FALSE(reader.open_bytes(Bytes{'h', 'e', 'l', 'l', 'o'}, "x.mcap"));
   EXPECT_EQ(reader.error(), "x.mcap: offset 0: not an MCAP file (no magic)");
   EXPECT_FALSE(reader.open("/nonexistent/x.mcap"));
-  EXPECT_EQ(reader.error(), "/nonexistent/x.mcap: cannot open");
+  EXPECT_EQ(reader.error(), "/nonexistent/x.mcap: cannot open: No such file or directory");
 }
 
 // Strings from the file (here a compression name) cannot break a problem's line
