@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "components/cli/bag/bag_command.hpp"
 #include "components/cli/chaos/chaos_command.hpp"
 #include "components/cli/commands.hpp"
 #include "components/cli/config/config_command.hpp"
@@ -209,6 +210,9 @@ int main(int argc, char** argv) {
   ChaosOptions chaos;
   CLI::App* chaos_cmd = add_chaos_command(app, &chaos);
 
+  BagOptions bag;
+  CLI::App* bag_cmd = add_bag_command(app, &bag);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -233,5 +237,6 @@ int main(int argc, char** argv) {
   if (*topic_pub) return run_topic_pub(pub);
   if (*config_describe_cmd) return run_config_describe(config_describe);
   if (*chaos_cmd) return run_chaos(chaos);
+  if (*bag_cmd) return run_bag(bag);
   return kExitBadInput;
 }

@@ -606,6 +606,21 @@ const std::vector<MetadataIndex>& McapReader::scanned_metadata() {
   return scan_.metadata;
 }
 
+Statistics McapReader::scanned_statistics() {
+  ensure_scanned();
+  Statistics s;
+  s.message_count = scan_.message_count;
+  s.schema_count = static_cast<uint16_t>(scan_.schemas.size());
+  s.channel_count = static_cast<uint32_t>(scan_.channels.size());
+  s.attachment_count = static_cast<uint32_t>(scan_.attachments.size());
+  s.metadata_count = static_cast<uint32_t>(scan_.metadata.size());
+  s.chunk_count = static_cast<uint32_t>(scan_.chunks.size());
+  s.message_start_time = scan_.first_time;
+  s.message_end_time = scan_.last_time;
+  s.channel_message_counts = scan_.counts;
+  return s;
+}
+
 const std::map<uint16_t, uint64_t>& McapReader::scanned_message_counts() {
   ensure_scanned();
   return scan_.counts;

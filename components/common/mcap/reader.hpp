@@ -92,6 +92,8 @@ class McapReader {
   /// Attachments and metadata records the linear scan found, whatever the summary says.
   const std::vector<AttachmentIndex>& scanned_attachments();
   const std::vector<MetadataIndex>& scanned_metadata();
+  /// The data section's own figures (what the Statistics record must say), from the linear scan.
+  Statistics scanned_statistics();
   /// Per channel, the messages the linear scan found.
   const std::map<uint16_t, uint64_t>& scanned_message_counts();
 
