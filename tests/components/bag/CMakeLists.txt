@@ -4,3 +4,9 @@ find_package(nlohmann_json 3 REQUIRED)
 pasillo_add_test(test_bag_commands SOURCES test_bag_commands.cpp
   LIBS pasillo_cli_bag pasillo::dds nlohmann_json::nlohmann_json)
 target_include_directories(test_bag_commands PRIVATE ${PROJECT_SOURCE_DIR})
+
+# A long flight for the streaming measurements (docs/PERFORMANCE.md).
+add_executable(bag_write_flight bag_write_flight.cpp)
+target_include_directories(bag_write_flight PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bag_write_flight PRIVATE pasillo_mcap pasillo::dds)
+pasillo_target_warnings(bag_write_flight)

@@ -27,3 +27,9 @@ foreach(name attachments streaming recover)
   pasillo_add_test(test_mcap_${name} SOURCES test_mcap_${name}.cpp LIBS pasillo_mcap)
   target_include_directories(test_mcap_${name} PRIVATE ${PROJECT_SOURCE_DIR})
 endforeach()
+
+# Streaming read throughput on a file (docs/PERFORMANCE.md).
+add_executable(mcap_read_bench mcap_read_bench.cpp)
+target_include_directories(mcap_read_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(mcap_read_bench PRIVATE pasillo_mcap)
+pasillo_target_warnings(mcap_read_bench)
