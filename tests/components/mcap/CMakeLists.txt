@@ -33,3 +33,16 @@ add_executable(mcap_read_bench mcap_read_bench.cpp)
 target_include_directories(mcap_read_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(mcap_read_bench PRIVATE pasillo_mcap)
 pasillo_target_warnings(mcap_read_bench)
+
+# Recovered files (mcap::recover on cut recordings) for the independent reader.
+add_executable(mcap_write_recovered mcap_write_recovered.cpp)
+target_include_directories(mcap_write_recovered PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(mcap_write_recovered PRIVATE pasillo_mcap)
+pasillo_target_warnings(mcap_write_recovered)
+if(PASILLO_NODE AND PASILLO_NPM)
+  add_test(NAME mcap_independent_reader_recovered
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/independent_recovered_test.sh
+      ${CMAKE_BINARY_DIR}/npm $<TARGET_FILE:mcap_write_recovered>
+      ${CMAKE_CURRENT_BINARY_DIR}/independent_recovered)
+  set_tests_properties(mcap_independent_reader_recovered PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+endif()
