@@ -72,5 +72,6 @@ pasillo_add_fuzzer(fuzz_yaw_command fuzz_yaw_command.cpp
   LIBS pasillo_link_conversions pasillo_gateway_link pasillo_firmware_app)
 # The link signing key file (pasillo-gateway --link-key, pasillo-firmware-host).
 pasillo_add_fuzzer(fuzz_link_key_file fuzz_link_key_file.cpp LIBS pasillo_link_key_file)
-# MCAP files (components/common/mcap): the reader behind `pasillo bag` and recovery.
+# MCAP files (components/common/mcap): the streaming reader behind `pasillo bag`,
+# check() and recover() (whose output must be sound).
 pasillo_add_fuzzer(fuzz_mcap_reader fuzz_mcap_reader.cpp LIBS pasillo_mcap)
