@@ -10,3 +10,9 @@ add_executable(bag_write_flight bag_write_flight.cpp)
 target_include_directories(bag_write_flight PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bag_write_flight PRIVATE pasillo_mcap pasillo::dds)
 pasillo_target_warnings(bag_write_flight)
+
+# The real `pasillo bag` process: exit statuses and one-line errors.
+pasillo_add_test(test_bag_cli SOURCES test_bag_cli.cpp LIBS pasillo_mcap pasillo::dds pasillo_testkit)
+target_include_directories(test_bag_cli PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_bag_cli PRIVATE PASILLO_CLI="$<TARGET_FILE:pasillo>")
+add_dependencies(test_bag_cli pasillo)
