@@ -75,3 +75,9 @@ pasillo_add_fuzzer(fuzz_link_key_file fuzz_link_key_file.cpp LIBS pasillo_link_k
 # MCAP files (components/common/mcap): the streaming reader behind `pasillo bag`,
 # check() and recover() (whose output must be sound).
 pasillo_add_fuzzer(fuzz_mcap_reader fuzz_mcap_reader.cpp LIBS pasillo_mcap)
+# `pasillo bag export`'s decoding of recorded CDR bytes (message_json.cpp, csv_row.cpp, to_json).
+pasillo_add_fuzzer(fuzz_bag_export fuzz_bag_export.cpp
+  ${PROJECT_SOURCE_DIR}/components/cli/bag/message_json.cpp
+  ${PROJECT_SOURCE_DIR}/components/cli/bag/csv_row.cpp
+  ${PROJECT_SOURCE_DIR}/components/cli/live/topic_json.cpp
+  LIBS pasillo::idl nlohmann_json::nlohmann_json)
