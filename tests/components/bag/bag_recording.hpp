@@ -77,6 +77,54 @@ struct Recording {
   std::vector<std::string> attachments;
 };
 
+/// The channels a recording writes on.
+struct RecordingChannels {
+  uint16_t scan = 0;
+  uint16_t yaw = 0;
+};
+
+/// Opens `path` (overwriting) and writes the schemas, channels, two configuration
+/// attachments and a metadata record, as the recorder does at its start.
+inline bool begin_recording(mcap::McapWriter& writer, const std::string& path,
+                            mcap::Compression compression, uint64_t chunk_size,
+                            RecordingChannels& channels) {
+  mcap::WriterOptions options;
+  options.compression = compression;
+  options.chunk_size = chunk_size;
+  options.overwrite = true;
+  if (!writer.open(path, options)) return false;
+  const mcap::StringMap qos{{"offered_qos_profiles", mcap_test::offered_qos_yaml()}};
+  const uint16_t scan_schema =
+      writer.add_schema(dds::ScanTopic::type_name, "ros2msg", mcap_test::laser_scan_definition());
+  const uint16_t yaw_schema = writer.add_schema(dds::YawCmdTopic::type_name, "ros2msg",
+                                                "builtin_interfaces/Time stamp\nfloat32 yaw_rad\n");
+  channels.scan = writer.add_channel(scan_schema, "/scan", "cdr", qos);
+  channels.yaw = writer.add_channel(yaw_schema, "/yaw_cmd", "cdr", qos);
+  const std::string navigator = "navigator:\n  method: nd\n";
+  writer.add_attachment("config/navigator.yaml", "application/yaml", kStartNs, kStartNs,
+                        mcap::Bytes(navigator.begin(), navigator.end()));
+  writer.add_attachment("config/filter.yaml", "application/yaml", kStartNs, kStartNs,
+                        mcap::Bytes{'k', ':', ' ', '2', '\n'});
+  return writer.add_metadata("pasillo", {{"version", "0.14"}});
+}
+
+/// Scan i at its time and, after every second scan, a yaw command; false on a write error.
+inline bool write_step(mcap::McapWriter& writer, const RecordingChannels& channels, uint32_t i,
+                       Recording& r) {
+  const uint64_t t = kStartNs + uint64_t{i} * kScanPeriodNs;
+  const mcap::Bytes scan = cdr_of<sensor_msgs::msg::LaserScanPubSubType>(scan_message(i));
+  if (!writer.write(channels.scan, i, t, t, scan.data(), scan.size())) return false;
+  ++r.scans;
+  if (i % 2 == 1) {
+    const mcap::Bytes yaw = cdr_of<pasillo::msg::YawCommandPubSubType>(yaw_message(r.yaws));
+    if (!writer.write(channels.yaw, r.yaws, t + 1000000, t + 1000000, yaw.data(), yaw.size())) {
+      return false;
+    }
+    ++r.yaws;
+  }
+  return true;
+}
+
 /// `scans` scans at 40 Hz and a yaw command after every second scan, two
 /// configuration files attached, one metadata record; closed unless `close` is false.
 inline Recording write_recording(mcap::McapWriter& writer, const std::string& path,
@@ -84,37 +132,11 @@ inline Recording write_recording(mcap::McapWriter& writer, const std::string& pa
                                  uint64_t chunk_size = 256 * 1024, bool close = true) {
   Recording r;
   r.path = path;
-  mcap::WriterOptions options;
-  options.compression = compression;
-  options.chunk_size = chunk_size;
-  options.overwrite = true;
-  if (!writer.open(path, options)) return r;
-  const mcap::StringMap qos{{"offered_qos_profiles", mcap_test::offered_qos_yaml()}};
-  const uint16_t scan_schema =
-      writer.add_schema(dds::ScanTopic::type_name, "ros2msg", mcap_test::laser_scan_definition());
-  const uint16_t yaw_schema = writer.add_schema(dds::YawCmdTopic::type_name, "ros2msg",
-                                                "builtin_interfaces/Time stamp\nfloat32 yaw_rad\n");
-  const uint16_t scan_channel = writer.add_channel(scan_schema, "/scan", "cdr", qos);
-  const uint16_t yaw_channel = writer.add_channel(yaw_schema, "/yaw_cmd", "cdr", qos);
-  const std::string navigator = "navigator:\n  method: nd\n";
-  writer.add_attachment("config/navigator.yaml", "application/yaml", kStartNs, kStartNs,
-                        mcap::Bytes(navigator.begin(), navigator.end()));
-  writer.add_attachment("config/filter.yaml", "application/yaml", kStartNs, kStartNs,
-                        mcap::Bytes{'k', ':', ' ', '2', '\n'});
+  RecordingChannels channels;
+  if (!begin_recording(writer, path, compression, chunk_size, channels)) return r;
   r.attachments = {"config/navigator.yaml", "config/filter.yaml"};
-  writer.add_metadata("pasillo", {{"version", "0.14"}});
   for (uint32_t i = 0; i < scans; ++i) {
-    const uint64_t t = kStartNs + uint64_t{i} * kScanPeriodNs;
-    const mcap::Bytes scan = cdr_of<sensor_msgs::msg::LaserScanPubSubType>(scan_message(i));
-    if (!writer.write(scan_channel, i, t, t, scan.data(), scan.size())) return r;
-    ++r.scans;
-    if (i % 2 == 1) {
-      const mcap::Bytes yaw = cdr_of<pasillo::msg::YawCommandPubSubType>(yaw_message(r.yaws));
-      if (!writer.write(yaw_channel, r.yaws, t + 1000000, t + 1000000, yaw.data(), yaw.size())) {
-        return r;
-      }
-      ++r.yaws;
-    }
+    if (!write_step(writer, channels, i, r)) return r;
   }
   if (close) writer.close();
   return r;
