@@ -1,10 +1,10 @@
 // libFuzzer target: any bytes as an MCAP file for McapReader, as `pasillo bag
 // info/export/check/recover` read it: open (from memory and, through pread,
 // from a file: both must see the same messages), the summary, the messages by
-// index and by linear scan in both orders and streamed (with a callback that
-// stops early), attachments and metadata listed and fetched, check(); then
-// mcap::recover() into a scratch file, which must be sound (check() empty) and
-// hold exactly the messages recovery reported. Every problem is one line naming
+// index and by linear scan in both orders and streamed (in file order with a
+// callback that stops early, and in log-time order by merging chunks), attachments and metadata
+// listed and fetched, check(); then mcap::recover() into a scratch file, which must be sound
+// (check() empty) and hold exactly the messages recovery reported. Every problem is one line naming
 // the file and an offset; the unreadable tail never exceeds the input. A crash
 // or sanitizer report is a finding.
 #include <stddef.h>
@@ -49,6 +49,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return ++streamed < 3;  // stops early
   });
   PASILLO_FUZZ_CHECK(streamed <= 3);
+  uint64_t merged = 0;
+  uint64_t last_time = 0;
+  reader.for_each_message_by_log_time([&](const MessageRef& m) {
+    PASILLO_FUZZ_CHECK(m.message.size <= size);
+    last_time = m.message.log_time;
+    return ++merged < 1000;
+  });
+  (void)last_time;
   for (const AttachmentIndex& index : reader.attachment_indexes()) {
     Attachment a;
     if (!reader.read_attachment(index, a)) check_line(reader.error(), "input.mcap");

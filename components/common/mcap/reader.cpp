@@ -3,6 +3,8 @@
 #include "components/common/mcap/reader.hpp"
 
 #include <algorithm>
+#include <memory>
+#include <queue>
 
 #include "components/common/mcap/compression.hpp"
 
@@ -701,6 +703,92 @@ bool McapReader::for_each_message(const MessageCallback& callback) {
     read_chunk(index.chunk_start_offset, nullptr, &callback, nullptr, definitions, ignored,
                stopped);
     if (stopped) return false;
+  }
+  return true;
+}
+
+bool McapReader::for_each_message_by_log_time(const MessageCallback& callback) {
+  std::vector<ChunkIndex> chunks = has_summary_ ? summary_chunks_ : scanned_chunks();
+  std::stable_sort(chunks.begin(), chunks.end(), [](const ChunkIndex& a, const ChunkIndex& b) {
+    return a.message_start_time < b.message_start_time;
+  });
+  // A chunk in memory: its records and its messages by log time.
+  struct Entry {
+    uint64_t log_time;
+    uint64_t record_offset;
+    std::size_t data_at;
+    MessageRef ref;
+  };
+  struct Loaded {
+    Bytes records;
+    std::vector<Entry> entries;
+  };
+  struct Next {
+    uint64_t log_time;
+    uint64_t chunk_offset;
+    uint64_t record_offset;
+    std::size_t loaded;
+    std::size_t index;
+    bool operator>(const Next& o) const {
+      if (log_time != o.log_time) return log_time > o.log_time;
+      if (chunk_offset != o.chunk_offset) return chunk_offset > o.chunk_offset;
+      return record_offset > o.record_offset;
+    }
+  };
+  ScanResult definitions;  // the scan's (no summary) and those inside chunks
+  if (!has_summary_) {
+    definitions.schemas = scan_.schemas;
+    definitions.channels = scan_.channels;
+  }
+  std::vector<std::string> ignored;  // check() reports them
+  std::vector<std::unique_ptr<Loaded>> loaded;
+  std::priority_queue<Next, std::vector<Next>, std::greater<Next>> heap;
+  std::size_t next_chunk = 0;
+  auto load = [&](const ChunkIndex& index) {
+    auto chunk = std::make_unique<Loaded>();
+    bool stopped = false;
+    const MessageCallback collect = [&](const MessageRef& ref) {
+      chunk->entries.push_back(Entry{ref.message.log_time, ref.record_offset,
+                                     static_cast<std::size_t>(ref.message.data - records_.data()),
+                                     ref});
+      return true;
+    };
+    if (!read_chunk(index.chunk_start_offset, nullptr, &collect, nullptr, definitions, ignored,
+                    stopped) ||
+        chunk->entries.empty()) {
+      return;
+    }
+    chunk->records = std::move(records_);
+    records_ = Bytes();
+    std::stable_sort(chunk->entries.begin(), chunk->entries.end(),
+                     [](const Entry& a, const Entry& b) { return a.log_time < b.log_time; });
+    heap.push(Next{chunk->entries[0].log_time, index.chunk_start_offset,
+                   chunk->entries[0].record_offset, loaded.size(), 0});
+    loaded.push_back(std::move(chunk));
+    uint64_t held = content_.capacity() + block_.capacity();
+    for (const auto& l : loaded) held += l ? l->records.capacity() : 0;
+    peak_buffer_ = std::max(peak_buffer_, held);
+  };
+  while (next_chunk < chunks.size() || !heap.empty()) {
+    // Every chunk that may hold a message as early as the earliest one held.
+    while (next_chunk < chunks.size() &&
+           (heap.empty() || chunks[next_chunk].message_start_time <= heap.top().log_time)) {
+      load(chunks[next_chunk++]);
+    }
+    if (heap.empty()) continue;
+    const Next top = heap.top();
+    heap.pop();
+    Loaded& chunk = *loaded[top.loaded];
+    Entry& entry = chunk.entries[top.index];
+    entry.ref.message.data = chunk.records.data() + entry.data_at;
+    if (!callback(entry.ref)) return false;
+    if (top.index + 1 < chunk.entries.size()) {
+      const Entry& following = chunk.entries[top.index + 1];
+      heap.push(Next{following.log_time, top.chunk_offset, following.record_offset, top.loaded,
+                     top.index + 1});
+    } else {
+      loaded[top.loaded].reset();  // done with that chunk
+    }
   }
   return true;
 }

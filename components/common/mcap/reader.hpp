@@ -112,6 +112,13 @@ class McapReader {
   /// complete chunk; recovery).
   bool for_each_scanned_message(const MessageCallback& callback);
 
+  /// Streams every message of the readable chunks in log-time order (ties in file
+  /// order, as messages(kLogTime)), merging the chunks: only the chunks whose
+  /// time ranges overlap are held at once (one at a time for a recorder's file).
+  /// Chunks from the summary's indexes, else from the linear scan; messages
+  /// outside chunks are not given. False when the callback stopped it.
+  bool for_each_message_by_log_time(const MessageCallback& callback);
+
   /// Every readable message in memory (for_each_message collected; small files).
   std::vector<RecordedMessage> messages(MessageOrder order = MessageOrder::kFile);
   /// The messages the linear scan finds, whatever the summary says.

@@ -1,7 +1,8 @@
 // The streaming reader: a file many times larger than a chunk read through the
-// chunk indexes and by the linear scan with the reader's buffers bounded by the
-// largest chunk (its own high-water mark and the process's peak RSS), the same
-// messages both ways, and a callback that stops the reading.
+// chunk indexes, by the linear scan and in log-time order with the reader's
+// buffers bounded by the largest chunk (its own high-water mark and the
+// process's peak RSS), the same messages every way (log-time order as
+// messages(kLogTime) sorts them), and a callback that stops the reading.
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
@@ -105,6 +106,78 @@ INSTANTIATE_TEST_SUITE_P(Compressions, McapStreaming,
                            return std::string(
                                p.param == Compression::kNone ? "none" : compression_name(p.param));
                          });
+
+// Log-time order by merging chunks: the same messages, in the same order, as
+// messages(kLogTime) sorts them in memory; the sample's chunks overlap in time
+// (channel 3 is logged 1.5 steps early), so the merge must hold two at once.
+void expect_log_time_merge(McapReader& reader, std::size_t count) {
+  const auto sorted = reader.messages(MessageOrder::kLogTime);
+  ASSERT_EQ(sorted.size(), count);
+  std::size_t i = 0;
+  bool same = true;
+  reader.for_each_message_by_log_time([&](const MessageRef& m) {
+    same = same && i < sorted.size() && sorted[i].log_time == m.message.log_time &&
+           sorted[i].channel_id == m.message.channel_id &&
+           sorted[i].sequence == m.message.sequence &&
+           sorted[i].data == Bytes(m.message.data, m.message.data + m.message.size) &&
+           m.channel != nullptr;
+    if (!same && i < sorted.size()) {
+      ADD_FAILURE() << "message " << i << ": log time " << m.message.log_time << " channel "
+                    << m.message.channel_id << ", want " << sorted[i].log_time << " channel "
+                    << sorted[i].channel_id;
+      return false;
+    }
+    ++i;
+    return true;
+  });
+  EXPECT_EQ(i, count);
+  EXPECT_TRUE(same);
+}
+
+TEST_P(McapStreaming, LogTimeOrderByMergingChunks) {
+  const std::string path = mcap_test::scratch_path("merge.mcap");
+  McapWriter writer;
+  ASSERT_EQ(mcap_test::write_sample(writer, path, GetParam(), 1024, 600, false).size(), 600u);
+  ASSERT_TRUE(writer.flush());
+  McapReader open_file;  // no summary: the scan's chunks
+  ASSERT_TRUE(open_file.open(path));
+  ASSERT_FALSE(open_file.has_summary());
+  expect_log_time_merge(open_file, 600);
+  ASSERT_TRUE(writer.close());
+  McapReader closed;
+  ASSERT_TRUE(closed.open(path));
+  ASSERT_TRUE(closed.has_summary());
+  ASSERT_GT(closed.chunk_indexes().size(), 30u);
+  expect_log_time_merge(closed, 600);
+  int seen = 0;
+  EXPECT_FALSE(closed.for_each_message_by_log_time([&](const MessageRef&) { return ++seen < 5; }));
+  EXPECT_EQ(seen, 5);
+  std::remove(path.c_str());
+}
+
+TEST_P(McapStreaming, LogTimeMergeHoldsOneChunkWhenTheyDoNotOverlap) {
+  uint32_t count = 0;
+  const std::string path = write_large(GetParam(), &count);
+  McapReader reader;
+  ASSERT_TRUE(reader.open(path));
+  uint64_t largest_chunk = 0;
+  for (const ChunkIndex& c : reader.chunk_indexes()) {
+    largest_chunk = std::max(largest_chunk, c.uncompressed_size + c.compressed_size);
+  }
+  uint64_t n = 0;
+  uint64_t last = 0;
+  bool ordered = true;
+  reader.for_each_message_by_log_time([&](const MessageRef& m) {
+    ordered = ordered && m.message.log_time >= last;
+    last = m.message.log_time;
+    ++n;
+    return true;
+  });
+  EXPECT_EQ(n, count);
+  EXPECT_TRUE(ordered);
+  EXPECT_LE(reader.peak_buffer_bytes(), largest_chunk + (2u << 20)) << reader.peak_buffer_bytes();
+  std::remove(path.c_str());
+}
 
 TEST(McapStreamingStop, CallbackFalseStops) {
   const std::string path = mcap_test::scratch_path("stop.mcap");
