@@ -1,9 +1,9 @@
 // Streaming read throughput of McapReader on one file: every message through
-// the chunk indexes (indexed), by the linear scan (scan), or check() (check:
-// scan, every CRC, every index). Prints the file's size, the time, MB/s of file
-// bytes and of message bytes, the reader's largest buffers and the process's
-// peak RSS; times are medians of REPEATS. Usage: mcap_read_bench FILE [indexed|scan|check]
-// [REPEATS]
+// the chunk indexes (indexed), in log-time order by merging chunks (logtime),
+// by the linear scan (scan), or check() (check: scan, every CRC, every index).
+// Prints the file's size, the time, MB/s of file bytes and of message bytes,
+// the reader's largest buffers and the process's peak RSS; times are medians
+// of REPEATS. Usage: mcap_read_bench FILE [indexed|logtime|scan|check] [REPEATS]
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -17,7 +17,7 @@
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: mcap_read_bench FILE [indexed|scan|check] [REPEATS]\n");
+    std::fprintf(stderr, "usage: mcap_read_bench FILE [indexed|logtime|scan|check] [REPEATS]\n");
     return 2;
   }
   const std::string mode = argc > 2 ? argv[2] : "indexed";
@@ -43,6 +43,8 @@ int main(int argc, char** argv) {
     };
     if (mode == "indexed") {
       reader.for_each_message(count);
+    } else if (mode == "logtime") {
+      reader.for_each_message_by_log_time(count);
     } else if (mode == "scan") {
       reader.for_each_scanned_message(count);
     } else {
