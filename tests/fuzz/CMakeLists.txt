@@ -72,5 +72,12 @@ pasillo_add_fuzzer(fuzz_yaw_command fuzz_yaw_command.cpp
   LIBS pasillo_link_conversions pasillo_gateway_link pasillo_firmware_app)
 # The link signing key file (pasillo-gateway --link-key, pasillo-firmware-host).
 pasillo_add_fuzzer(fuzz_link_key_file fuzz_link_key_file.cpp LIBS pasillo_link_key_file)
-# MCAP files (components/common/mcap): the reader behind `pasillo bag` and recovery.
+# MCAP files (components/common/mcap): the streaming reader behind `pasillo bag`,
+# check() and recover() (whose output must be sound).
 pasillo_add_fuzzer(fuzz_mcap_reader fuzz_mcap_reader.cpp LIBS pasillo_mcap)
+# `pasillo bag export`'s decoding of recorded CDR bytes (message_json.cpp, csv_row.cpp, to_json).
+pasillo_add_fuzzer(fuzz_bag_export fuzz_bag_export.cpp
+  ${PROJECT_SOURCE_DIR}/components/cli/bag/message_json.cpp
+  ${PROJECT_SOURCE_DIR}/components/cli/bag/csv_row.cpp
+  ${PROJECT_SOURCE_DIR}/components/cli/live/topic_json.cpp
+  LIBS pasillo::idl nlohmann_json::nlohmann_json)
