@@ -17,6 +17,7 @@ add_library(pasillo_viewer_render STATIC
   render_world.cpp
   labels.cpp
   keys.cpp
+  bag_control.cpp
   field_estimate.cpp)
 target_include_directories(pasillo_viewer_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(pasillo_viewer_render SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
@@ -24,9 +25,19 @@ target_link_libraries(pasillo_viewer_render PUBLIC pasillo::dds pasillo_viewer_p
   opencv_imgproc)
 pasillo_target_warnings(pasillo_viewer_render)
 
-add_library(pasillo_viewer_node STATIC viewer_node.cpp viewer_app.cpp frame_output.cpp)
-target_link_libraries(pasillo_viewer_node PUBLIC pasillo_viewer_render opencv_imgcodecs
-  opencv_videoio opencv_highgui)
+# The live loop (DDS) and the recording player (MCAP, no participant) share the
+# per-message handlers (latest_samples), the frame pipeline and the frame sinks.
+add_library(pasillo_viewer_node STATIC
+  latest_samples.cpp
+  frame_pipeline.cpp
+  frame_sinks.cpp
+  frame_output.cpp
+  viewer_node.cpp
+  viewer_app.cpp
+  bag_player.cpp
+  bag_app.cpp)
+target_link_libraries(pasillo_viewer_node PUBLIC pasillo_viewer_render pasillo_mcap
+  opencv_imgcodecs opencv_videoio opencv_highgui)
 pasillo_target_warnings(pasillo_viewer_node)
 
 add_executable(pasillo-viewer main.cpp)

@@ -2,6 +2,7 @@
 // navigators compute (potential heat map and gradient, principal axis, ND gaps,
 // yaw set-point), the laser, firmware and link state and, in simulation, the
 // world with the trajectory; keys send rt/nav_select and rt/laser_cmd.
+// --bag FILE.mcap plays a recording instead (bag_app.hpp), without DDS.
 // Settings: kViewerParams (viewer_params.hpp), from --config FILE and the options,
 // which win; the options' help and checks come from the same table.
 // Exit status: 0 after a signal or a stop condition, 2 for a bad option, configuration or
@@ -13,6 +14,8 @@
 #include "components/common/config/config.hpp"
 #include "components/common/dds/component_main.hpp"
 #include "components/common/dds/logging.hpp"
+#include "components/viewer/bag_app.hpp"
+#include "components/viewer/bag_control.hpp"
 #include "components/viewer/keys.hpp"
 #include "components/viewer/viewer_app.hpp"
 #include "components/viewer/viewer_params.hpp"
@@ -54,6 +57,7 @@ int main(int argc, char** argv) {
   namespace viewer = pasillo::viewer;
   std::string keys = "Keys (window):";
   for (const std::string& line : viewer::key_help()) keys += "\n  " + line;
+  for (const std::string& line : viewer::bag_key_help()) keys += "\n  " + line;
   CLI::App app{"Ground-station viewer of the pasillo topics; a window when $DISPLAY is set.",
                kName};
   app.footer(keys);
@@ -79,6 +83,15 @@ int main(int argc, char** argv) {
                  viewer::option_help("navigator_config"));
   app.add_option("--view-radius-m", given.render.view_radius_m,
                  viewer::option_help("render.view_radius_m"));
+  viewer::BagOptions bag;
+  app.add_option("--bag", bag.path,
+                 "play this recording (MCAP of `pasillo record`) instead of DDS; no participant");
+  app.add_option("--bag-rate", bag.rate,
+                 "with --bag: recorded seconds played per second (headless: per 1/video_fps "
+                 "frame) [-]: [1/64, 64]");
+  app.add_option("--bag-start", bag.start_s,
+                 "with --bag: start this long after the recording's first message [s]");
+  app.add_flag("--loop", bag.loop, "with --bag: play again from --bag-start at the end");
   pasillo::dds::add_dds_options(app, options);
   if (auto status = pasillo::dds::parse_options(app, argc, argv, kName)) return *status;
 
@@ -128,6 +141,20 @@ int main(int argc, char** argv) {
                                check_output_path("--video", settings.video_path)}) {
     if (!e.empty()) return usage_error(e, false);
   }
+  for (const char* o : {"--bag-rate", "--bag-start", "--loop"}) {
+    if (app.count(o) > 0 && bag.path.empty())
+      return usage_error(std::string(o) + " needs --bag", true);
+  }
+  if (!(bag.rate >= viewer::kMinBagRate && bag.rate <= viewer::kMaxBagRate)) {
+    return usage_error(
+        "--bag-rate " + app.get_option("--bag-rate")->as<std::string>() + ": must be in [1/64, 64]",
+        true);
+  }
+  if (!(bag.start_s >= 0.0)) {
+    return usage_error(
+        "--bag-start " + app.get_option("--bag-start")->as<std::string>() + ": must be >= 0", true);
+  }
   auto log = pasillo::dds::make_logger("viewer");
+  if (!bag.path.empty()) return viewer::run_bag_viewer(settings, bag, log);
   return viewer::run_viewer(settings, options, log);
 }

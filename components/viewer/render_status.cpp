@@ -157,10 +157,23 @@ void draw_status_panel(cv::Mat roi, const ViewModel& m, const HeatRange& range) 
   } else {
     lines.row("link", "none (rt/link_status)", false);
   }
-  lines.heading("viewer");
+  lines.heading(m.playback ? "viewer (recording)" : "viewer");
   lines.row("scans", format("%.1f Hz in, %.0f received", m.stats.scan_rate_hz,
                             static_cast<double>(m.stats.scans_received)));
-  lines.row("frames", format("%.1f fps, %.1f ms/frame", m.stats.render_fps, m.stats.render_ms));
+  if (m.playback) {
+    // A recording's frames depend on the recording only: no wall-clock figures.
+    const Playback& p = *m.playback;
+    lines.row("bag", format("%.1f / %.1f s", p.position_s, p.duration_s) +
+                         format("  x%.3g  ", p.rate) +
+                         (p.ended    ? "ended"
+                          : p.paused ? "PAUSED"
+                                     : "playing"));
+    lines.row("messages", format("%.0f / %.0f, frame %.0f", static_cast<double>(p.messages),
+                                 static_cast<double>(p.total),
+                                 static_cast<double>(m.stats.frames_rendered + 1)));
+  } else {
+    lines.row("frames", format("%.1f fps, %.1f ms/frame", m.stats.render_fps, m.stats.render_ms));
+  }
   if (!m.notice.empty()) lines.row("sent", m.notice);
 
   const int scale_y = lines.y() + 30;

@@ -73,6 +73,17 @@ struct SampleAges {
   double sim_s = -1.0;        ///< rt/sim_state
 };
 
+/// Where the playback of a recording stands (pasillo-viewer --bag), for the status panel.
+struct Playback {
+  double position_s = 0.0;  ///< [s] from the recording's first message
+  double duration_s = 0.0;  ///< [s] from the first message to the last
+  double rate = 1.0;        ///< [-] recorded seconds played per second
+  bool paused = false;
+  bool ended = false;     ///< at the last message, not looping
+  uint64_t messages = 0;  ///< messages applied so far
+  uint64_t total = 0;     ///< drawable messages in the recording
+};
+
 /// A periodic topic older than this is drawn as stale [s].
 constexpr double kStaleAfterS = 1.5;
 
@@ -90,10 +101,11 @@ struct ViewModel {
   FieldGrid field;                                          ///< potential grid to draw
   std::vector<std::string> navigators;                      ///< navigator ids seen, sorted
   float safety_radius_m = 1.0f;                             ///< [m] R of the navigator's config
-  float vehicle_radius_m = 0.35f;  ///< [m] half the vehicle diameter of the navigator's config
-  std::string notice;              ///< last action taken (a key), shown in the status panel
-  ViewStats stats;                 ///< the viewer's rates
-  SampleAges ages;                 ///< how old the periodic samples are
+  float vehicle_radius_m = 0.35f;    ///< [m] half the vehicle diameter of the navigator's config
+  std::string notice;                ///< last action taken (a key), shown in the status panel
+  ViewStats stats;                   ///< the viewer's rates
+  SampleAges ages;                   ///< how old the periodic samples are
+  std::optional<Playback> playback;  ///< set when the frame is drawn from a recording
 };
 
 }  // namespace viewer

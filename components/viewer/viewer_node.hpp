@@ -1,6 +1,6 @@
-// ViewerNode: the viewer's DDS side. Readers keep the latest sample of every
-// topic the viewer shows (telemetry per navigator, the simulated trajectory);
-// writers send the keys' rt/nav_select and rt/laser_cmd samples.
+// ViewerNode: the viewer's DDS side. Readers hand every sample to LatestSamples
+// (the same handlers the recording player calls) with its steady-clock receive
+// time; writers send the keys' rt/nav_select and rt/laser_cmd samples.
 #ifndef PASILLO_COMPONENTS_VIEWER_VIEWER_NODE_HPP
 #define PASILLO_COMPONENTS_VIEWER_VIEWER_NODE_HPP
 
@@ -9,14 +9,12 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
-#include <map>
 #include <memory>
 #include <mutex>
-#include <optional>
 #include <string>
-#include <vector>
 
 #include "components/common/dds/node.hpp"
+#include "components/viewer/latest_samples.hpp"
 #include "components/viewer/view_model.hpp"
 #include "pasillo/msg/FirmwareTelemetryPubSubTypes.h"
 #include "pasillo/msg/LaserCommandPubSubTypes.h"
@@ -31,18 +29,6 @@
 
 namespace pasillo {
 namespace viewer {
-
-/// Samples received since start, per topic [samples].
-struct ViewerCounters {
-  uint64_t scans = 0;
-  uint64_t telemetry = 0;
-  uint64_t yaw = 0;
-  uint64_t laser_state = 0;
-  uint64_t firmware = 0;
-  uint64_t link = 0;
-  uint64_t sim_state = 0;
-  uint64_t sim_world = 0;
-};
 
 /// The viewer process' node.
 class ViewerNode {
@@ -70,28 +56,15 @@ class ViewerNode {
   void send_laser(uint8_t command);
 
  private:
+  // A reader of Topic whose samples go to samples_.*handler; wakes: wait_for_data returns.
+  template <class Topic>
+  void follow(void (LatestSamples::*handler)(const typename Topic::Type&, SampleTime), bool wakes);
+
   std::shared_ptr<spdlog::logger> log_;
   mutable std::mutex mutex_;
   std::condition_variable data_cv_;
   bool fresh_ = false;
-  ViewerCounters counters_;
-  std::optional<sensor_msgs::msg::LaserScan> scan_;
-  std::map<std::string, pasillo::msg::NavTelemetry> telemetry_;  // per navigator id
-  std::string last_telemetry_source_;
-  std::optional<pasillo::msg::YawCommand> yaw_;
-  std::optional<pasillo::msg::LaserState> laser_;
-  std::optional<pasillo::msg::FirmwareTelemetry> firmware_;
-  std::optional<pasillo::msg::LinkStatus> link_;
-  std::optional<pasillo::msg::SimState> sim_;
-  std::optional<pasillo::msg::SimWorld> world_;
-  std::vector<WorldPoint> trajectory_;
-  // Receive times of the periodic topics (telemetry per navigator id).
-  std::chrono::steady_clock::time_point scan_at_{};
-  std::map<std::string, std::chrono::steady_clock::time_point> telemetry_at_;
-  std::chrono::steady_clock::time_point yaw_at_{};
-  std::chrono::steady_clock::time_point firmware_at_{};
-  std::chrono::steady_clock::time_point link_at_{};
-  std::chrono::steady_clock::time_point sim_at_{};
+  LatestSamples samples_;  // the handlers every DDS callback calls, under mutex_
   std::unique_ptr<dds::Node> node_;
   dds::Writer<pasillo::msg::NavigatorSelectPubSubType>* select_writer_ = nullptr;
   dds::Writer<pasillo::msg::LaserCommandPubSubType>* laser_writer_ = nullptr;

@@ -10,3 +10,13 @@ target_include_directories(test_viewer_process PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_viewer_process PRIVATE
   PASILLO_VIEWER="$<TARGET_FILE:pasillo-viewer>")
 add_dependencies(test_viewer_process pasillo-viewer)
+
+# The viewer on a recording (--bag): MCAP files built from the real exp1.dat log,
+# played by the real pasillo-viewer; and the same messages live over loopback DDS.
+pasillo_add_test(test_viewer_bag SOURCES test_viewer_bag.cpp
+  LIBS pasillo_viewer_render pasillo_testkit_dds pasillo_mcap pasillo_scan_log
+  opencv_imgcodecs opencv_videoio opencv_imgproc)
+target_include_directories(test_viewer_bag PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_viewer_bag PRIVATE
+  PASILLO_VIEWER="$<TARGET_FILE:pasillo-viewer>")
+add_dependencies(test_viewer_bag pasillo-viewer)

@@ -36,6 +36,7 @@
 #include "pasillo/msg/SimWorldPubSubTypes.h"
 #include "pasillo/msg/YawCommandPubSubTypes.h"
 #include "sensor_msgs/msg/LaserScanPubSubTypes.h"
+#include "tests/components/viewer/frame_checks.hpp"
 #include "tests/components/viewer/synthetic.hpp"
 #include "tests/components/viewer/xwd_image.hpp"
 #include "tests/kit/loopback_domain.hpp"
@@ -47,34 +48,6 @@ constexpr double kTimeoutS = 30.0;
 
 bool exists(const std::string& path) {
   return std::filesystem::exists(path);
-}
-
-// Fraction of the scan's readings inside the view drawn as white pixels in frame at
-// (left, top) (the robot view's corner).
-double scan_coverage(const cv::Mat& frame, const sensor_msgs::msg::LaserScan& s, int left = 0,
-                     int top = 0) {
-  const viewer::RenderOptions o;
-  const viewer::ViewTransform t(o);
-  int usable = 0;
-  int white = 0;
-  for (size_t i = 0; i < s.ranges().size(); ++i) {
-    const float r = s.ranges()[i];
-    if (!std::isfinite(r) || r > o.view_radius_m) continue;
-    ++usable;
-    const float a = s.angle_min() + static_cast<float>(i) * s.angle_increment();
-    const cv::Point2f p = t.to_pixel(r * std::cos(a), r * std::sin(a));
-    bool found = false;
-    for (int dy = -1; dy <= 1 && !found; ++dy) {
-      for (int dx = -1; dx <= 1 && !found; ++dx) {
-        const int x = left + static_cast<int>(std::lround(p.x)) + dx;
-        const int y = top + static_cast<int>(std::lround(p.y)) + dy;
-        if (x < 0 || y < 0 || x >= frame.cols || y >= frame.rows) continue;
-        found = frame.at<cv::Vec3b>(y, x) == cv::Vec3b(255, 255, 255);
-      }
-    }
-    if (found) ++white;
-  }
-  return usable == 0 ? 0.0 : static_cast<double>(white) / usable;
 }
 
 class ViewerProcess : public ::testing::Test {
@@ -180,7 +153,7 @@ TEST_F(ViewerProcess, HeadlessSnapshotAndVideoShowThePublishedScan) {
   const cv::Mat frame = cv::imread(snapshot);
   ASSERT_FALSE(frame.empty());
   EXPECT_EQ(frame.size(), viewer::frame_size(viewer::RenderOptions{}));
-  EXPECT_GE(scan_coverage(frame, scan_), 0.95) << "the snapshot shows the published scan";
+  EXPECT_GE(test::scan_coverage(frame, scan_), 0.95) << "the snapshot shows the published scan";
 
   ASSERT_TRUE(exists(video));
   cv::VideoCapture capture(video);
@@ -374,7 +347,7 @@ TEST_F(ViewerProcess, GatewayAndSimulationTopicsReachTheViewerAndAddTheWorldPane
   cv::Mat trajectory;  // yellow, anti-aliased
   cv::inRange(panel, cv::Scalar(0, 200, 200), cv::Scalar(60, 255, 255), trajectory);
   EXPECT_GT(cv::countNonZero(trajectory), 100) << "the trajectory is drawn";
-  EXPECT_GE(scan_coverage(frame, scan_), 0.95);
+  EXPECT_GE(test::scan_coverage(frame, scan_), 0.95);
 }
 
 // A virtual X display of this test, killed by pid at the end.
@@ -448,7 +421,7 @@ TEST_F(ViewerProcess, WindowUnderXvfbShowsTheScanAndTakesKeys) {
     }
   }
   EXPECT_GT(colours.size(), 50u) << "the screen is blank";
-  EXPECT_GE(scan_coverage(screen, scan_), 0.9) << "the window shows the published scan";
+  EXPECT_GE(test::scan_coverage(screen, scan_), 0.9) << "the window shows the published scan";
 
   // Keys: the pointer over the window gives it the keyboard (no window manager).
   std::string id;

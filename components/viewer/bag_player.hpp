@@ -1,0 +1,68 @@
+// BagPlayer: a recording (MCAP written by `pasillo record`, docs/RECORDING.md)
+// as the viewer's source instead of DDS. The channels of the topics the viewer
+// draws (viewed_topics.hpp, ROS names "/scan_filtered", ...; schema = the ROS type)
+// are kept in log-time order; playing to a position decodes each message's CDR
+// bytes with the generated type support and hands it, stamped with its log time,
+// to the same LatestSamples handler the live DDS reader calls. No participant.
+#ifndef PASILLO_COMPONENTS_VIEWER_BAG_PLAYER_HPP
+#define PASILLO_COMPONENTS_VIEWER_BAG_PLAYER_HPP
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "components/common/mcap/reader.hpp"
+#include "components/viewer/latest_samples.hpp"
+
+namespace pasillo {
+namespace viewer {
+
+class BagPlayer {
+ public:
+  /// Reads the file; false with *error (one line naming the file) when it is missing,
+  /// not MCAP, or holds no message of a drawable topic.
+  bool open(const std::string& path, std::string* error);
+
+  /// [ns] from the first drawable message to the last.
+  int64_t duration_ns() const;
+  /// Drawable messages [messages], and how many are applied now.
+  std::size_t size() const { return messages_.size(); }
+  std::size_t applied() const { return next_; }
+  /// Messages whose bytes did not decode (skipped) so far.
+  uint64_t undecodable() const { return undecodable_; }
+  /// "/scan_filtered=756 /yaw_cmd=1400 ..." (drawn) and the topics not drawn, for the log.
+  const std::string& topic_summary() const { return summary_; }
+
+  /// Applies to *samples every message at or before position_ns [ns from the first
+  /// message]; a position before the last applied message starts again from nothing
+  /// (samples cleared), so any position shows what playing up to it shows. Returns
+  /// the number of messages applied.
+  std::size_t play_to(int64_t position_ns, LatestSamples* samples);
+  /// Applies the next message; its position [ns], none at the end.
+  std::optional<int64_t> step(LatestSamples* samples);
+
+ private:
+  // Decodes one message and hands it to its handler; false when the bytes are bad.
+  using Apply = std::function<bool(const mcap::RecordedMessage&, SampleTime, LatestSamples*)>;
+  struct Entry {
+    int64_t position_ns;
+    const Apply* apply;
+    mcap::RecordedMessage message;
+  };
+  void apply_next(LatestSamples* samples);
+
+  std::map<uint16_t, Apply> by_channel_;
+  std::vector<Entry> messages_;
+  std::size_t next_ = 0;
+  uint64_t undecodable_ = 0;
+  std::string summary_;
+};
+
+}  // namespace viewer
+}  // namespace pasillo
+
+#endif  // PASILLO_COMPONENTS_VIEWER_BAG_PLAYER_HPP
