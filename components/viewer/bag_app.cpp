@@ -135,6 +135,11 @@ int run_bag_viewer(const ViewerSettings& settings, const BagOptions& bag,
           }
           clock.apply(playback_key);
           dirty = true;
+        }
+        if (playback_key != BagKey::kNone) {
+          log->info("playback key={} position_s={:.3f} rate={} paused={} messages_applied={}",
+                    static_cast<char>(key & 0xFF), to_s(clock.position_ns()), clock.rate(),
+                    clock.paused(), player.applied());
         } else {
           const KeyAction action = action_for_key(key);
           if (action.kind == ActionKind::kSnapshot) {

@@ -23,8 +23,12 @@ BagKey bag_key(int key) {
 }
 
 std::vector<std::string> bag_key_help() {
-  return {"space      pause / resume (--bag)", ".          one message forward, paused (--bag)",
-          "[ / ]      seek 5 s back / forward (--bag)", "- / +      rate halved / doubled (--bag)"};
+  return {"space      pause / resume",
+          ".          one message forward",
+          "[ / ]      seek 5 s back / forward",
+          "- / +      rate halved / doubled",
+          "p          snapshot now (--snapshot)",
+          "q, Esc     quit"};
 }
 
 PlaybackClock::PlaybackClock(int64_t duration_ns, int64_t start_ns, double rate)

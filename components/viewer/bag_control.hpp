@@ -29,7 +29,7 @@ constexpr double kMaxBagRate = 64.0;      ///< [-] fastest
 
 /// The playback key of a key code as cv::waitKey returns it (-1: none).
 BagKey bag_key(int key);
-/// One line per playback key, for --help.
+/// One line per key of a recording's window (the playback keys, snapshot, quit).
 std::vector<std::string> bag_key_help();
 
 /// Position, rate and pause of a recording's playback.

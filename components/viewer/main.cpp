@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   namespace viewer = pasillo::viewer;
   std::string keys = "Keys (window):";
   for (const std::string& line : viewer::key_help()) keys += "\n  " + line;
+  keys += "\nKeys with --bag (window):";
   for (const std::string& line : viewer::bag_key_help()) keys += "\n  " + line;
   CLI::App app{"Ground-station viewer of the pasillo topics; a window when $DISPLAY is set.",
                kName};

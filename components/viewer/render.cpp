@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "components/viewer/bag_control.hpp"
 #include "components/viewer/keys.hpp"
 #include "components/viewer/render_parts.hpp"
 
@@ -263,7 +264,7 @@ cv::Mat render_view(const ViewModel& model, const RenderOptions& options) {
   cv::Mat frame(size, CV_8UC3, cv::Scalar(28, 24, 24));
   const HeatRange range =
       draw_robot_view(frame(cv::Rect(0, 0, options.view_px, options.view_px)), model, options);
-  const std::vector<std::string> keys = key_help();
+  const std::vector<std::string> keys = model.playback ? bag_key_help() : key_help();
   for (size_t i = 0; i < keys.size(); ++i) {
     put_text(frame, keys[i], 10 + static_cast<int>(i / 3) * (options.view_px / 2),
              options.view_px + 18 + static_cast<int>(i % 3) * 17, cv::Scalar(180, 180, 180), 0.42);

@@ -20,3 +20,7 @@ target_include_directories(test_viewer_bag PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_viewer_bag PRIVATE
   PASILLO_VIEWER="$<TARGET_FILE:pasillo-viewer>")
 add_dependencies(test_viewer_bag pasillo-viewer)
+
+pasillo_add_test(test_viewer_bag_playback SOURCES test_bag_playback.cpp
+  LIBS pasillo_viewer_node pasillo_mcap pasillo_scan_log)
+target_include_directories(test_viewer_bag_playback PRIVATE ${PROJECT_SOURCE_DIR})

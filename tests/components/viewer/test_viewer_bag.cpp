@@ -15,6 +15,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -26,6 +27,8 @@
 #include "components/viewer/render.hpp"
 #include "tests/components/viewer/bag_flight.hpp"
 #include "tests/components/viewer/frame_checks.hpp"
+#include "tests/components/viewer/virtual_display.hpp"
+#include "tests/components/viewer/xwd_image.hpp"
 #include "tests/kit/loopback_domain.hpp"
 
 namespace pasillo {
@@ -70,7 +73,7 @@ class ViewerBag : public ::testing::Test {
   }
   void TearDown() override {
     children_.clear();
-    std::filesystem::remove_all(dir_);
+    if (std::getenv("PASILLO_KEEP_TEST_FILES") == nullptr) std::filesystem::remove_all(dir_);
     EXPECT_TRUE(shm_.new_files().empty()) << "Fast DDS files left in /dev/shm";
   }
 
@@ -256,6 +259,83 @@ TEST_F(ViewerBag, LiveAndRecordingDrawTheSameView) {
   cv::cvtColor(diff, grey, cv::COLOR_BGR2GRAY);
   EXPECT_EQ(cv::countNonZero(grey), 0) << "robot views differ in pixels";
   EXPECT_GE(test::scan_coverage(from_bag, steps.back().scan), 0.9);
+}
+
+// The number after "key=" in the last line of log that holds `line` ("" when absent).
+std::string last_value(const std::string& log, const std::string& line, const std::string& key) {
+  const std::size_t at = log.rfind(line);
+  if (at == std::string::npos) return "";
+  const std::size_t v = log.find(" " + key + "=", at);
+  if (v == std::string::npos) return "";
+  const std::size_t begin = v + key.size() + 2;
+  return log.substr(begin, log.find_first_of(" \n", begin) - begin);
+}
+
+TEST_F(ViewerBag, WindowUnderXvfbTakesThePlaybackKeys) {
+  for (const char* tool : {"/usr/bin/Xvfb", "/usr/bin/xwd", "/usr/bin/xdotool"}) {
+    if (!std::filesystem::exists(tool)) {
+      GTEST_SKIP() << tool << " is missing (scripts/setup.sh installs xvfb, x11-apps, xdotool)";
+    }
+  }
+  test::VirtualDisplay display;
+  ASSERT_TRUE(display.ok()) << "no free X display number for Xvfb";
+  // A quarter of real time: the 10 s recording lasts 40 s, time for the keys.
+  std::vector<std::string> args = {PASILLO_VIEWER, "--bag", bag_, "--bag-rate", "0.25"};
+  kit::ChildProcess viewer(args, {"DISPLAY=" + display.name()});
+  ASSERT_TRUE(kit::wait_until(
+      [&] { return viewer.stderr_text().find("window=true") != std::string::npos; }, kTimeoutS))
+      << viewer.stderr_text();
+  std::string id;
+  ASSERT_TRUE(kit::wait_until(
+      [&] {
+        return test::run_tool({"/usr/bin/xdotool", "search", "--name", "recording"}, display.name(),
+                              &id) == 0;
+      },
+      kTimeoutS));
+  id = id.substr(0, id.find('\n'));
+  ASSERT_EQ(test::run_tool({"/usr/bin/xdotool", "mousemove", "--window", id, "300", "300"},
+                           display.name()),
+            0);
+  // One key at a time, each acted on before the next.
+  auto press = [&](const std::string& key, const std::string& logged) {
+    const std::size_t before = viewer.stderr_text().size();
+    EXPECT_EQ(test::run_tool({"/usr/bin/xdotool", "key", key}, display.name()), 0);
+    return kit::wait_until(
+        [&] { return viewer.stderr_text().find(logged, before) != std::string::npos; }, kTimeoutS);
+  };
+  ASSERT_TRUE(press("space", "playback key=  ")) << viewer.stderr_text();
+  std::string log = viewer.stderr_text();
+  EXPECT_EQ(last_value(log, "playback key=  ", "paused"), "true") << log;
+  const std::string applied = last_value(log, "playback key=  ", "messages_applied");
+  ASSERT_TRUE(press("period", "playback key=. ")) << viewer.stderr_text();
+  log = viewer.stderr_text();
+  EXPECT_EQ(last_value(log, "playback key=. ", "messages_applied"),
+            std::to_string(std::stoul(applied) + 1))
+      << "a step applies one message: " << log;
+  const double stepped = std::stod(last_value(log, "playback key=. ", "position_s"));
+  ASSERT_TRUE(press("bracketright", "playback key=] ")) << viewer.stderr_text();
+  log = viewer.stderr_text();
+  const double seeked = std::stod(last_value(log, "playback key=] ", "position_s"));
+  EXPECT_NEAR(seeked, stepped + 5.0, 1e-3) << log;
+  ASSERT_TRUE(press("equal", "playback key== ")) << viewer.stderr_text();
+  EXPECT_EQ(last_value(viewer.stderr_text(), "playback key== ", "rate"), "0.5");
+  ASSERT_TRUE(press("minus", "playback key=- ")) << viewer.stderr_text();
+  EXPECT_EQ(last_value(viewer.stderr_text(), "playback key=- ", "rate"), "0.25");
+  // Paused at the seeked position: the window shows the scan recorded then.
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // a status refresh
+  const std::string shot = dir_ + "/screen.xwd";
+  ASSERT_EQ(test::run_tool({"/usr/bin/xwd", "-root", "-silent", "-out", shot}, display.name()), 0);
+  const cv::Mat screen = test::read_xwd(shot);
+  ASSERT_FALSE(screen.empty());
+  const int64_t at = std::llround(seeked * 1e9);
+  EXPECT_GE(test::scan_coverage(screen, scan_at(at)), 0.9) << "the frame of the seeked time";
+  // A key that would send something live sends nothing here; q ends it.
+  ASSERT_EQ(test::run_tool({"/usr/bin/xdotool", "key", "2"}, display.name()), 0);
+  ASSERT_EQ(test::run_tool({"/usr/bin/xdotool", "key", "q"}, display.name()), 0);
+  const std::optional<int> status = viewer.wait_exit(kTimeoutS);
+  ASSERT_TRUE(status.has_value()) << "q did not end the viewer";
+  EXPECT_EQ(exit_code(status), 0) << viewer.stderr_text();
+  EXPECT_EQ(viewer.stderr_text().find("sent topic"), std::string::npos);
 }
 
 }  // namespace

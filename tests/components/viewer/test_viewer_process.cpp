@@ -38,6 +38,7 @@
 #include "sensor_msgs/msg/LaserScanPubSubTypes.h"
 #include "tests/components/viewer/frame_checks.hpp"
 #include "tests/components/viewer/synthetic.hpp"
+#include "tests/components/viewer/virtual_display.hpp"
 #include "tests/components/viewer/xwd_image.hpp"
 #include "tests/kit/loopback_domain.hpp"
 
@@ -350,44 +351,6 @@ TEST_F(ViewerProcess, GatewayAndSimulationTopicsReachTheViewerAndAddTheWorldPane
   EXPECT_GE(test::scan_coverage(frame, scan_), 0.95);
 }
 
-// A virtual X display of this test, killed by pid at the end.
-class VirtualDisplay {
- public:
-  VirtualDisplay() {
-    for (int n = 90 + static_cast<int>(getpid() % 50); n < 250; ++n) {
-      const std::string lock = "/tmp/.X" + std::to_string(n) + "-lock";
-      const std::string socket = "/tmp/.X11-unix/X" + std::to_string(n);
-      if (exists(lock) || exists(socket)) continue;
-      number_ = n;
-      server_ = std::make_unique<kit::ChildProcess>(
-          std::vector<std::string>{"/usr/bin/Xvfb", ":" + std::to_string(n), "-screen", "0",
-                                   "1600x900x24", "-nolisten", "tcp"});
-      if (kit::wait_until([&] { return exists(socket); }, 10.0)) return;
-      server_.reset();  // lost a race for the number: try the next one
-    }
-    number_ = -1;
-  }
-  ~VirtualDisplay() {
-    if (server_ && server_->running()) server_->terminate();
-  }
-  bool ok() const { return number_ >= 0; }
-  std::string name() const { return ":" + std::to_string(number_); }
-
- private:
-  int number_ = -1;
-  std::unique_ptr<kit::ChildProcess> server_;
-};
-
-// Runs a tool to its end on display; its exit code (-1 when it hung).
-int run_tool(std::vector<std::string> argv, const std::string& display,
-             std::string* out = nullptr) {
-  kit::ChildProcess tool(std::move(argv), {"DISPLAY=" + display});
-  const std::optional<int> status = tool.wait_exit(kTimeoutS);
-  if (!status) tool.terminate();
-  if (out != nullptr) *out = tool.stdout_text();
-  return status && WIFEXITED(*status) ? WEXITSTATUS(*status) : -1;
-}
-
 TEST_F(ViewerProcess, WindowUnderXvfbShowsTheScanAndTakesKeys) {
   if (!exists("/usr/bin/Xvfb")) {
     GTEST_SKIP() << "/usr/bin/Xvfb is not installed (scripts/setup.sh installs xvfb): the window "
@@ -396,7 +359,7 @@ TEST_F(ViewerProcess, WindowUnderXvfbShowsTheScanAndTakesKeys) {
   for (const char* tool : {"/usr/bin/xwd", "/usr/bin/xdotool"}) {
     ASSERT_TRUE(exists(tool)) << tool << " is missing: scripts/setup.sh installs x11-apps, xdotool";
   }
-  VirtualDisplay display;
+  test::VirtualDisplay display;
   ASSERT_TRUE(display.ok()) << "no free X display number for Xvfb";
   auto selects =
       domain_->sample<pasillo::msg::NavigatorSelectPubSubType>("rt/nav_select", "select");
@@ -409,7 +372,7 @@ TEST_F(ViewerProcess, WindowUnderXvfbShowsTheScanAndTakesKeys) {
 
   // The screen: with no window manager the window sits at (0, 0).
   const std::string shot = dir_ + "/screen.xwd";
-  ASSERT_EQ(run_tool({"/usr/bin/xwd", "-root", "-silent", "-out", shot}, display.name()), 0);
+  ASSERT_EQ(test::run_tool({"/usr/bin/xwd", "-root", "-silent", "-out", shot}, display.name()), 0);
   const cv::Mat screen = test::read_xwd(shot);
   ASSERT_FALSE(screen.empty()) << "not a 32-bit XWD file";
   cv::imwrite(dir_ + "/screen.png", screen);
@@ -425,24 +388,26 @@ TEST_F(ViewerProcess, WindowUnderXvfbShowsTheScanAndTakesKeys) {
 
   // Keys: the pointer over the window gives it the keyboard (no window manager).
   std::string id;
-  ASSERT_EQ(
-      run_tool({"/usr/bin/xdotool", "search", "--name", "pasillo-viewer"}, display.name(), &id), 0);
+  ASSERT_EQ(test::run_tool({"/usr/bin/xdotool", "search", "--name", "pasillo-viewer"},
+                           display.name(), &id),
+            0);
   id = id.substr(0, id.find('\n'));
   ASSERT_FALSE(id.empty());
-  ASSERT_EQ(
-      run_tool({"/usr/bin/xdotool", "mousemove", "--window", id, "300", "300"}, display.name()), 0);
-  ASSERT_EQ(run_tool({"/usr/bin/xdotool", "key", "2"}, display.name()), 0);
+  ASSERT_EQ(test::run_tool({"/usr/bin/xdotool", "mousemove", "--window", id, "300", "300"},
+                           display.name()),
+            0);
+  ASSERT_EQ(test::run_tool({"/usr/bin/xdotool", "key", "2"}, display.name()), 0);
   ASSERT_TRUE(selects->wait_for(1, kTimeoutS)) << viewer.stderr_text();
   EXPECT_EQ(selects->last()->target(), "");
   EXPECT_EQ(selects->last()->method(), pasillo::msg::YawCommand_Constants::METHOD_POTENTIAL);
-  ASSERT_EQ(run_tool({"/usr/bin/xdotool", "key", "n"}, display.name()), 0);
+  ASSERT_EQ(test::run_tool({"/usr/bin/xdotool", "key", "n"}, display.name()), 0);
   ASSERT_TRUE(selects->wait_for(2, kTimeoutS)) << viewer.stderr_text();
   EXPECT_EQ(selects->last()->target(), telemetry_.source());
   EXPECT_TRUE(selects->last()->active());
   // One key at a time, as a person types (the window keeps the last key of a frame).
   size_t sent = 0;
   for (const char* key : {"i", "s", "x"}) {
-    ASSERT_EQ(run_tool({"/usr/bin/xdotool", "key", key}, display.name()), 0);
+    ASSERT_EQ(test::run_tool({"/usr/bin/xdotool", "key", key}, display.name()), 0);
     ASSERT_TRUE(laser->wait_for(++sent, kTimeoutS)) << key << ": " << viewer.stderr_text();
   }
   namespace l = pasillo::msg::LaserCommand_Constants;
@@ -451,13 +416,13 @@ TEST_F(ViewerProcess, WindowUnderXvfbShowsTheScanAndTakesKeys) {
   EXPECT_EQ(commands[1].command(), l::START);
   EXPECT_EQ(commands[2].command(), l::STOP);
   // 'p' writes the snapshot now.
-  ASSERT_EQ(run_tool({"/usr/bin/xdotool", "key", "p"}, display.name()), 0);
+  ASSERT_EQ(test::run_tool({"/usr/bin/xdotool", "key", "p"}, display.name()), 0);
   ASSERT_TRUE(kit::wait_until(
       [&] { return viewer.stderr_text().find("why=key") != std::string::npos; }, kTimeoutS))
       << viewer.stderr_text();
   EXPECT_TRUE(exists(snapshot));
   // 'q' ends the viewer cleanly.
-  ASSERT_EQ(run_tool({"/usr/bin/xdotool", "key", "q"}, display.name()), 0);
+  ASSERT_EQ(test::run_tool({"/usr/bin/xdotool", "key", "q"}, display.name()), 0);
   const std::optional<int> status = viewer.wait_exit(kTimeoutS);
   ASSERT_TRUE(status.has_value()) << "q did not end the viewer";
   EXPECT_EQ(exit_code(status), 0) << viewer.stderr_text();
