@@ -57,10 +57,10 @@ int run_bag_viewer(const ViewerSettings& settings, const BagOptions& bag,
     const bool window = settings.window && display != nullptr && display[0] != '\0';
     PlaybackClock clock(player.duration_ns(), start_ns, bag.rate);
     log->info(
-        "playing bag={} messages={} duration_s={:.3f} topics=\"{}\" start_s={:.3f} rate={} "
-        "loop={} window={} snapshot={} video={}",
+        "playing bag={} messages={} duration_s={:.3f} topics=\"{}\" unreadable_bytes={} "
+        "start_s={:.3f} rate={} loop={} window={} snapshot={} video={}",
         bag.path, player.size(), to_s(player.duration_ns()), player.topic_summary(),
-        to_s(clock.position_ns()), clock.rate(), bag.loop, window,
+        player.unreadable_bytes(), to_s(clock.position_ns()), clock.rate(), bag.loop, window,
         settings.snapshot_path.empty() ? "-" : settings.snapshot_path,
         settings.video_path.empty() ? "-" : settings.video_path);
     if (window) cv::namedWindow(kWindow, cv::WINDOW_AUTOSIZE | cv::WINDOW_GUI_NORMAL);

@@ -83,6 +83,7 @@ bool BagPlayer::open(const std::string& path, std::string* error) {
     ++counts[topic_of[m.channel_id]];
     messages_.push_back(Entry{static_cast<int64_t>(m.log_time), &apply->second, std::move(m)});
   }
+  unreadable_bytes_ = reader.unreadable_bytes();
   if (messages_.empty()) {
     std::string viewed;
     for (const auto& entry : drawable) viewed += (viewed.empty() ? "" : ",") + entry.first;

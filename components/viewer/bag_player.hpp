@@ -34,6 +34,8 @@ class BagPlayer {
   std::size_t applied() const { return next_; }
   /// Messages whose bytes did not decode (skipped) so far.
   uint64_t undecodable() const { return undecodable_; }
+  /// Bytes at the end of a cut file that could not be read (what precedes them plays).
+  uint64_t unreadable_bytes() const { return unreadable_bytes_; }
   /// "/scan_filtered=756 /yaw_cmd=1400 ..." (drawn) and the topics not drawn, for the log.
   const std::string& topic_summary() const { return summary_; }
 
@@ -59,6 +61,7 @@ class BagPlayer {
   std::vector<Entry> messages_;
   std::size_t next_ = 0;
   uint64_t undecodable_ = 0;
+  uint64_t unreadable_bytes_ = 0;
   std::string summary_;
 };
 

@@ -13,8 +13,10 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -119,6 +121,42 @@ TEST_F(ViewerBag, HeadlessVideoHasOneFramePerFramePeriodOfTheRecording) {
   ASSERT_FALSE(end.empty());
   EXPECT_EQ(end.size(), viewer::frame_size(viewer::RenderOptions{}));
   EXPECT_GE(test::scan_coverage(end, steps_.back().scan), 0.9) << "the last scan is drawn";
+}
+
+// The whole of exp1.dat (756 scans, 75 s): the video of the flight, and how long it takes.
+TEST_F(ViewerBag, TheWholeLogToAVideo) {
+  const std::vector<bag_test::FlightStep> steps = bag_test::real_flight(1000);
+  ASSERT_EQ(steps.size(), 756u);
+  const std::string bag = dir_ + "/exp1.mcap";
+  ASSERT_TRUE(bag_test::write_bag(bag, steps));
+  const std::string video = dir_ + "/exp1.avi";
+  const auto t0 = std::chrono::steady_clock::now();
+  int status = -1;
+  const std::string log = run({"--bag", bag, "--headless", "--video", video}, &status);
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_EQ(status, 0) << log;
+  const int64_t duration = bag_test::bag_duration_ns(steps, bag_test::BagLayout());
+  const int64_t frames = expected_frames(duration, 0, kFrameNs);
+  EXPECT_EQ(video_frames(video), frames);
+  // A frame every 100 ms of the log shows the latest scan by then: scans 98.8 ms apart
+  // on average, some closer, so a few are never on a frame.
+  std::size_t shown = 0;
+  std::size_t last = steps.size();
+  for (int64_t k = 0; k < frames; ++k) {
+    const int64_t at = std::min(k * kFrameNs, duration);
+    std::size_t i = 0;
+    while (i + 1 < steps.size() && steps[i + 1].t_ns <= at) ++i;
+    if (i != last) ++shown;
+    last = i;
+  }
+  EXPECT_NE(log.find("scans_rendered=" + std::to_string(shown) + " "), std::string::npos)
+      << shown << " scans on the frames: " << log;
+  std::printf(
+      "exp1.dat: %.3f s recorded, %lld frames showing %zu of 756 scans, %.1f s to play (%.1fx "
+      "real time)\n",
+      static_cast<double>(duration) * 1e-9, static_cast<long long>(frames), shown, wall_s,
+      static_cast<double>(duration) * 1e-9 / wall_s);
 }
 
 TEST_F(ViewerBag, RateAndStartChangeTheFramesAsRecordedTimeSays) {
