@@ -317,7 +317,7 @@ TEST_F(ViewerBag, WindowUnderXvfbTakesThePlaybackKeys) {
   }
   test::VirtualDisplay display;
   ASSERT_TRUE(display.ok()) << "no free X display number for Xvfb";
-  // A quarter of real time: the 10 s recording lasts 40 s, time for the keys.
+  // A quarter of real time (an eighth after the first key): time for the keys.
   std::vector<std::string> args = {PASILLO_VIEWER, "--bag", bag_, "--bag-rate", "0.25"};
   kit::ChildProcess viewer(args, {"DISPLAY=" + display.name()});
   ASSERT_TRUE(kit::wait_until(
@@ -341,6 +341,18 @@ TEST_F(ViewerBag, WindowUnderXvfbTakesThePlaybackKeys) {
     return kit::wait_until(
         [&] { return viewer.stderr_text().find(logged, before) != std::string::npos; }, kTimeoutS);
   };
+  // The window takes keys once it is mapped and under the pointer: '-' until one is
+  // heard (each halves the rate; the first heard sets the rate the checks below start at).
+  bool heard = false;
+  for (int attempt = 0; attempt < 20 && !heard; ++attempt) {
+    test::run_tool({"/usr/bin/xdotool", "mousemove", "--window", id, "300", "300"}, display.name());
+    test::run_tool({"/usr/bin/xdotool", "key", "minus"}, display.name());
+    heard = kit::wait_until(
+        [&] { return viewer.stderr_text().find("playback key=-") != std::string::npos; }, 2.0);
+  }
+  ASSERT_TRUE(heard) << "the window never took a key: " << viewer.stderr_text();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // a late second '-' lands
+  const double rate = std::stod(last_value(viewer.stderr_text(), "playback key=-", "rate"));
   ASSERT_TRUE(press("space", "playback key=  ")) << viewer.stderr_text();
   std::string log = viewer.stderr_text();
   EXPECT_EQ(last_value(log, "playback key=  ", "paused"), "true") << log;
@@ -356,9 +368,10 @@ TEST_F(ViewerBag, WindowUnderXvfbTakesThePlaybackKeys) {
   const double seeked = std::stod(last_value(log, "playback key=] ", "position_s"));
   EXPECT_NEAR(seeked, stepped + 5.0, 1e-3) << log;
   ASSERT_TRUE(press("equal", "playback key== ")) << viewer.stderr_text();
-  EXPECT_EQ(last_value(viewer.stderr_text(), "playback key== ", "rate"), "0.5");
+  EXPECT_DOUBLE_EQ(std::stod(last_value(viewer.stderr_text(), "playback key== ", "rate")),
+                   2 * rate);
   ASSERT_TRUE(press("minus", "playback key=- ")) << viewer.stderr_text();
-  EXPECT_EQ(last_value(viewer.stderr_text(), "playback key=- ", "rate"), "0.25");
+  EXPECT_DOUBLE_EQ(std::stod(last_value(viewer.stderr_text(), "playback key=- ", "rate")), rate);
   // Paused at the seeked position: the window shows the scan recorded then.
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // a status refresh
   const std::string shot = dir_ + "/screen.xwd";
