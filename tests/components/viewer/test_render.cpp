@@ -483,6 +483,37 @@ TEST(Render, StaleTopicsAreMarked) {
   EXPECT_GT(cv::norm(stale_firmware(top), render_view(m, o)(panel)(top), cv::NORM_L1), 0.0);
 }
 
+// A frame of a recording depends on the recording only: the wall-clock figures (frame
+// rate, render time) are not drawn, the playback is, and the keys are the playback keys.
+TEST(Render, PlaybackFramesShowThePlaybackNotTheWallClock) {
+  ViewModel m = corridor_model();
+  const RenderOptions o;
+  const cv::Size size = frame_size(o);
+  m.stats.render_fps = 9.7;
+  m.stats.render_ms = 4.2;
+  const cv::Mat live = render_view(m, o);
+  m.stats.render_ms = 12.9;
+  EXPECT_GT(cv::norm(live, render_view(m, o), cv::NORM_L1), 0.0) << "live shows its render time";
+  Playback p;
+  p.position_s = 3.0;
+  p.duration_s = 9.8;
+  p.messages = 93;
+  p.total = 300;
+  m.playback = p;
+  const cv::Mat bag = render_view(m, o);
+  m.stats.render_fps = 31.0;
+  m.stats.render_ms = 1.5;
+  EXPECT_EQ(cv::norm(bag, render_view(m, o), cv::NORM_L1), 0.0) << "no wall-clock figure drawn";
+  m.playback->paused = true;
+  const cv::Mat paused = render_view(m, o);
+  EXPECT_GT(cv::norm(bag, paused, cv::NORM_L1), 0.0) << "PAUSED shown";
+  // The robot view is the live one; the key lines under it are not.
+  const cv::Rect view(0, 0, o.view_px, o.view_px);
+  EXPECT_EQ(cv::norm(live(view), bag(view), cv::NORM_L1), 0.0);
+  const cv::Rect keys(0, o.view_px, o.view_px, size.height - o.view_px);
+  EXPECT_GT(cv::norm(live(keys), bag(keys), cv::NORM_L1), 0.0);
+}
+
 }  // namespace
 }  // namespace viewer
 }  // namespace pasillo
