@@ -36,7 +36,9 @@
 #include "pasillo/msg/SimWorldPubSubTypes.h"
 #include "pasillo/msg/YawCommandPubSubTypes.h"
 #include "sensor_msgs/msg/LaserScanPubSubTypes.h"
+#include "tests/components/viewer/frame_checks.hpp"
 #include "tests/components/viewer/synthetic.hpp"
+#include "tests/components/viewer/virtual_display.hpp"
 #include "tests/components/viewer/xwd_image.hpp"
 #include "tests/kit/loopback_domain.hpp"
 
@@ -47,34 +49,6 @@ constexpr double kTimeoutS = 30.0;
 
 bool exists(const std::string& path) {
   return std::filesystem::exists(path);
-}
-
-// Fraction of the scan's readings inside the view drawn as white pixels in frame at
-// (left, top) (the robot view's corner).
-double scan_coverage(const cv::Mat& frame, const sensor_msgs::msg::LaserScan& s, int left = 0,
-                     int top = 0) {
-  const viewer::RenderOptions o;
-  const viewer::ViewTransform t(o);
-  int usable = 0;
-  int white = 0;
-  for (size_t i = 0; i < s.ranges().size(); ++i) {
-    const float r = s.ranges()[i];
-    if (!std::isfinite(r) || r > o.view_radius_m) continue;
-    ++usable;
-    const float a = s.angle_min() + static_cast<float>(i) * s.angle_increment();
-    const cv::Point2f p = t.to_pixel(r * std::cos(a), r * std::sin(a));
-    bool found = false;
-    for (int dy = -1; dy <= 1 && !found; ++dy) {
-      for (int dx = -1; dx <= 1 && !found; ++dx) {
-        const int x = left + static_cast<int>(std::lround(p.x)) + dx;
-        const int y = top + static_cast<int>(std::lround(p.y)) + dy;
-        if (x < 0 || y < 0 || x >= frame.cols || y >= frame.rows) continue;
-        found = frame.at<cv::Vec3b>(y, x) == cv::Vec3b(255, 255, 255);
-      }
-    }
-    if (found) ++white;
-  }
-  return usable == 0 ? 0.0 : static_cast<double>(white) / usable;
 }
 
 class ViewerProcess : public ::testing::Test {
@@ -180,7 +154,7 @@ TEST_F(ViewerProcess, HeadlessSnapshotAndVideoShowThePublishedScan) {
   const cv::Mat frame = cv::imread(snapshot);
   ASSERT_FALSE(frame.empty());
   EXPECT_EQ(frame.size(), viewer::frame_size(viewer::RenderOptions{}));
-  EXPECT_GE(scan_coverage(frame, scan_), 0.95) << "the snapshot shows the published scan";
+  EXPECT_GE(test::scan_coverage(frame, scan_), 0.95) << "the snapshot shows the published scan";
 
   ASSERT_TRUE(exists(video));
   cv::VideoCapture capture(video);
@@ -374,45 +348,7 @@ TEST_F(ViewerProcess, GatewayAndSimulationTopicsReachTheViewerAndAddTheWorldPane
   cv::Mat trajectory;  // yellow, anti-aliased
   cv::inRange(panel, cv::Scalar(0, 200, 200), cv::Scalar(60, 255, 255), trajectory);
   EXPECT_GT(cv::countNonZero(trajectory), 100) << "the trajectory is drawn";
-  EXPECT_GE(scan_coverage(frame, scan_), 0.95);
-}
-
-// A virtual X display of this test, killed by pid at the end.
-class VirtualDisplay {
- public:
-  VirtualDisplay() {
-    for (int n = 90 + static_cast<int>(getpid() % 50); n < 250; ++n) {
-      const std::string lock = "/tmp/.X" + std::to_string(n) + "-lock";
-      const std::string socket = "/tmp/.X11-unix/X" + std::to_string(n);
-      if (exists(lock) || exists(socket)) continue;
-      number_ = n;
-      server_ = std::make_unique<kit::ChildProcess>(
-          std::vector<std::string>{"/usr/bin/Xvfb", ":" + std::to_string(n), "-screen", "0",
-                                   "1600x900x24", "-nolisten", "tcp"});
-      if (kit::wait_until([&] { return exists(socket); }, 10.0)) return;
-      server_.reset();  // lost a race for the number: try the next one
-    }
-    number_ = -1;
-  }
-  ~VirtualDisplay() {
-    if (server_ && server_->running()) server_->terminate();
-  }
-  bool ok() const { return number_ >= 0; }
-  std::string name() const { return ":" + std::to_string(number_); }
-
- private:
-  int number_ = -1;
-  std::unique_ptr<kit::ChildProcess> server_;
-};
-
-// Runs a tool to its end on display; its exit code (-1 when it hung).
-int run_tool(std::vector<std::string> argv, const std::string& display,
-             std::string* out = nullptr) {
-  kit::ChildProcess tool(std::move(argv), {"DISPLAY=" + display});
-  const std::optional<int> status = tool.wait_exit(kTimeoutS);
-  if (!status) tool.terminate();
-  if (out != nullptr) *out = tool.stdout_text();
-  return status && WIFEXITED(*status) ? WEXITSTATUS(*status) : -1;
+  EXPECT_GE(test::scan_coverage(frame, scan_), 0.95);
 }
 
 TEST_F(ViewerProcess, WindowUnderXvfbShowsTheScanAndTakesKeys) {
@@ -423,7 +359,7 @@ TEST_F(ViewerProcess, WindowUnderXvfbShowsTheScanAndTakesKeys) {
   for (const char* tool : {"/usr/bin/xwd", "/usr/bin/xdotool"}) {
     ASSERT_TRUE(exists(tool)) << tool << " is missing: scripts/setup.sh installs x11-apps, xdotool";
   }
-  VirtualDisplay display;
+  test::VirtualDisplay display;
   ASSERT_TRUE(display.ok()) << "no free X display number for Xvfb";
   auto selects =
       domain_->sample<pasillo::msg::NavigatorSelectPubSubType>("rt/nav_select", "select");
@@ -436,7 +372,7 @@ TEST_F(ViewerProcess, WindowUnderXvfbShowsTheScanAndTakesKeys) {
 
   // The screen: with no window manager the window sits at (0, 0).
   const std::string shot = dir_ + "/screen.xwd";
-  ASSERT_EQ(run_tool({"/usr/bin/xwd", "-root", "-silent", "-out", shot}, display.name()), 0);
+  ASSERT_EQ(test::run_tool({"/usr/bin/xwd", "-root", "-silent", "-out", shot}, display.name()), 0);
   const cv::Mat screen = test::read_xwd(shot);
   ASSERT_FALSE(screen.empty()) << "not a 32-bit XWD file";
   cv::imwrite(dir_ + "/screen.png", screen);
@@ -448,28 +384,30 @@ TEST_F(ViewerProcess, WindowUnderXvfbShowsTheScanAndTakesKeys) {
     }
   }
   EXPECT_GT(colours.size(), 50u) << "the screen is blank";
-  EXPECT_GE(scan_coverage(screen, scan_), 0.9) << "the window shows the published scan";
+  EXPECT_GE(test::scan_coverage(screen, scan_), 0.9) << "the window shows the published scan";
 
   // Keys: the pointer over the window gives it the keyboard (no window manager).
   std::string id;
-  ASSERT_EQ(
-      run_tool({"/usr/bin/xdotool", "search", "--name", "pasillo-viewer"}, display.name(), &id), 0);
+  ASSERT_EQ(test::run_tool({"/usr/bin/xdotool", "search", "--name", "pasillo-viewer"},
+                           display.name(), &id),
+            0);
   id = id.substr(0, id.find('\n'));
   ASSERT_FALSE(id.empty());
-  ASSERT_EQ(
-      run_tool({"/usr/bin/xdotool", "mousemove", "--window", id, "300", "300"}, display.name()), 0);
-  ASSERT_EQ(run_tool({"/usr/bin/xdotool", "key", "2"}, display.name()), 0);
+  ASSERT_EQ(test::run_tool({"/usr/bin/xdotool", "mousemove", "--window", id, "300", "300"},
+                           display.name()),
+            0);
+  ASSERT_EQ(test::run_tool({"/usr/bin/xdotool", "key", "2"}, display.name()), 0);
   ASSERT_TRUE(selects->wait_for(1, kTimeoutS)) << viewer.stderr_text();
   EXPECT_EQ(selects->last()->target(), "");
   EXPECT_EQ(selects->last()->method(), pasillo::msg::YawCommand_Constants::METHOD_POTENTIAL);
-  ASSERT_EQ(run_tool({"/usr/bin/xdotool", "key", "n"}, display.name()), 0);
+  ASSERT_EQ(test::run_tool({"/usr/bin/xdotool", "key", "n"}, display.name()), 0);
   ASSERT_TRUE(selects->wait_for(2, kTimeoutS)) << viewer.stderr_text();
   EXPECT_EQ(selects->last()->target(), telemetry_.source());
   EXPECT_TRUE(selects->last()->active());
   // One key at a time, as a person types (the window keeps the last key of a frame).
   size_t sent = 0;
   for (const char* key : {"i", "s", "x"}) {
-    ASSERT_EQ(run_tool({"/usr/bin/xdotool", "key", key}, display.name()), 0);
+    ASSERT_EQ(test::run_tool({"/usr/bin/xdotool", "key", key}, display.name()), 0);
     ASSERT_TRUE(laser->wait_for(++sent, kTimeoutS)) << key << ": " << viewer.stderr_text();
   }
   namespace l = pasillo::msg::LaserCommand_Constants;
@@ -478,13 +416,13 @@ TEST_F(ViewerProcess, WindowUnderXvfbShowsTheScanAndTakesKeys) {
   EXPECT_EQ(commands[1].command(), l::START);
   EXPECT_EQ(commands[2].command(), l::STOP);
   // 'p' writes the snapshot now.
-  ASSERT_EQ(run_tool({"/usr/bin/xdotool", "key", "p"}, display.name()), 0);
+  ASSERT_EQ(test::run_tool({"/usr/bin/xdotool", "key", "p"}, display.name()), 0);
   ASSERT_TRUE(kit::wait_until(
       [&] { return viewer.stderr_text().find("why=key") != std::string::npos; }, kTimeoutS))
       << viewer.stderr_text();
   EXPECT_TRUE(exists(snapshot));
   // 'q' ends the viewer cleanly.
-  ASSERT_EQ(run_tool({"/usr/bin/xdotool", "key", "q"}, display.name()), 0);
+  ASSERT_EQ(test::run_tool({"/usr/bin/xdotool", "key", "q"}, display.name()), 0);
   const std::optional<int> status = viewer.wait_exit(kTimeoutS);
   ASSERT_TRUE(status.has_value()) << "q did not end the viewer";
   EXPECT_EQ(exit_code(status), 0) << viewer.stderr_text();
