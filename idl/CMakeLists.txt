@@ -82,3 +82,24 @@ add_library(pasillo::idl ALIAS pasillo_idl)
 target_include_directories(pasillo_idl SYSTEM PUBLIC ${PASILLO_IDL_GEN_DIR})
 target_link_libraries(pasillo_idl PUBLIC fastrtps fastcdr)
 set_target_properties(pasillo_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The ROS 2 .msg texts of the same files (scripts/idl_to_msg.py): msg/<pkg>/msg/<Type>.msg
+# (a ROS package's msg folder, issue 15) and pasillo_msg_definitions, the texts the
+# recorder puts in its schemas (components/common/dds/msg_definitions.hpp). No DDS.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(PASILLO_MSG_DIR ${CMAKE_CURRENT_BINARY_DIR}/msg)
+set(PASILLO_MSG_CPP ${CMAKE_CURRENT_BINARY_DIR}/msg_definitions.cpp)
+set(PASILLO_IDL_PATHS "")
+foreach(rel ${PASILLO_IDL_FILES})
+  list(APPEND PASILLO_IDL_PATHS ${CMAKE_CURRENT_SOURCE_DIR}/${rel})
+endforeach()
+add_custom_command(
+  OUTPUT ${PASILLO_MSG_CPP}
+  COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/idl_to_msg.py
+          --idl-root ${CMAKE_CURRENT_SOURCE_DIR} --msg-dir ${PASILLO_MSG_DIR}
+          --cpp ${PASILLO_MSG_CPP} ${PASILLO_IDL_FILES}
+  DEPENDS ${PROJECT_SOURCE_DIR}/scripts/idl_to_msg.py ${PASILLO_IDL_PATHS}
+  COMMENT "idl_to_msg: ROS 2 .msg texts from idl/"
+  VERBATIM)
+add_library(pasillo_msg_definitions STATIC ${PASILLO_MSG_CPP})
+target_include_directories(pasillo_msg_definitions PUBLIC ${PROJECT_SOURCE_DIR})

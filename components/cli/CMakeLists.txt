@@ -8,6 +8,7 @@
 #   launch/   launch files, the process supervisor and `pasillo launch`: no DDS
 #   config/   config describe: the parameter tables, no DDS
 #   chaos/    chaos flights: real processes under a seeded fault schedule, no DDS
+#   record/   record: DDS topics into MCAP files (raw CDR); play/ publishes them again
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 add_subdirectory(offline)
@@ -17,9 +18,12 @@ add_subdirectory(live)
 add_subdirectory(launch)
 add_subdirectory(config)
 add_subdirectory(chaos)
+add_subdirectory(record)
+add_subdirectory(play)
 
 add_executable(pasillo main.cpp)
 target_link_libraries(pasillo PRIVATE pasillo_cli_offline pasillo_cli_rta pasillo_cli_sim
                                       pasillo_cli_live pasillo_cli_launch pasillo_cli_config pasillo_cli_chaos
+                                      pasillo_cli_record pasillo_cli_play
                                       CLI11::CLI11)
 pasillo_target_warnings(pasillo)

@@ -9,6 +9,8 @@
 #include "components/cli/commands.hpp"
 #include "components/cli/config/config_command.hpp"
 #include "components/cli/launch/launch_command.hpp"
+#include "components/cli/play/play_command.hpp"
+#include "components/cli/record/record_command.hpp"
 #include "components/common/cli_checks.hpp"
 
 namespace {
@@ -209,6 +211,13 @@ int main(int argc, char** argv) {
   ChaosOptions chaos;
   CLI::App* chaos_cmd = add_chaos_command(app, &chaos);
 
+  RecordOptions record;
+  CLI::App* record_cmd = add_record_command(app, &record);
+  add_dds_options(record_cmd, &record.dds);
+  PlayOptions play;
+  CLI::App* play_cmd = add_play_command(app, &play);
+  add_dds_options(play_cmd, &play.dds);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -233,5 +242,7 @@ int main(int argc, char** argv) {
   if (*topic_pub) return run_topic_pub(pub);
   if (*config_describe_cmd) return run_config_describe(config_describe);
   if (*chaos_cmd) return run_chaos(chaos);
+  if (*record_cmd) return run_record(record);
+  if (*play_cmd) return run_play(play);
   return kExitBadInput;
 }

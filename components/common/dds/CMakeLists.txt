@@ -24,3 +24,12 @@ pasillo_target_warnings(pasillo_dds)
 add_library(pasillo_link_conversions STATIC link_conversions.cpp)
 target_link_libraries(pasillo_link_conversions PUBLIC pasillo::core pasillo::idl pasillo_gateway_link)
 pasillo_target_warnings(pasillo_link_conversions)
+
+# The recorder's and player's DDS pieces: a type support that keeps samples as the
+# serialised bytes received (raw_cdr_type), ROS 2 <-> DDS names (ros_names).
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+add_library(pasillo_dds_raw STATIC raw_cdr_type.cpp ros_names.cpp)
+target_include_directories(pasillo_dds_raw PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pasillo_dds_raw PUBLIC fastrtps fastcdr)
+pasillo_target_warnings(pasillo_dds_raw)
