@@ -161,9 +161,9 @@ bool Recorder::tick(bool flush) {
   for (const WriterEvent& event : events) handle(event);
 
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!writer_.is_open()) return error_.empty();
-  if (flush && !writer_.flush(true)) {
-    error_ = writer_.error();
+  if (!writer_->is_open()) return error_.empty();
+  if (flush && !writer_->flush(true)) {
+    error_ = writer_->error();
     return false;
   }
   bool next = false;
@@ -173,7 +173,7 @@ bool Recorder::tick(bool flush) {
   }
   if (settings_.split_size_mb > 0.0) {
     struct stat st {};
-    if (::stat(writer_.path().c_str(), &st) == 0 &&
+    if (::stat(writer_->path().c_str(), &st) == 0 &&
         static_cast<double>(st.st_size) >= settings_.split_size_mb * 1024.0 * 1024.0) {
       next = true;
     }
@@ -297,13 +297,13 @@ void Recorder::make_reader(Subscription& s) {
 }
 
 uint16_t Recorder::channel_in_current_file(Subscription& s) {
-  if (s.channel_id != 0 || !writer_.is_open()) return s.channel_id;
+  if (s.channel_id != 0 || !writer_->is_open()) return s.channel_id;
   uint16_t schema_id = 0;
   if (s.definition != nullptr) {
     auto it = schema_ids_.find(s.ros_type);
     if (it == schema_ids_.end()) {
       it = schema_ids_
-               .emplace(s.ros_type, writer_.add_schema(s.ros_type, "ros2msg", s.definition->full))
+               .emplace(s.ros_type, writer_->add_schema(s.ros_type, "ros2msg", s.definition->full))
                .first;
     }
     schema_id = it->second;
@@ -312,7 +312,7 @@ uint16_t Recorder::channel_in_current_file(Subscription& s) {
   for (const auto& [guid, w] : s.writers) offered.push_back(offered_qos(w));
   const mcap::StringMap metadata{{"offered_qos_profiles", offered_qos_yaml(offered)}};
   s.channel_id =
-      writer_.add_channel(schema_id, dds::ros_topic_name(s.counts.topic), "cdr", metadata);
+      writer_->add_channel(schema_id, dds::ros_topic_name(s.counts.topic), "cdr", metadata);
   return s.channel_id;
 }
 
@@ -320,8 +320,9 @@ bool Recorder::open_next_file() {
   mcap::WriterOptions options;
   options.compression = settings_.compression;
   std::string path = files_.next();
-  if (!writer_.open(path, options)) {
-    error_ = writer_.error();
+  writer_ = std::make_unique<mcap::McapWriter>();
+  if (!writer_->open(path, options)) {
+    error_ = writer_->error();
     return false;
   }
   paths_.push_back(path);
@@ -336,9 +337,9 @@ bool Recorder::open_next_file() {
 }
 
 bool Recorder::close_file() {
-  if (!writer_.is_open()) return true;
-  if (!writer_.close()) {
-    error_ = writer_.error();
+  if (!writer_->is_open()) return true;
+  if (!writer_->close()) {
+    error_ = writer_->error();
     return false;
   }
   return true;
@@ -353,13 +354,13 @@ void Recorder::store(Subscription& s, const dds::RawCdrSample& sample,
   std::lock_guard<std::mutex> lock(mutex_);
   ++s.counts.received;
   const uint16_t channel = channel_in_current_file(s);
-  if (channel == 0 || !writer_.write(channel, s.sequence, log_time, publish_time,
-                                     sample.bytes.data(), sample.bytes.size())) {
+  if (channel == 0 || !writer_->write(channel, s.sequence, log_time, publish_time,
+                                      sample.bytes.data(), sample.bytes.size())) {
     if (s.counts.write_errors++ == 0) {
       logger()->error("write_error topic={} error=\"{}\"", s.counts.topic,
-                      writer_.is_open() ? writer_.error() : "no file open");
+                      writer_->is_open() ? writer_->error() : "no file open");
     }
-    if (writer_.is_open() && error_.empty()) error_ = writer_.error();
+    if (writer_->is_open() && error_.empty()) error_ = writer_->error();
     return;
   }
   ++s.sequence;

@@ -112,7 +112,9 @@ class Recorder : public eprosima::fastdds::dds::DomainParticipantListener {
   // Below: guarded by mutex_ (reader threads store, the main thread ticks).
   std::mutex mutex_;
   std::map<std::string, std::unique_ptr<Subscription>> subscriptions_;
-  mcap::McapWriter writer_;
+  // A fresh writer per file: McapWriter::open after close() keeps the previous
+  // file's schemas, channels and chunk indexes.
+  std::unique_ptr<mcap::McapWriter> writer_ = std::make_unique<mcap::McapWriter>();
   std::map<std::string, uint16_t> schema_ids_;  // schema name -> id in the current file
   std::vector<std::string> paths_;
   int64_t file_started_ns_ = 0;  // steady clock
