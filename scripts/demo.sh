@@ -55,6 +55,8 @@ out=$(cd "$out" && pwd)
 
 build_targets pasillo pasillo-sim pasillo-laser pasillo-filter pasillo-navigator \
   pasillo-gateway pasillo-viewer
+# The previous demo's recording: the recorder never overwrites a file.
+rm -f "$out/flight.mcap"
 status=0
 if [[ $standalone == 1 ]]; then
   if [[ $method != nd ]]; then
@@ -87,5 +89,6 @@ echo "collisions:     $(field collisions)"
 echo "video:          $out/flight.avi"
 echo "snapshot:       $out/flight.png"
 echo "trajectory:     $out/trajectory.csv"
+[[ $standalone == 1 ]] || echo "recording:      $out/flight.mcap (pasillo play, Foxglove, ros2 bag)"
 echo "launch log:     $out/launch.log"
 exit "$status"

@@ -2,8 +2,9 @@
 # real time, and the real chain flies it as on the quadcopter: the laser driver
 # on the virtual URG-04LX's pty, the median filter, an ND navigator and the
 # gateway on the firmware's link UART pty; a headless viewer records the
-# flight. The launch ends with the flight (pasillo-sim is required: exit 0 on
-# success, 1 on failure).
+# flight's video and `pasillo record` every topic into ${out}/flight.mcap. The
+# launch ends with the flight (pasillo-sim is required: exit 0 on success, 1 on
+# failure).
 #   pasillo launch deploy/launch/flight_demo.yaml --arg scenario=.../gap.yaml --arg seed=2
 args:
   scenario: ${launch_dir}/../../sim/scenarios/two_obstacles.yaml
@@ -19,6 +20,9 @@ processes:
     cmd: [mkdir, -p, "${out}"]
     ready: {path: "${out}", timeout_s: 10}
     restart: never
+  - name: record
+    cmd: [pasillo, record, --all, -o, "${out}/flight.mcap", --min-free-mb, "200"]
+    restart: on-failure
   - name: sim
     cmd: [pasillo-sim, --scenario, "${scenario}", --seed, "${seed}",
           --laser-link, "${run_dir}/urg", --link, "${run_dir}/link",
