@@ -9,3 +9,15 @@ pasillo_add_test(test_record_process SOURCES test_record_process.cpp
 target_compile_definitions(test_record_process PRIVATE
   PASILLO_CLI="$<TARGET_FILE:pasillo>" PASILLO_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(test_record_process pasillo)
+
+# The secure profile's observer identity (the security tests' material and helpers).
+find_program(PASILLO_OPENSSL openssl)
+find_program(PASILLO_FLOCK flock)
+if(PASILLO_OPENSSL AND PASILLO_FLOCK)
+  pasillo_add_test(test_record_secure SOURCES test_record_secure.cpp
+    LIBS pasillo_testkit_dds pasillo_mcap)
+  target_compile_definitions(test_record_secure PRIVATE PASILLO_CLI="$<TARGET_FILE:pasillo>"
+    PASILLO_SECURITY_TEST_DIR="${PROJECT_SOURCE_DIR}/tests/security"
+    PASILLO_SECURITY_MATERIAL="${CMAKE_CURRENT_BINARY_DIR}/material")
+  add_dependencies(test_record_secure pasillo)
+endif()
