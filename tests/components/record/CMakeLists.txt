@@ -21,3 +21,11 @@ if(PASILLO_OPENSSL AND PASILLO_FLOCK)
     PASILLO_SECURITY_MATERIAL="${CMAKE_CURRENT_BINARY_DIR}/material")
   add_dependencies(test_record_secure pasillo)
 endif()
+
+# The real chain (emulator -> laser -> filter) recorded, and its rt/scan played to a new filter.
+pasillo_add_test(test_record_chain SOURCES test_record_chain.cpp LIBS pasillo_testkit_dds pasillo_mcap)
+target_compile_definitions(test_record_chain PRIVATE PASILLO_CLI="$<TARGET_FILE:pasillo>"
+  PASILLO_URG_EMULATOR="$<TARGET_FILE:pasillo-urg-emulator>"
+  PASILLO_LASER="$<TARGET_FILE:pasillo-laser>"
+  PASILLO_FILTER="$<TARGET_FILE:pasillo-filter>")
+add_dependencies(test_record_chain pasillo pasillo-urg-emulator pasillo-laser pasillo-filter)

@@ -1,0 +1,122 @@
+// The real chain recorded and played back: the URG emulator replaying a real
+// log on a pty, pasillo-laser and pasillo-filter, recorded by `pasillo record
+// --all`: every scan the laser decoded is in the file (its rt/laser_state
+// counter), one filtered scan per scan. Then the recorded rt/scan alone is
+// played to a fresh pasillo-filter: its output, recorded again, is the live
+// filter's output scan for scan.
+#include <sys/wait.h>
+
+#include "pasillo/msg/LaserStatePubSubTypes.h"
+#include "tests/components/record/recording_test.hpp"
+
+namespace pasillo {
+namespace {
+
+using ScanType = sensor_msgs::msg::LaserScanPubSubType;
+const std::string kLog = std::string(PASILLO_SHARED_DIR) + "/data/real/urg04lx-breezyslam/exp1.dat";
+
+template <class PubSubType>
+typename PubSubType::type decode(const mcap::RecordedMessage& m) {
+  typename PubSubType::type out;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(m.data.size()));
+  std::copy(m.data.begin(), m.data.end(), payload.data);
+  payload.length = static_cast<uint32_t>(m.data.size());
+  PubSubType type;
+  EXPECT_TRUE(type.deserialize(&payload, &out));
+  return out;
+}
+
+class RecordChain : public recording_test::RecordingTest {
+ protected:
+  kit::ChildProcess& start(std::vector<std::string> argv) {
+    children_.push_back(std::make_unique<kit::ChildProcess>(argv, domain_->env()));
+    return *children_.back();
+  }
+  // `pasillo laser COMMAND`, exit 0.
+  void laser_command(const std::string& command) {
+    kit::ChildProcess& cmd = pasillo({"laser", command, "--timeout-s", "15"});
+    const auto status = cmd.wait_exit(30.0);
+    ASSERT_TRUE(status.has_value());
+    ASSERT_TRUE(WIFEXITED(*status) && WEXITSTATUS(*status) == 0) << cmd.stderr_text();
+  }
+};
+
+TEST_F(RecordChain, EveryScanRecordedAndTheFilterRunsAgainOnThePlayback) {
+  const std::string live = path("live.mcap");
+  kit::ChildProcess& rec = pasillo({"record", "--all", "-o", live});
+  const std::string link = path("urg");
+  start({PASILLO_URG_EMULATOR, "--log", kLog, "--pty-link", link});
+  ASSERT_TRUE(kit::wait_until([&] { return ::access(link.c_str(), F_OK) == 0; }, 10.0));
+  kit::ChildProcess& laser = start({PASILLO_LASER, "--port", link, "--wait-for-commands"});
+  kit::ChildProcess& filter = start({PASILLO_FILTER});
+  // The recorder has a reader on both scan topics before the first scan.
+  ASSERT_TRUE(kit::wait_until(
+      [&] {
+        const std::string err = rec.stderr_text();
+        return err.find("subscribed topic=rt/scan ") != std::string::npos &&
+               err.find("subscribed topic=rt/scan_filtered ") != std::string::npos;
+      },
+      20.0))
+      << rec.stderr_text();
+  laser_command("init");
+  laser_command("start");
+  std::this_thread::sleep_for(std::chrono::seconds(4));
+  laser_command("stop");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // the last filtered scans, state
+  ASSERT_EQ(rec.terminate(10.0), 0) << rec.stderr_text();
+  EXPECT_EQ(filter.terminate(10.0), 0);
+  EXPECT_EQ(laser.terminate(10.0), 0);
+
+  mcap::McapReader reader;
+  ASSERT_TRUE(reader.open(live)) << reader.error();
+  EXPECT_TRUE(reader.check().empty());
+  const auto scans = on_topic(reader, "/scan");
+  const auto filtered = on_topic(reader, "/scan_filtered");
+  const auto states = on_topic(reader, "/laser_state");
+  ASSERT_FALSE(states.empty());
+  const auto last_state = decode<pasillo::msg::LaserStatePubSubType>(states.back());
+  std::printf("live: %zu scans, %zu filtered, laser frames_good %u, %zu states\n", scans.size(),
+              filtered.size(), last_state.frames_good(), states.size());
+  ASSERT_GE(scans.size(), 20u);
+  EXPECT_EQ(scans.size(), last_state.frames_good()) << rec.stdout_text();
+  EXPECT_EQ(filtered.size(), scans.size()) << rec.stdout_text();
+
+  // The recorded rt/scan alone into a fresh filter, its output recorded again.
+  kit::ChildProcess& filter2 = start({PASILLO_FILTER});
+  const std::string again = path("again.mcap");
+  kit::ChildProcess& rec2 = pasillo({"record", "--topics", "/scan_filtered", "-o", again});
+  ASSERT_TRUE(kit::wait_until(
+      [&] {
+        return rec2.stderr_text().find("subscribed topic=rt/scan_filtered ") != std::string::npos;
+      },
+      20.0))
+      << rec2.stderr_text();
+  kit::ChildProcess& play = pasillo({"play", live, "--topics", "/scan", "--wait-s", "15"});
+  const auto status = play.wait_exit(60.0);
+  ASSERT_TRUE(status.has_value());
+  EXPECT_TRUE(WIFEXITED(*status) && WEXITSTATUS(*status) == 0) << play.stderr_text();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ASSERT_EQ(rec2.terminate(10.0), 0) << rec2.stderr_text();
+  EXPECT_EQ(filter2.terminate(10.0), 0);
+
+  mcap::McapReader replay;
+  ASSERT_TRUE(replay.open(again)) << replay.error();
+  const auto refiltered = on_topic(replay, "/scan_filtered");
+  ASSERT_EQ(refiltered.size(), filtered.size());
+  for (std::size_t i = 0; i < filtered.size(); ++i) {
+    // Decoded: CDR padding bytes are not defined.
+    const auto a = decode<ScanType>(filtered[i]);
+    const auto b = decode<ScanType>(refiltered[i]);
+    ASSERT_EQ(a.header().stamp().sec(), b.header().stamp().sec()) << i;
+    ASSERT_EQ(a.header().stamp().nanosec(), b.header().stamp().nanosec()) << i;
+    ASSERT_EQ(a.header().frame_id(), b.header().frame_id()) << i;
+    ASSERT_EQ(a.ranges().size(), b.ranges().size()) << i;
+    for (std::size_t j = 0; j < a.ranges().size(); ++j) {
+      const float x = a.ranges()[j], y = b.ranges()[j];
+      ASSERT_TRUE(x == y || (std::isnan(x) && std::isnan(y))) << "scan " << i << " reading " << j;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pasillo
