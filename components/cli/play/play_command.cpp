@@ -36,6 +36,8 @@ namespace {
 // Keep-last depth of a played topic the table does not know and whose recorded
 // QoS has no history [samples].
 constexpr int kUnknownDepth = 10;
+// After the writers matched, before the first sample [ms] (see run_play).
+constexpr int kReaderSideGraceMs = 300;
 
 /// One played channel.
 struct PlayedTopic {
@@ -98,8 +100,11 @@ CLI::App* add_play_command(CLI::App& app, PlayOptions* o) {
       ->check(cli_checks::non_negative());
   cmd->add_option("--remap", o->remap, "publish topic FROM as TO: FROM:=TO (repeatable)");
   cmd->add_option("--wait-s", o->wait_s,
-                  "wait at most this long for every writer to match a reader [s] (default 2)")
+                  "wait at most this long for every writer to match its readers [s] (default 2)")
       ->check(cli_checks::non_negative());
+  cmd->add_option("--min-readers", o->min_readers,
+                  "the readers every writer waits for, at most --wait-s (default 1)")
+      ->check(CLI::Range(0, 1000));
   return cmd;
 }
 
@@ -168,13 +173,16 @@ int run_play(const PlayOptions& options) {
       for (auto& [id, p] : played) {
         fdds::PublicationMatchedStatus status;
         p.writer->get_publication_matched_status(status);
-        if (status.current_count == 0) return false;
+        if (status.current_count < options.min_readers) return false;
       }
       return true;
     };
     while (!all_matched() && std::chrono::steady_clock::now() < wait_end) {
       if (shutdown.wait_for(std::chrono::milliseconds(20))) break;
     }
+    // A writer matches before its readers do, and a reader drops samples of a writer it
+    // has not matched yet: give the readers' side of discovery this long.
+    if (options.wait_s > 0.0) shutdown.wait_for(std::chrono::milliseconds(kReaderSideGraceMs));
 
     uint64_t first = 0;
     bool have_first = false;

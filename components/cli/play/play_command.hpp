@@ -24,7 +24,8 @@ struct PlayOptions {
   std::vector<std::string> topics;  ///< only these (recorded names, rt/scan or /scan)
   double start_s = 0.0;             ///< [s] skip this much of the recording's start
   std::vector<std::string> remap;   ///< FROM:=TO topic renames
-  double wait_s = 2.0;  ///< [s] at most this long for every writer to match a reader first
+  double wait_s = 2.0;  ///< [s] at most this long for every writer to match its readers first
+  int min_readers = 1;  ///< readers each writer waits for (a writer cannot know how many come)
 };
 
 /// Adds `play` to app; returns the subcommand (its DDS options are the caller's to add).

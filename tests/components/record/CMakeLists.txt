@@ -29,3 +29,9 @@ target_compile_definitions(test_record_chain PRIVATE PASILLO_CLI="$<TARGET_FILE:
   PASILLO_LASER="$<TARGET_FILE:pasillo-laser>"
   PASILLO_FILTER="$<TARGET_FILE:pasillo-filter>")
 add_dependencies(test_record_chain pasillo pasillo-urg-emulator pasillo-laser pasillo-filter)
+
+# The measurement source of measure_recorder.sh (docs/RECORDING.md, "Figures").
+find_package(CLI11 CONFIG REQUIRED)
+add_executable(record_bench_source record_bench_source.cpp)
+target_link_libraries(record_bench_source PRIVATE pasillo::dds CLI11::CLI11)
+pasillo_target_warnings(record_bench_source)
