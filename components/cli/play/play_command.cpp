@@ -216,6 +216,8 @@ int run_play(const PlayOptions& options) {
       }
     } while (options.loop && !stopped);
 
+    // The last samples leave before the writers go (a best-effort writer has no acknowledgment).
+    shutdown.wait_for(std::chrono::milliseconds(kReaderSideGraceMs));
     bool complete = true;
     for (auto& [id, p] : played) {
       if (!wait_acknowledged(p.writer, 2.0)) complete = false;

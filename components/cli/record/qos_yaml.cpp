@@ -13,13 +13,15 @@ namespace fdds = eprosima::fastdds::dds;
 namespace {
 
 RmwDuration rmw_duration(const eprosima::fastrtps::Duration_t& d) {
-  RmwDuration out;
+  RmwDuration out;  // infinite
+  if (d == eprosima::fastrtps::c_TimeInfinite) return out;
   out.sec = d.seconds;
   out.nsec = d.nanosec;
   return out;
 }
 
 eprosima::fastrtps::Duration_t dds_duration(const RmwDuration& d) {
+  if (d.sec >= 2147483647) return eprosima::fastrtps::c_TimeInfinite;
   return eprosima::fastrtps::Duration_t(static_cast<int32_t>(d.sec), static_cast<uint32_t>(d.nsec));
 }
 

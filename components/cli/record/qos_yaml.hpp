@@ -25,10 +25,12 @@ enum RmwLiveliness {
   kLivelinessByTopic = 3
 };
 
-/// A duration as rmw writes it; {2147483647, 4294967295} is infinite.
+/// A duration as rmw writes it; infinite is RMW_DURATION_INFINITE (INT64_MAX ns:
+/// {9223372036, 854775807}, what rosbag2 since Humble writes); {2147483647, 4294967295}
+/// (Fast DDS's infinite, older bags) is read as infinite too.
 struct RmwDuration {
-  int64_t sec = 2147483647;
-  uint64_t nsec = 4294967295u;
+  int64_t sec = 9223372036;
+  uint64_t nsec = 854775807u;
 };
 
 /// One writer's offered QoS in rmw's terms.

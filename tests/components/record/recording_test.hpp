@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <map>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -117,6 +118,19 @@ class RecordingTest : public ::testing::Test {
       if (m.channel_id == id && id != 0) out.push_back(std::move(m));
     }
     return out;
+  }
+
+  /// The samples `pasillo record` reported lost on `topic` (ROS form) in its summary.
+  static uint64_t reported_lost(const std::string& summary, const std::string& topic) {
+    std::istringstream in(summary);
+    std::string line;
+    while (std::getline(in, line)) {
+      std::istringstream words(line);
+      std::string name, type;
+      uint64_t received = 0, written = 0, lost = 0;
+      if (words >> name >> type >> received >> written >> lost && name == topic) return lost;
+    }
+    return 0;
   }
 
   /// The channel of `topic`, or nullptr.

@@ -177,9 +177,9 @@ TEST(OfferedQosYaml, Rosbag2LayoutAndBack) {
   EXPECT_EQ(yaml,
             "- history: 3\n  depth: 0\n  reliability: 2\n  durability: 1\n"
             "  deadline:\n    sec: 0\n    nsec: 300000000\n"
-            "  lifespan:\n    sec: 2147483647\n    nsec: 4294967295\n"
+            "  lifespan:\n    sec: 9223372036\n    nsec: 854775807\n"
             "  liveliness: 1\n"
-            "  liveliness_lease_duration:\n    sec: 2147483647\n    nsec: 4294967295\n"
+            "  liveliness_lease_duration:\n    sec: 9223372036\n    nsec: 854775807\n"
             "  avoid_ros_namespace_conventions: false\n");
   const std::vector<cli::OfferedQos> back = cli::parse_offered_qos_yaml(yaml);
   ASSERT_EQ(back.size(), 1u);
@@ -187,6 +187,10 @@ TEST(OfferedQosYaml, Rosbag2LayoutAndBack) {
   EXPECT_EQ(back[0].durability, cli::kTransientLocal);
   EXPECT_EQ(back[0].deadline.nsec, 300000000u);
   EXPECT_TRUE(cli::parse_offered_qos_yaml("{not: a list").empty());
+  const auto writer = cli::writer_qos(back[0], 10);
+  EXPECT_EQ(writer.lifespan().duration, eprosima::fastrtps::c_TimeInfinite);
+  EXPECT_EQ(writer.deadline().period, eprosima::fastrtps::Duration_t(0, 300000000u));
+  EXPECT_EQ(writer.reliability().kind, eprosima::fastdds::dds::BEST_EFFORT_RELIABILITY_QOS);
 }
 
 class RecordingFilesTest : public ::testing::Test {
