@@ -64,8 +64,9 @@ TEST_F(RecordChain, EveryScanRecordedAndTheFilterRunsAgainOnThePlayback) {
       20.0))
       << rec.stderr_text();
   laser_command("init");
-  // A start acknowledged right after init is sometimes not acted upon by the laser
-  // (it stays "stopped"; seen 1 run in ~8 under load): sent again after 5 s.
+  // `pasillo laser` takes the acknowledgment of the first matched reader, and the
+  // recorder's can come before the laser's: the command is then lost for the laser
+  // (docs/RECORDING.md, "Left open"). Sent again after 5 s without a scan.
   bool sending = false;
   for (int attempt = 0; attempt < 3 && !sending; ++attempt) {
     laser_command("start");
