@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <memory>
 
 #include "components/cli/live/live_dds.hpp"
@@ -102,6 +103,9 @@ int run_record(const RecordOptions& options) {
 
   return run_guarded([&]() -> int {
     RecordingFiles files(options.output, split, std::time(nullptr));
+    std::error_code made;  // the files' folder is made when missing (a first flight)
+    std::filesystem::create_directories(files.folder(), made);
+    if (made) return fail("record: cannot make " + files.folder() + ": " + made.message(), 1);
     auto below_floor = [&](double* free_mb) {
       *free_mb = free_megabytes(files.folder());
       return options.min_free_mb > 0.0 && *free_mb >= 0.0 && *free_mb < options.min_free_mb;

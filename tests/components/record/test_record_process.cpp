@@ -5,6 +5,7 @@
 // table does not know picked up with --all, splitting by duration and by size,
 // the free-space floor, and kill -9 leaving every flushed chunk readable.
 #include <signal.h>
+#include <sys/statvfs.h>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -256,6 +257,14 @@ TEST_F(Record, NeverOverwritesAndStopsAtTheDiskFloor) {
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_NE(err.find("below --min-free-mb"), std::string::npos) << err;
   EXPECT_FALSE(std::ifstream(path("floor.mcap")).good());
+  // A folder that does not exist yet: made, with a timestamped name inside.
+  kit::ChildProcess& fresh =
+      pasillo({"record", "--all", "-o", path("new/folder/"), "--duration-s", "0.5"});
+  const auto fresh_status = fresh.wait_exit(20.0);
+  ASSERT_TRUE(fresh_status.has_value());
+  EXPECT_TRUE(WIFEXITED(*fresh_status) && WEXITSTATUS(*fresh_status) == 0) << fresh.stderr_text();
+  EXPECT_NE(fresh.stdout_text().find("file " + path("new/folder") + "/pasillo_"), std::string::npos)
+      << fresh.stdout_text();
   // An existing name: the recorder writes beside it.
   kit::ChildProcess& rec = pasillo({"record", "--all", "-o", file, "--duration-s", "1"});
   ASSERT_TRUE(rec.wait_exit(20.0).has_value());
@@ -265,6 +274,44 @@ TEST_F(Record, NeverOverwritesAndStopsAtTheDiskFloor) {
   EXPECT_EQ(line, "an earlier flight");
   mcap::McapReader reader;
   EXPECT_TRUE(reader.open(path("kept-2.mcap"))) << reader.error() << rec.stdout_text();
+}
+
+// Free space where `dir` is [MB].
+double free_mb(const std::string& dir) {
+  struct statvfs vfs {};
+  if (::statvfs(dir.c_str(), &vfs) != 0) return -1.0;
+  return static_cast<double>(vfs.f_bavail) * static_cast<double>(vfs.f_frsize) / (1024.0 * 1024.0);
+}
+
+TEST_F(Record, StopsCleanlyWhenTheDiskFillsUp) {
+  // The floor 40 MB under the free space; then this test fills 80 MB beside the file.
+  const double floor_mb = free_mb(dir_) - 40.0;
+  ASSERT_GT(floor_mb, 100.0) << "not enough free space for this test";
+  const std::string file = path("filling.mcap");
+  kit::ChildProcess& rec = pasillo(
+      {"record", "--topics", "/scan", "--min-free-mb", std::to_string(floor_mb), "-o", file});
+  auto* scans = domain_->writer<ScanType>("rt/scan", "sensor_data");
+  ASSERT_TRUE(kit::LoopbackDomain::wait_matched(scans, 1, 15.0)) << rec.stderr_text();
+  const auto sent = publish_scans(scans, 0, 40, 40.0);
+  const std::string filler = path("filler.bin");
+  {
+    std::ofstream out(filler, std::ios::binary);
+    const std::vector<char> block(1 << 20, 'x');
+    for (int i = 0; i < 80; ++i)
+      out.write(block.data(), static_cast<std::streamsize>(block.size()));
+  }
+  const auto status = rec.wait_exit(15.0);
+  std::remove(filler.c_str());
+  ASSERT_TRUE(status.has_value()) << "the recorder did not stop at the floor";
+  EXPECT_TRUE(WIFEXITED(*status) && WEXITSTATUS(*status) == 3) << rec.stderr_text();
+  EXPECT_NE(rec.stderr_text().find("pasillo record: stopped: "), std::string::npos)
+      << rec.stderr_text();
+  mcap::McapReader reader;
+  ASSERT_TRUE(reader.open(file)) << reader.error();
+  EXPECT_TRUE(reader.check().empty()) << "closed cleanly";
+  const auto got = on_topic(reader, "/scan");
+  ASSERT_EQ(got.size(), sent.size());
+  for (std::size_t i = 0; i < got.size(); ++i) ASSERT_TRUE(got[i].data == sent[i]) << i;
 }
 
 TEST_F(Record, KillNineLeavesTheFlushedChunks) {
