@@ -16,6 +16,7 @@
 #include "components/cli/record/qos_yaml.hpp"
 #include "components/cli/record/recording_files.hpp"
 #include "components/common/dds/msg_definitions.hpp"
+#include "components/common/dds/raw_cdr_type.hpp"
 #include "components/common/dds/ros_names.hpp"
 
 namespace pasillo {
@@ -166,6 +167,27 @@ TEST(RosNames, TopicsAndTypes) {
   EXPECT_EQ(dds::ros_type_name("a::msg::dds_::_"), "");
   EXPECT_EQ(dds::dds_type_name("pasillo/msg/YawCommand"), "pasillo::msg::dds_::YawCommand_");
   EXPECT_EQ(dds::dds_type_name("nope"), "");
+}
+
+TEST(RawCdrType, BytesInBytesOut) {
+  dds::RawCdrType type("acme::msg::dds_::Thing_");
+  EXPECT_EQ(type.getName(), std::string("acme::msg::dds_::Thing_"));
+  dds::RawCdrSample in;
+  in.bytes = {0x00, 0x01, 0x00, 0x00, 1, 2, 3, 4, 5};
+  EXPECT_EQ(type.getSerializedSizeProvider(&in)(), 9u);
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(16);
+  ASSERT_TRUE(type.serialize(&in, &payload));
+  EXPECT_EQ(payload.length, 9u);
+  EXPECT_EQ(payload.encapsulation, CDR_LE);
+  auto* out = static_cast<dds::RawCdrSample*>(type.createData());
+  ASSERT_TRUE(type.deserialize(&payload, out));
+  EXPECT_EQ(out->bytes, in.bytes);  // the encapsulation header kept
+  type.deleteData(out);
+  eprosima::fastrtps::rtps::SerializedPayload_t small(4);
+  EXPECT_FALSE(type.serialize(&in, &small)) << "larger than the payload";
+  dds::RawCdrSample short_sample;
+  short_sample.bytes = {0, 1};
+  EXPECT_FALSE(type.serialize(&short_sample, &payload)) << "no encapsulation header";
 }
 
 TEST(OfferedQosYaml, Rosbag2LayoutAndBack) {
