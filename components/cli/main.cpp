@@ -10,6 +10,8 @@
 #include "components/cli/commands.hpp"
 #include "components/cli/config/config_command.hpp"
 #include "components/cli/launch/launch_command.hpp"
+#include "components/cli/play/play_command.hpp"
+#include "components/cli/record/record_command.hpp"
 #include "components/common/cli_checks.hpp"
 
 namespace {
@@ -243,6 +245,12 @@ int main(int argc, char** argv) {
 
   BagOptions bag;
   CLI::App* bag_cmd = add_bag_command(app, &bag);
+  RecordOptions record;
+  CLI::App* record_cmd = add_record_command(app, &record);
+  add_dds_options(record_cmd, &record.dds);
+  PlayOptions play;
+  CLI::App* play_cmd = add_play_command(app, &play);
+  add_dds_options(play_cmd, &play.dds);
 
   try {
     app.parse(argc, argv);
@@ -270,5 +278,7 @@ int main(int argc, char** argv) {
   if (*config_describe_cmd) return run_config_describe(config_describe);
   if (*chaos_cmd) return run_chaos(chaos);
   if (*bag_cmd) return run_bag(bag);
+  if (*record_cmd) return run_record(record);
+  if (*play_cmd) return run_play(play);
   return kExitBadInput;
 }
