@@ -51,7 +51,8 @@ const ParamEntry kTimingEntries[] = {
                 "no valid rt/yaw_cmd for this long: neutral set-point and an alarm"),
     core::param(PASILLO_PARAM_SLOT(GatewayConfig, max_command_age_ms), "ms",
                 core::counts(0u, 10000u),
-                "a command whose scan stamp is older than this on the gateway's clock steers "
+                "a command whose scan will be older than this when it reaches the firmware (its "
+                "stamp's age on the gateway's clock plus half the measured round trip) steers "
                 "nothing: sent as neutral (0: off; the laser's host clock, or one synchronised)"),
     core::param(PASILLO_PARAM_SLOT(GatewayConfig, status_period_ms), "ms",
                 core::counts(20u, 10000u), "rt/link_status period"),

@@ -207,7 +207,6 @@ void GatewayNode::on_yaw_command(const pasillo::msg::YawCommand& msg,
     return;
   }
   ++commands_received_;
-  neutralise_if_stale(msg, &setpoint);
   const int32_t strength = strengths_.strength_of(info.publication_handle);
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -219,17 +218,22 @@ void GatewayNode::on_yaw_command(const pasillo::msg::YawCommand& msg,
   wake();
 }
 
-void GatewayNode::neutralise_if_stale(const pasillo::msg::YawCommand& msg,
-                                      link::YawSetpoint* setpoint) {
-  // The stamp is the scan's, on the laser's host clock: the board this gateway runs on.
+void GatewayNode::neutralise_if_stale(const std::string& source, link::YawSetpoint* setpoint) {
+  // The stamp is the scan's, on the laser's host clock: the board this gateway runs on. The
+  // promise holds where the pulse is made: the command still has the link to cross.
+  const RoundTrip& rtt = session_->round_trip();
+  const uint32_t link_ms =
+      rtt.samples() > 0 ? static_cast<uint32_t>(rtt.last_ms() / 2.0 + 0.5) : 0u;
   const uint32_t now = wall_ms();
-  if (!command_is_stale(setpoint->stamp_ms, now, config_.max_command_age_ms)) return;
+  if (!command_is_stale(setpoint->stamp_ms, now + link_ms, config_.max_command_age_ms)) return;
   const int32_t age_ms = static_cast<int32_t>(now - setpoint->stamp_ms);
   *setpoint = link::neutral_setpoint(setpoint->stamp_ms);
   const uint32_t n = ++commands_stale_;
   if (worth_logging(n - 1, n)) {
-    log_->warn("command_stale source={} age_ms={} max_command_age_ms={} neutral=yes stale_total={}",
-               msg.source(), age_ms, config_.max_command_age_ms, n);
+    log_->warn(
+        "command_stale source={} age_ms={} link_ms={} max_command_age_ms={} neutral=yes "
+        "stale_total={}",
+        source, age_ms, link_ms, config_.max_command_age_ms, n);
   }
 }
 
@@ -259,6 +263,7 @@ void GatewayNode::drain_mail(uint32_t now_ms) {
     laser.swap(laser_mail_);
   }
   if (yaw.fresh) {
+    neutralise_if_stale(yaw.source, &yaw.setpoint);
     const bool was_alarm = session_->scheduler().alarm();
     session_->on_yaw_command(yaw.setpoint, now_ms);
     if (owner_source_ != yaw.source || owner_strength_ != yaw.strength) {

@@ -74,9 +74,11 @@ class GatewayNode {
   void on_yaw_command(const pasillo::msg::YawCommand& msg,
                       const eprosima::fastdds::dds::SampleInfo& info);
   void on_laser_command(const pasillo::msg::LaserCommand& msg);
-  /// A command from a scan older than timing.max_command_age_ms becomes the neutral
-  /// set-point (it still shows a live navigator: the deadline is not its business).
-  void neutralise_if_stale(const pasillo::msg::YawCommand& msg, core::link::YawSetpoint* setpoint);
+  /// A command whose scan will be older than timing.max_command_age_ms when it reaches the
+  /// firmware (its age now plus half the last measured round trip) becomes the neutral
+  /// set-point (it still shows a live navigator: the deadline is not its business). Link
+  /// thread: at transmission, with the session's round trip.
+  void neutralise_if_stale(const std::string& source, core::link::YawSetpoint* setpoint);
   void wake();
   void run();
   void drain_mail(uint32_t now_ms);

@@ -24,7 +24,16 @@ int64_t stamp_ms(int64_t sec, uint32_t nanosec) {
 
 int64_t seconds_to_ms(double stamp_s) {
   if (!(stamp_s >= 0.0) || stamp_s > 9.0e15) return 0;
-  return static_cast<int64_t>(stamp_s * 1000.0 + 0.5);
+  // Split as a ROS stamp is (whole seconds, nanoseconds rounded), then one rounding rule,
+  // stamp_ms(): a log's stamp and the same stamp published as a ROS Time give the same
+  // millisecond (260.1595 s: 260159.49999999997 ms rounded directly, 260160 ms here).
+  int64_t sec = static_cast<int64_t>(stamp_s);
+  int64_t nsec = static_cast<int64_t>((stamp_s - static_cast<double>(sec)) * 1e9 + 0.5);
+  if (nsec >= 1000000000) {
+    nsec -= 1000000000;
+    ++sec;
+  }
+  return stamp_ms(sec, static_cast<uint32_t>(nsec));
 }
 
 ScanInterval::ScanInterval(const ScanIntervalConfig& config)

@@ -25,7 +25,8 @@ struct ScanIntervalConfig {
 /// A time stamp (seconds + nanoseconds, ROS builtin_interfaces/Time) rounded to
 /// the nearest millisecond [ms]; negative seconds count as 0.
 int64_t stamp_ms(int64_t sec, uint32_t nanosec);
-/// A time stamp in seconds rounded to the nearest millisecond [ms] (logs); < 0 or
+/// A time stamp in seconds rounded to the nearest millisecond [ms] (logs) exactly as the
+/// same stamp as a ROS Time (whole seconds, nanoseconds rounded) is by stamp_ms(); < 0 or
 /// non-finite is 0.
 int64_t seconds_to_ms(double stamp_s);
 

@@ -13,7 +13,7 @@ timing:
   setpoint_period_ms: 100     # [ms] re-send of the last set-point, 10..100 (at least 10 Hz)
   heartbeat_period_ms: 200    # [ms] heartbeat period (the firmware echoes each: round-trip time)
   deadline_ms: 300            # [ms] no valid rt/yaw_cmd for this long: neutral set-point + alarm
-  max_command_age_ms: 300     # [ms] a command from a scan older than this is sent as neutral (0: off)
+  max_command_age_ms: 300     # [ms] a command from a scan older than this at the firmware (age + RTT/2) is sent as neutral (0: off)
   status_period_ms: 200       # [ms] rt/link_status period
   frame_timeout_ms: 100       # [ms] a partial frame older than this is dropped
 reconnect:

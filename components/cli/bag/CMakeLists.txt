@@ -5,5 +5,5 @@ add_library(pasillo_cli_bag STATIC bag_open.cpp csv_row.cpp message_json.cpp bag
                                    bag_export.cpp bag_check.cpp bag_recover.cpp bag_command.cpp)
 target_include_directories(pasillo_cli_bag PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pasillo_cli_bag PUBLIC CLI11::CLI11 pasillo_mcap
-                                      PRIVATE pasillo_cli_live nlohmann_json::nlohmann_json)
+                                      PRIVATE pasillo_cli_live pasillo_cli_recording nlohmann_json::nlohmann_json)
 pasillo_target_warnings(pasillo_cli_bag)

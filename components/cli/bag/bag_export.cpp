@@ -13,6 +13,7 @@
 #include "components/cli/bag/bag_open.hpp"
 #include "components/cli/bag/csv_row.hpp"
 #include "components/cli/bag/message_json.hpp"
+#include "components/cli/offline/recording.hpp"
 #include "components/common/one_line.hpp"
 
 namespace pasillo {

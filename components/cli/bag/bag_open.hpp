@@ -16,9 +16,6 @@ namespace cli {
 /// Opens `path`; false after writing "pasillo bag: <reader's error>" to `err`.
 bool open_recording(mcap::McapReader& reader, const std::string& path, std::ostream& err);
 
-/// The ROS form of a topic name: "rt/scan" and "scan" -> "/scan"; "/scan" as it is.
-std::string ros_topic_name(const std::string& topic);
-
 /// "2026-12-22T05:58:59.123456789Z" for a time in ns since the epoch.
 std::string iso_utc(uint64_t ns);
 

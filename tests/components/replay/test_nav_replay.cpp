@@ -251,14 +251,11 @@ TEST(NavReplayTelemetry, TelemetryOnlyScansAreFed) {
   std::remove(path.c_str());
 }
 
-// nav offline over the recording's /scan equals nav offline over exp1.dat itself;
-// over /scan_filtered (navigator stage only) too, the filter being the same.
-// Except after a stamp on an exact half millisecond (exp1.dat has four: scans
-// 185, 202, 415, 483): the log's stamp in seconds rounds through
-// core::seconds_to_ms (260.1595 * 1000 = 260159.49999999997: down), the ROS
-// stamp through core::stamp_ms (nanosec 159500000: up), so the rate limit's dt
-// can differ by 1 ms there until the limit lets go. Every differing run of rows
-// must start at such a scan.
+// nav offline over the recording's /scan equals nav offline over exp1.dat itself,
+// row for row, bit for bit; over /scan_filtered (navigator stage only) too, the
+// filter being the same. exp1.dat has four stamps on an exact half millisecond
+// (scans 185, 202, 415, 483): they once rounded one way from the log's seconds and
+// the other from the ROS stamp (core::seconds_to_ms now splits as a ROS stamp does).
 TEST_F(NavReplay, NavOfflineOnTheRecordingEqualsTheSourceLog) {
   const auto rows_of = [](const std::string& csv) {
     std::vector<std::vector<std::string>> rows;
@@ -285,20 +282,15 @@ TEST_F(NavReplay, NavOfflineOnTheRecordingEqualsTheSourceLog) {
   const auto same_rows = [&](const std::vector<std::vector<std::string>>& got, const char* what) {
     ASSERT_EQ(got.size(), expected.size()) << what;
     std::size_t differ = 0, ties = 0;
-    bool previous_differs = false;
     for (std::size_t k = 0; k < got.size(); ++k) {
       const std::vector<std::string>& g = got[k];
       const std::vector<std::string>& e = expected[k];
       ASSERT_GE(g.size(), 4u);
       ASSERT_GE(e.size(), 4u);
-      const bool tie = std::llround(std::stod(e[1]) * 1e6) % 1000 == 500;
-      ties += tie;
+      ties += std::llround(std::stod(e[1]) * 1e6) % 1000 == 500;
       const bool differs = g[2] != e[2] || g[3] != e[3];  // yaw_rad (all bits), situation
-      if (differs && !previous_differs) {
-        EXPECT_TRUE(tie) << what << ": row " << k << " differs (" << g[2] << " vs the log's "
-                         << e[2] << ") and does not follow a half-millisecond stamp";
-      }
-      previous_differs = differs;
+      EXPECT_FALSE(differs) << what << ": row " << k << " differs (" << g[2] << " vs the log's "
+                            << e[2] << ")";
       differ += differs;
     }
     EXPECT_EQ(ties, 4u);

@@ -78,6 +78,11 @@ TEST(ScanInterval, RosStampsRoundToTheMillisecond) {
   EXPECT_EQ(core::stamp_ms(-1, 5u), 0);
   EXPECT_EQ(core::seconds_to_ms(1.0994), 1099);
   EXPECT_EQ(core::seconds_to_ms(1.0996), 1100);
+  // A half millisecond rounds as the ROS stamp of the same time does (stamp_ms), though
+  // 260.1595 * 1000 is 260159.49999999997 in double (found by nav replay's test).
+  EXPECT_EQ(core::seconds_to_ms(260.1595), core::stamp_ms(260, 159500000u));
+  EXPECT_EQ(core::seconds_to_ms(260.1595), 260160);
+  EXPECT_EQ(core::seconds_to_ms(0.9999996), 1000);
   EXPECT_EQ(core::seconds_to_ms(-1.0), 0);
   EXPECT_EQ(core::seconds_to_ms(std::nan("")), 0);
 }
