@@ -16,5 +16,5 @@ target_link_libraries(pasillo_sim_flight PUBLIC pasillo_sim_coupling pasillo::dd
 pasillo_target_warnings(pasillo_sim_flight)
 
 add_executable(pasillo-sim main.cpp)
-target_link_libraries(pasillo-sim PRIVATE pasillo_sim_flight CLI11::CLI11)
+target_link_libraries(pasillo-sim PRIVATE pasillo_sim_flight pasillo_link_key_file CLI11::CLI11)
 pasillo_target_warnings(pasillo-sim)

@@ -25,6 +25,7 @@ void ChaosMonitor::on_setpoint(double t_s, uint32_t stamp_ms, bool navigator, ui
   }
   if (age_s > config_.neutral_bound_s) {
     ++findings_.stale_commands;
+    findings_.stale_age_s.push_back(age_s);
     return;
   }
   findings_.command_age_s.push_back(age_s);

@@ -53,6 +53,7 @@ struct ChaosFindings {
   uint32_t old_commands = 0;    ///< navigator set-points older than the newest seen (replays)
   uint32_t stale_commands = 0;  ///< navigator set-points older than neutral_bound_s on arrival
   std::vector<double> command_age_s;  ///< [s] age of every fresh command on arrival
+  std::vector<double> stale_age_s;    ///< [s] age of every stale command on arrival
   uint32_t outages = 0;               ///< times fresh commands stopped for steering_gap_s
   std::vector<FaultOutcome> faults;
 };

@@ -15,6 +15,7 @@
 #include "components/common/config/config.hpp"
 #include "components/common/dds/component_main.hpp"
 #include "components/common/dds/logging.hpp"
+#include "components/common/link_key_file.hpp"
 #include "components/sim/sim_flight.hpp"
 #include "firmware/port/host/firmware_config_loader.hpp"
 #include "sim/scenario.hpp"
@@ -59,6 +60,10 @@ int main(int argc, char** argv) {
   app.add_option("--link", options.link, "symlink made to the firmware's link UART pty");
   app.add_option("--trajectory", options.trajectory_path, "CSV of the flight (20 rows/s)");
   app.add_option("--config", config_path, "firmware YAML (deploy/config/firmware.yaml)");
+  std::string link_key;
+  app.add_option("--link-key", link_key,
+                 "sign the firmware's link with the per-vehicle key in FILE (64 hex digits, "
+                 "chmod 600), as pasillo-firmware-host --link-key; overrides signing.key_file");
   app.add_option("--time-limit-s", options.time_limit_s,
                  "time limit of the flight [s] (0 or none: the scenario's)")
       ->check(pasillo::cli_checks::non_negative());
@@ -125,6 +130,13 @@ int main(int argc, char** argv) {
     }
   } catch (const pasillo::config::ConfigError& e) {
     return usage_error(e.what(), false);
+  }
+  if (!link_key.empty()) {
+    std::string error;
+    if (!pasillo::load_link_key(link_key, firmware_config.signing.key, &error)) {
+      return usage_error("--link-key " + error, false);
+    }
+    firmware_config.signing.enabled = true;
   }
   firmware_config.mode = options.standalone ? core::link::FirmwareMode::kStandalone
                                             : core::link::FirmwareMode::kCompanion;

@@ -104,7 +104,8 @@ void SimFlight::open() {
     monitor_config.neutral_us = firmware_config_.pwm.neutral_us;
     monitor_ = std::make_unique<ChaosMonitor>(monitor_config);
     faulty_link_ = std::make_unique<FaultyLinkPort>(
-        *link_sci_, options_.seed * 7919u + 17u, [this](const core::link::Message& m) {
+        *link_sci_, options_.seed * 7919u + 17u,
+        [this](const core::link::Message& m) {
           const bool navigator =
               m.yaw_setpoint.situation != static_cast<uint8_t>(core::Situation::kNoValidData);
           // The stamp is the scan's, on this host's wall clock (low 32 bits of epoch ms).
@@ -117,7 +118,8 @@ void SimFlight::open() {
           monitor_->on_setpoint(
               since_start_s(), m.yaw_setpoint.stamp_ms, navigator,
               firmware::yaw_to_pulse_us(firmware_config_.pwm, m.yaw_setpoint.yaw_rad), age_s);
-        });
+        },
+        firmware_config_.signing);
     link_port = faulty_link_.get();
     if (!options_.chaos_fifo.empty() && !control_.open(options_.chaos_fifo, &error)) {
       throw SetupError("--chaos-fifo " + options_.chaos_fifo + ": " + error);
@@ -212,6 +214,7 @@ void SimFlight::apply_chaos(const ChaosCommand& c, double t_s) {
     if (c.kind == "link_drop") f = LinkFault::kDrop;
     if (c.kind == "link_duplicate") f = LinkFault::kDuplicate;
     if (c.kind == "link_silence") f = LinkFault::kSilence;
+    if (c.kind == "link_replay") f = LinkFault::kReplay;
     faulty_link_->set_fault(f);
     link_fault_end_s_ = t_s + c.duration_s;
   }
@@ -247,14 +250,17 @@ void SimFlight::write_chaos_report(const FlightReport& report) const {
       "findings fresh=%u old=%u stale=%u foreign=%u outages=%u late_neutral=%u "
       "already_neutral=%u stalls=%u late_skips=%llu "
       "pilot_takeovers=%u pilot_s=%.2f corrupted=%llu dropped=%llu duplicated=%llu "
-      "silenced=%llu\n",
+      "silenced=%llu replayed=%llu refused=%llu\n",
       c.fresh_commands, c.old_commands, c.stale_commands, c.foreign_pulses, c.outages,
       c.late_neutral, c.already_neutral, c.stalls,
       static_cast<unsigned long long>(report.late_skips), report.pilot_takeovers, report.pilot_s,
       static_cast<unsigned long long>(l.corrupted), static_cast<unsigned long long>(l.dropped),
-      static_cast<unsigned long long>(l.duplicated), static_cast<unsigned long long>(l.silenced));
+      static_cast<unsigned long long>(l.duplicated), static_cast<unsigned long long>(l.silenced),
+      static_cast<unsigned long long>(l.replayed),
+      static_cast<unsigned long long>(l.setpoints_refused));
   for (double v : c.neutral_latency_s) std::fprintf(f, "neutral %.4f\n", v);
   for (double v : c.command_age_s) std::fprintf(f, "age %.4f\n", v);
+  for (double v : c.stale_age_s) std::fprintf(f, "stale_age %.4f\n", v);
   for (double v : c.stalled_latency_s) std::fprintf(f, "stalled_neutral %.4f\n", v);
   for (const FaultOutcome& o : c.faults) {
     std::fprintf(f, "fault %u %s %.3f %.3f %d %d %.4f\n", o.id, o.kind.c_str(), o.start_s, o.end_s,

@@ -6,9 +6,13 @@
 # optional headless viewer. Every process is restarted whenever it exits (as
 # systemd's Restart=always), so a SIGTERM is a restart.
 #   pasillo launch deploy/launch/chaos_chain.yaml --arg urg=PTY --arg link=PTY
+# `pasillo chaos --signed` also gives link_key=FILE and signing_state=FILE: the
+# gateway signs the link (the simulator's firmware has the same key).
 args:
   urg: /dev/null                        # the sim's URG-04LX pty link
   link: /dev/null                       # the sim's firmware link pty
+  link_key: ""                          # the link key file; "": an unsigned link
+  signing_state: ""                     # the gateway's signing state file ("": none)
   viewer_program: pasillo-viewer        # "true" (and viewer_restart never): no viewer
   viewer_restart: always
   config_dir: ${launch_dir}/../config
@@ -29,7 +33,8 @@ processes:
     restart: always
   - name: gateway
     cmd: [pasillo-gateway, --port, "${link}", --transport, uart,
-          --config, "${config_dir}/gateway.yaml"]
+          --config, "${config_dir}/gateway.yaml", --link-key, "${link_key}",
+          --signing-state, "${signing_state}"]
     restart: always
   - name: viewer
     cmd: ["${viewer_program}", --headless, --max-fps, "5",

@@ -231,6 +231,11 @@ INSTANTIATE_TEST_SUITE_P(
                {PASILLO_CLI, "nav", "offline", "--svg", "@x.svg", "--svg-scan", "-1", kDat},
                2,
                "--svg-scan: expected an integer >= 0, got '-1'"},
+        BadRun{"chaos_replay_unsigned",
+               {PASILLO_CLI, "chaos", "--kinds", "link_replay"},
+               2,
+               "pasillo chaos: --kinds: link_replay needs --signed (an unsigned link cannot "
+               "refuse a replay: docs/LINK.md)"},
         BadRun{"topic_echo_count",
                {PASILLO_CLI, "topic", "echo", "rt/scan", "--count", "-1"},
                2,

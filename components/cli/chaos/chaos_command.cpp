@@ -5,6 +5,7 @@
 #include <sys/prctl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -56,6 +57,9 @@ CLI::App* add_chaos_command(CLI::App& app, ChaosOptions* o) {
   c->add_flag("--list-kinds", o->list_kinds, "print the fault kinds and exit");
   c->add_flag("--no-faults", o->no_faults,
               "fly the same scenarios and seeds without injecting (a baseline for a failure)");
+  c->add_flag("--signed", o->signed_link,
+              "sign the gateway <-> firmware link with a fresh key per flight; the default "
+              "kinds then include link_replay");
   c->add_flag("--no-viewer", o->no_viewer, "no viewer process (viewer faults are skipped)");
   c->add_option("--pilot-reaction-s", o->pilot_reaction_s,
                 "the simulated pilot's reaction time [s] (default 1)")
@@ -84,6 +88,9 @@ int run_chaos(const ChaosOptions& o) {
     for (const std::string& k : chaos::all_fault_kinds()) {
       std::printf("%-24s %s\n", k.c_str(), chaos::fault_family(k).c_str());
     }
+    for (const std::string& k : chaos::signed_link_fault_kinds()) {
+      std::printf("%-24s %s (--signed only)\n", k.c_str(), chaos::fault_family(k).c_str());
+    }
     return 0;
   }
   chaos::ScheduleOptions s;
@@ -96,6 +103,20 @@ int run_chaos(const ChaosOptions& o) {
                    : o.families;
   s.variant_seeds = o.variant_seeds;
   s.kinds = o.kinds.empty() ? chaos::all_fault_kinds() : o.kinds;
+  if (o.kinds.empty() && o.signed_link) {
+    for (const std::string& k : chaos::signed_link_fault_kinds()) s.kinds.push_back(k);
+  }
+  if (!o.signed_link) {
+    for (const std::string& k : chaos::signed_link_fault_kinds()) {
+      if (std::find(s.kinds.begin(), s.kinds.end(), k) != s.kinds.end()) {
+        std::fprintf(stderr,
+                     "pasillo chaos: --kinds: %s needs --signed (an unsigned link cannot refuse "
+                     "a replay: docs/LINK.md)\n",
+                     k.c_str());
+        return 2;
+      }
+    }
+  }
   std::vector<chaos::FlightPlan> plans;
   try {
     plans = chaos::plan_flights(s);
@@ -119,6 +140,7 @@ int run_chaos(const ChaosOptions& o) {
   }
   env.logs_dir = o.logs_dir;
   env.keep_logs = o.keep_logs;
+  env.signed_link = o.signed_link;
   env.viewer = !o.no_viewer;
   env.pilot_reaction_s = o.pilot_reaction_s;
   env.time_limit_s = o.time_limit_s;

@@ -32,10 +32,11 @@ struct ChaosOptions {
   std::string json_path;                             ///< JSON report ("" : none)
   std::string logs_dir = "/tmp/pasillo-chaos-logs";  ///< logs of failed flights
   bool keep_logs = false;                            ///< keep every flight's logs
-  std::string source_dir;   ///< checkout ("" : $PASILLO_SOURCE_DIR, else the build's)
-  bool no_netns = false;    ///< stay in the caller's network namespace (no DDS faults)
-  bool list_kinds = false;  ///< print the fault kinds and exit
-  bool no_faults = false;   ///< fly the schedule's scenarios without its faults
+  std::string source_dir;    ///< checkout ("" : $PASILLO_SOURCE_DIR, else the build's)
+  bool no_netns = false;     ///< stay in the caller's network namespace (no DDS faults)
+  bool list_kinds = false;   ///< print the fault kinds and exit
+  bool no_faults = false;    ///< fly the schedule's scenarios without its faults
+  bool signed_link = false;  ///< sign the link (a fresh key per flight); adds link_replay
 };
 
 /// Adds `chaos` to app; returns the subcommand (selected when parsed).

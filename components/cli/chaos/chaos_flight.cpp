@@ -35,6 +35,28 @@ using Clock = std::chrono::steady_clock;
 
 volatile sig_atomic_t g_stop = 0;
 
+// A fresh per-flight link key: 32 bytes of /dev/urandom as 64 hex digits, mode 0600.
+bool write_link_key(const std::string& path, std::string* error) {
+  unsigned char key[32];
+  std::ifstream random("/dev/urandom", std::ios::binary);
+  if (!random.read(reinterpret_cast<char*>(key), sizeof(key))) {
+    *error = "/dev/urandom: cannot be read";
+    return false;
+  }
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd < 0) {
+    *error = path + ": " + std::strerror(errno);
+    return false;
+  }
+  char hex[65];
+  for (size_t i = 0; i < sizeof(key); ++i) std::snprintf(hex + 2 * i, 3, "%02x", key[i]);
+  hex[64] = '\n';
+  const bool ok = ::write(fd, hex, sizeof(hex)) == static_cast<ssize_t>(sizeof(hex));
+  ::close(fd);
+  if (!ok) *error = path + ": short write";
+  return ok;
+}
+
 bool exists(const std::string& path) {
   struct stat st;
   return ::lstat(path.c_str(), &st) == 0;
@@ -147,6 +169,15 @@ bool Flight::setup() {
                                    "--pilot",
                                    "--pilot-reaction-s",
                                    std::to_string(env_.pilot_reaction_s)};
+  if (env_.signed_link) {
+    std::string e;
+    if (!write_link_key(run_dir_ + "/link.key", &e)) {
+      error("link key: " + e);
+      return false;
+    }
+    argv.push_back("--link-key");
+    argv.push_back(run_dir_ + "/link.key");
+  }
   if (env_.time_limit_s > 0.0) {
     argv.push_back("--time-limit-s");
     argv.push_back(std::to_string(env_.time_limit_s));
@@ -186,6 +217,14 @@ bool Flight::start_launch() {
                                    "urg=" + run_dir_ + "/urg",
                                    "--arg",
                                    "link=" + run_dir_ + "/link"};
+  if (env_.signed_link) {
+    // The gateway keeps its signing timestamps across restarts, as under systemd.
+    for (const std::string& a : {"link_key=" + run_dir_ + "/link.key",
+                                 "signing_state=" + run_dir_ + "/gateway-signing.state"}) {
+      argv.push_back("--arg");
+      argv.push_back(a);
+    }
+  }
   if (!env_.viewer) {
     for (const char* a : {"viewer_program=true", "viewer_restart=never"}) {
       argv.push_back("--arg");
@@ -403,6 +442,8 @@ void Flight::collect() {
         if (k == "late_neutral") r_.late_neutral = static_cast<uint32_t>(v);
         if (k == "pilot_takeovers") r_.pilot_takeovers = static_cast<uint32_t>(v);
         if (k == "pilot_s") r_.pilot_s = v;
+        if (k == "refused") r_.refused_setpoints = static_cast<uint32_t>(v);
+        if (k == "replayed") r_.replayed_bytes = static_cast<uint64_t>(v);
       }
     } else if (word == "neutral") {
       double v = 0.0;
@@ -413,6 +454,9 @@ void Flight::collect() {
     } else if (word == "age") {
       double v = 0.0;
       if (in >> v) r_.command_age_s.push_back(v);
+    } else if (word == "stale_age") {
+      double v = 0.0;
+      if (in >> v) r_.stale_age_s.push_back(v);
     } else if (word == "fault") {
       uint32_t id = 0;
       std::string kind;

@@ -27,6 +27,7 @@ struct FlightEnvironment {
   double wait_for_link_s = 60.0;  ///< [s] chain start-up allowance
   NetCapabilities net;            ///< what the DDS faults may use
   bool keep_logs = false;         ///< keep the logs of passing flights too
+  bool signed_link = false;       ///< sign the link with a fresh key per flight (--signed)
 };
 
 /// Asks the flight in progress to stop (async-signal-safe: for a SIGINT/SIGTERM handler).

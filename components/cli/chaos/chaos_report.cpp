@@ -173,15 +173,19 @@ std::string format_text(const std::vector<FlightResult>& flights, const Bounds& 
         << " outage(s) measured across a stall of the simulator, an overloaded host: not judged)\n";
   }
   const Stats age = stats_of(all_ages(flights));
-  uint32_t stale = 0, old = 0;
+  uint32_t stale = 0, old = 0, refused = 0;
+  double stale_max_s = 0.0;
   for (const FlightResult& f : flights) {
     stale += f.stale_commands;
+    for (double a : f.stale_age_s) stale_max_s = a > stale_max_s ? a : stale_max_s;
     old += f.old_commands;
+    refused += f.refused_setpoints;
   }
   out << "command age at the firmware (scan stamp -> arrival, " << age.n << " commands): p50 "
       << fmt("%.1f", age.p50 * 1e3) << " ms, p99 " << fmt("%.1f", age.p99 * 1e3) << " ms, max "
       << fmt("%.1f", age.max * 1e3) << " ms; stale (older than the bound) " << stale
-      << ", out of order " << old << "\n";
+      << (stale > 0 ? " (oldest " + fmt("%.1f", stale_max_s * 1e3) + " ms)" : std::string())
+      << ", out of order " << old << "; refused by the link's signing " << refused << "\n";
   out << "recovery (fault lifted -> steering again) per kind:\n";
   out << "  kind                 injected outages  p50[s]  p99[s]  max[s]  not-recovered  "
          "skipped\n";
@@ -235,6 +239,9 @@ std::string format_json(const std::vector<FlightResult>& flights, const Bounds& 
                   {"foreign_pulses", f.foreign_pulses},
                   {"old_commands", f.old_commands},
                   {"stale_commands", f.stale_commands},
+                  {"stale_age_s", f.stale_age_s},
+                  {"refused_setpoints", f.refused_setpoints},
+                  {"replayed_bytes", f.replayed_bytes},
                   {"stalled_neutral_latency_s", f.stalled_latency_s},
                   {"sim_stalls", f.stalls},
                   {"sim_late_skips", f.late_skips},

@@ -43,7 +43,10 @@ struct FlightResult {
   uint32_t foreign_pulses = 0;
   uint32_t old_commands = 0;          ///< navigator set-points older than the newest (out of order)
   uint32_t stale_commands = 0;        ///< navigator set-points older than the bound on arrival
+  uint32_t refused_setpoints = 0;     ///< set-points the firmware may not act on (signing)
+  uint64_t replayed_bytes = 0;        ///< link_replay: old bytes delivered to the firmware
   std::vector<double> command_age_s;  ///< [s] age of each fresh command at the firmware
+  std::vector<double> stale_age_s;    ///< [s] age of each stale command at the firmware
   uint32_t outages = 0;
   uint32_t pilot_takeovers = 0;
   double pilot_s = 0.0;

@@ -51,6 +51,11 @@ const std::vector<std::string>& all_fault_kinds() {
   return kinds;
 }
 
+const std::vector<std::string>& signed_link_fault_kinds() {
+  static const std::vector<std::string> kinds = {"link_replay"};
+  return kinds;
+}
+
 std::string fault_family(const std::string& kind) {
   if (kind.find(':') != std::string::npos) return "process";
   if (kind.compare(0, 6, "laser_") == 0) return "laser";
@@ -61,7 +66,8 @@ std::string fault_family(const std::string& kind) {
 
 std::vector<FlightPlan> plan_flights(const ScheduleOptions& options) {
   if (options.families.empty()) throw std::invalid_argument("no scenario family");
-  const std::vector<std::string>& known = all_fault_kinds();
+  std::vector<std::string> known = all_fault_kinds();
+  for (const std::string& k : signed_link_fault_kinds()) known.push_back(k);
   for (const std::string& k : options.kinds) {
     if (std::find(known.begin(), known.end(), k) == known.end()) {
       throw std::invalid_argument("unknown fault kind '" + k + "'");

@@ -19,6 +19,11 @@ namespace chaos {
 /// dds_reorder (netem, else the NFQUEUE delayer: chaos_net.hpp), and supervisor_kill,
 /// supervisor_restart.
 const std::vector<std::string>& all_fault_kinds();
+/// The kinds only a signed link is flown with (`pasillo chaos --signed`), drawn after
+/// all_fault_kinds() so that an unsigned run's seeds keep their schedules: link_replay, an
+/// attacker who jams the gateway and replays its traffic of 2 s before (an unsigned link
+/// cannot refuse it: docs/LINK.md "What signing does not protect against").
+const std::vector<std::string>& signed_link_fault_kinds();
 /// The family of a kind: "process", "laser", "link", "dds" or "supervisor".
 std::string fault_family(const std::string& kind);
 

@@ -21,5 +21,17 @@ add_test(NAME chaos_flights_short
     --source-dir ${PROJECT_SOURCE_DIR})
 set_tests_properties(chaos_flights_short PROPERTIES LABELS "chaos" TIMEOUT 500
   RUN_SERIAL TRUE)
+# The signed link: 2 flights of the gallery, a fresh key per flight, the attacker's replay
+# among the link and gateway faults; no set-point the firmware may not act on moves the pulse.
+add_test(NAME chaos_flights_signed
+  COMMAND $<TARGET_FILE:pasillo> chaos --signed --seed 12 --flights 2 --faults-per-flight 3
+    --kinds link_replay,link_corrupt,kill9:gateway,restart:gateway,link_silence,link_duplicate
+    --families gallery --variant-seeds 3
+    --recovery-bound-s 6 --neutral-bound-ms 300
+    --json ${CMAKE_BINARY_DIR}/chaos_flights_signed.json
+    --logs ${CMAKE_BINARY_DIR}/chaos_flights_signed_logs
+    --source-dir ${PROJECT_SOURCE_DIR})
+set_tests_properties(chaos_flights_signed PROPERTIES LABELS "chaos" TIMEOUT 300
+  RUN_SERIAL TRUE)
 add_custom_target(chaos_programs DEPENDS pasillo pasillo-sim pasillo-laser pasillo-filter
   pasillo-navigator pasillo-gateway pasillo-viewer)

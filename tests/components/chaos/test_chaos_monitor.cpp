@@ -4,13 +4,16 @@
 // set-point tap; the control FIFO's lines.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstring>
+#include <thread>
 #include <vector>
 
 #include "components/sim/chaos_control.hpp"
 #include "components/sim/chaos_monitor.hpp"
 #include "components/sim/link_faults.hpp"
 #include "components/sim/pilot_model.hpp"
+#include "core/link/message_signing.hpp"
 #include "core/link/messages.hpp"
 #include "core/link/xbee_api.hpp"
 #include "core/link/xbee_frame.hpp"
@@ -189,7 +192,7 @@ class BytesPort : public firmware::hal::SciPort {
   }
 };
 
-std::vector<uint8_t> setpoint_frame(uint32_t stamp_ms) {
+std::vector<uint8_t> setpoint_frame(uint32_t stamp_ms, core::link::LinkSigner* signer = nullptr) {
   core::link::Message m;
   m.type = core::link::MessageType::kYawSetpoint;
   m.flags = 0;
@@ -198,8 +201,14 @@ std::vector<uint8_t> setpoint_frame(uint32_t stamp_ms) {
   uint8_t msg[96], frame_data[128], frame[300];
   size_t n = 0, fd = 0, fn = 0;
   EXPECT_EQ(core::link::encode_message(m, msg, sizeof msg, &n), core::Status::kOk);
+  uint8_t signed_msg[128];
+  const uint8_t* body = msg;
+  if (signer != nullptr) {
+    EXPECT_EQ(signer->sign(msg, n, 0, signed_msg, sizeof signed_msg, &n), core::Status::kOk);
+    body = signed_msg;
+  }
   const core::link::TransmitRequest tr{
-      1, core::link::kBroadcast64, core::link::kUnknown16, 0, 0, msg, n};
+      1, core::link::kBroadcast64, core::link::kUnknown16, 0, 0, body, n};
   EXPECT_EQ(core::link::encode_transmit_request(tr, frame_data, sizeof frame_data, &fd),
             core::Status::kOk);
   EXPECT_EQ(core::link::encode_frame(frame_data, fd, core::link::ApiMode::kEscaped, frame,
@@ -252,6 +261,64 @@ TEST(FaultyLinkPort, DuplicationDeliversChunksTwiceAndCorruptionSpoilsFrames) {
   }
   EXPECT_LT(taps, 200);
   EXPECT_GT(port.stats().corrupted, 0u);
+}
+
+core::link::SigningConfig signing(uint8_t link_id, uint8_t peer) {
+  core::link::SigningConfig c;
+  c.enabled = true;
+  for (size_t i = 0; i < core::link::kLinkKeySize; ++i) c.key[i] = static_cast<uint8_t>(0x40 + i);
+  c.link_id = link_id;
+  c.peer_link_id = peer;
+  return c;
+}
+
+// link_replay: the gateway's bytes are jammed and those it sent kReplayDelayMs earlier are
+// delivered again, each chunk kReplayDelayMs after it was first heard. Returns the taps.
+std::vector<uint32_t> replay_flight(bool signed_link, LinkFaultStats* stats) {
+  BytesPort inner;
+  std::vector<uint32_t> stamps;
+  core::link::LinkSigner gateway(signed_link ? signing(0, 1) : core::link::SigningConfig{});
+  FaultyLinkPort port(
+      inner, 1, [&](const core::link::Message& m) { stamps.push_back(m.yaw_setpoint.stamp_ms); },
+      signed_link ? signing(1, 0) : core::link::SigningConfig{});
+  uint8_t buf[256];
+  for (uint32_t i = 0; i < 5; ++i) {
+    inner.in = setpoint_frame(1000 + i, signed_link ? &gateway : nullptr);
+    while (port.read(buf, sizeof buf) > 0) {
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_EQ(stamps.size(), 5u) << "the live commands";
+  port.set_fault(LinkFault::kReplay);
+  const auto end =
+      std::chrono::steady_clock::now() + std::chrono::milliseconds(kReplayDelayMs + 300);
+  uint32_t live = 2000;
+  while (std::chrono::steady_clock::now() < end) {
+    inner.in = setpoint_frame(live++, signed_link ? &gateway : nullptr);  // jammed
+    while (port.read(buf, sizeof buf) > 0) {
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  *stats = port.stats();
+  return stamps;
+}
+
+TEST(FaultyLinkPort, AReplayOnASignedLinkIsRefusedAsTheFirmwareRefusesIt) {
+  LinkFaultStats stats;
+  const std::vector<uint32_t> stamps = replay_flight(true, &stats);
+  EXPECT_EQ(stamps.size(), 5u) << "no replayed set-point may be acted on";
+  EXPECT_EQ(stats.setpoints_refused, 5u);
+  EXPECT_GT(stats.replayed, 0u);
+  EXPECT_GT(stats.silenced, 0u) << "the live bytes are jammed";
+}
+
+TEST(FaultyLinkPort, AReplayOnAnUnsignedLinkIsAccepted) {
+  // The documented limitation (docs/LINK.md): why link_replay is flown only with --signed.
+  LinkFaultStats stats;
+  const std::vector<uint32_t> stamps = replay_flight(false, &stats);
+  ASSERT_EQ(stamps.size(), 10u);
+  for (uint32_t i = 0; i < 5; ++i) EXPECT_EQ(stamps[5 + i], 1000 + i) << "replayed in order";
+  EXPECT_EQ(stats.setpoints_refused, 0u);
 }
 
 TEST(ChaosControl, ParsesFaultLinesAndRejectsTheRest) {

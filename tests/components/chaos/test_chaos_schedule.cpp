@@ -78,6 +78,30 @@ TEST(ChaosSchedule, UnknownKindsAndNoFamilyAreRejected) {
   EXPECT_EQ(fault_family("supervisor_kill"), "supervisor");
 }
 
+TEST(ChaosSchedule, SignedLinkKindsLeaveTheUnsignedSchedulesAsTheyWere) {
+  // link_replay is dealt only on a signed link, after every other kind: the seeds of the
+  // unsigned runs in docs/RELIABILITY.md still replay the same flights.
+  const std::vector<std::string>& all = all_fault_kinds();
+  for (const std::string& k : signed_link_fault_kinds()) {
+    EXPECT_EQ(std::find(all.begin(), all.end(), k), all.end()) << k;
+    EXPECT_EQ(fault_family(k), "link");
+  }
+  ScheduleOptions o = options(4);
+  o.kinds = {"link_replay", "kill9:gateway"};
+  const std::vector<FlightPlan> plans = plan_flights(o);
+  bool replay = false;
+  for (const FlightPlan& p : plans) {
+    for (const PlannedFault& f : p.faults) {
+      if (f.kind == "link_replay") {
+        replay = true;
+        EXPECT_GE(f.duration_s, 1.0);
+        EXPECT_LE(f.duration_s, 2.0);
+      }
+    }
+  }
+  EXPECT_TRUE(replay);
+}
+
 TEST(ChaosReport, PercentilesByNearestRank) {
   EXPECT_EQ(percentile({}, 50), 0.0);
   EXPECT_EQ(percentile({3, 1, 2}, 50), 2.0);
