@@ -496,6 +496,7 @@ FlightResult fly(const FlightPlan& plan, const FlightEnvironment& env, const Bou
   FlightResult result;
   Flight flight(plan, env, &result);
   flight.run();
+  settle_cut_short(&result, bounds);
   // The run folder goes unless the flight failed (its logs are kept for the report).
   if (result.log_dir.empty()) return result;
   std::error_code ec;

@@ -93,6 +93,16 @@ double percentile(std::vector<double> values, double p) {
   return values[std::min(i, values.size() - 1)];
 }
 
+void settle_cut_short(FlightResult* flight, const Bounds& bounds) {
+  for (FaultResult& f : flight->faults) {
+    if (f.injected && f.outage && !f.recovered && f.recovery_s < bounds.recovery_s) {
+      f.recovered = true;
+      f.cut_short = true;
+      f.recovery_s = 0.0;
+    }
+  }
+}
+
 std::vector<std::string> violations(const FlightResult& flight, const Bounds& bounds) {
   std::vector<std::string> v;
   if (flight.outcome == "error") v.push_back("no flight summary from pasillo-sim");

@@ -62,6 +62,11 @@ struct Bounds {
   double recovery_s = 15.0;  ///< [s] fault lifted -> steering again
 };
 
+/// A fault whose outage was still on when the flight ended sooner than the recovery bound
+/// after it cannot be judged (the goal came first): marked cut short, not "not recovered"
+/// (run 2029 flight 26: a supervisor_restart 1.06 s before the goal; one takes 1.0-1.1 s).
+void settle_cut_short(FlightResult* flight, const Bounds& bounds);
+
 /// The bounds this flight broke, one line each (empty: it passed).
 std::vector<std::string> violations(const FlightResult& flight, const Bounds& bounds);
 

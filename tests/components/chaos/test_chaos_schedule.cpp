@@ -102,6 +102,29 @@ TEST(ChaosSchedule, SignedLinkKindsLeaveTheUnsignedSchedulesAsTheyWere) {
   EXPECT_TRUE(replay);
 }
 
+TEST(ChaosReport, AnOutageTheGoalCutShortIsNotJudged) {
+  FlightResult f;
+  FaultResult restart;
+  restart.planned.kind = "supervisor_restart";
+  restart.injected = true;
+  restart.outage = true;
+  restart.recovered = false;
+  restart.recovery_s = 1.06;  // still in its outage when the goal came, 1.06 s after it
+  FaultResult hung = restart;
+  hung.recovery_s = 7.0;  // 7 s without steering before the flight ended
+  f.faults = {restart, hung};
+  Bounds b;
+  b.recovery_s = 6.0;
+  settle_cut_short(&f, b);
+  EXPECT_TRUE(f.faults[0].cut_short);
+  EXPECT_TRUE(f.faults[0].recovered);
+  EXPECT_FALSE(f.faults[1].cut_short);
+  EXPECT_FALSE(f.faults[1].recovered);
+  const std::vector<std::string> v = violations(f, b);
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_NE(v[0].find("not steering again"), std::string::npos) << v[0];
+}
+
 TEST(ChaosReport, PercentilesByNearestRank) {
   EXPECT_EQ(percentile({}, 50), 0.0);
   EXPECT_EQ(percentile({3, 1, 2}, 50), 2.0);
