@@ -241,8 +241,12 @@ void Flight::announce(const PlannedFault& f) {
   char line[128];
   const int n = std::snprintf(line, sizeof line, "fault %u %s %.0f\n", f.id, f.kind.c_str(),
                               f.duration_s * 1e3);
-  if ((fifo_fd_ < 0 || ::write(fifo_fd_, line, static_cast<size_t>(n)) != n) &&
-      !wait_for(sim_pid_, 0.0, &sim_status_)) {
+  errno = 0;
+  const bool written = fifo_fd_ >= 0 && ::write(fifo_fd_, line, static_cast<size_t>(n)) == n;
+  // EPIPE: the sim closed its end, it is ending (the goal came just before the fault; run
+  // 2029 flight 68): the fault is "not injected (flight over)", not a harness problem.
+  const bool sim_ending = !written && errno == EPIPE;
+  if (!written && !sim_ending && !wait_for(sim_pid_, 0.0, &sim_status_)) {
     error("fault " + std::to_string(f.id) + ": the sim's FIFO did not take the line");
   }
 }
