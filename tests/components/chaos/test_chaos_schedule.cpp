@@ -78,6 +78,53 @@ TEST(ChaosSchedule, UnknownKindsAndNoFamilyAreRejected) {
   EXPECT_EQ(fault_family("supervisor_kill"), "supervisor");
 }
 
+TEST(ChaosSchedule, SignedLinkKindsLeaveTheUnsignedSchedulesAsTheyWere) {
+  // link_replay is dealt only on a signed link, after every other kind: the seeds of the
+  // unsigned runs in docs/RELIABILITY.md still replay the same flights.
+  const std::vector<std::string>& all = all_fault_kinds();
+  for (const std::string& k : signed_link_fault_kinds()) {
+    EXPECT_EQ(std::find(all.begin(), all.end(), k), all.end()) << k;
+    EXPECT_EQ(fault_family(k), "link");
+  }
+  ScheduleOptions o = options(4);
+  o.kinds = {"link_replay", "kill9:gateway"};
+  const std::vector<FlightPlan> plans = plan_flights(o);
+  bool replay = false;
+  for (const FlightPlan& p : plans) {
+    for (const PlannedFault& f : p.faults) {
+      if (f.kind == "link_replay") {
+        replay = true;
+        EXPECT_GE(f.duration_s, 1.0);
+        EXPECT_LE(f.duration_s, 2.0);
+      }
+    }
+  }
+  EXPECT_TRUE(replay);
+}
+
+TEST(ChaosReport, AnOutageTheGoalCutShortIsNotJudged) {
+  FlightResult f;
+  FaultResult restart;
+  restart.planned.kind = "supervisor_restart";
+  restart.injected = true;
+  restart.outage = true;
+  restart.recovered = false;
+  restart.recovery_s = 1.06;  // still in its outage when the goal came, 1.06 s after it
+  FaultResult hung = restart;
+  hung.recovery_s = 7.0;  // 7 s without steering before the flight ended
+  f.faults = {restart, hung};
+  Bounds b;
+  b.recovery_s = 6.0;
+  settle_cut_short(&f, b);
+  EXPECT_TRUE(f.faults[0].cut_short);
+  EXPECT_TRUE(f.faults[0].recovered);
+  EXPECT_FALSE(f.faults[1].cut_short);
+  EXPECT_FALSE(f.faults[1].recovered);
+  const std::vector<std::string> v = violations(f, b);
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_NE(v[0].find("not steering again"), std::string::npos) << v[0];
+}
+
 TEST(ChaosReport, PercentilesByNearestRank) {
   EXPECT_EQ(percentile({}, 50), 0.0);
   EXPECT_EQ(percentile({3, 1, 2}, 50), 2.0);
