@@ -27,9 +27,10 @@ target_compile_definitions(soak PRIVATE
   PASILLO_NAVIGATOR="$<TARGET_FILE:pasillo-navigator>"
   PASILLO_GATEWAY="$<TARGET_FILE:pasillo-gateway>"
   PASILLO_FIRMWARE_HOST="$<TARGET_FILE:pasillo-firmware-host>"
-  PASILLO_VIEWER="$<TARGET_FILE:pasillo-viewer>")
+  PASILLO_VIEWER="$<TARGET_FILE:pasillo-viewer>"
+  PASILLO_CLI="$<TARGET_FILE:pasillo>")
 add_dependencies(soak pasillo-urg-emulator pasillo-laser pasillo-filter pasillo-navigator
-  pasillo-gateway pasillo-firmware-host pasillo-viewer)
+  pasillo-gateway pasillo-firmware-host pasillo-viewer pasillo)
 pasillo_target_warnings(soak)
 
 # 60 s of the chain at 40 Hz x 1081 readings; alone on the machine (RUN_SERIAL): its CPU

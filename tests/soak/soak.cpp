@@ -396,6 +396,43 @@ int run(Options o) {
   for (const char* name : {"filter", "navigator", "viewer"}) {
     report += fmt("%s: %s\n", name, stop_line(name).c_str());
   }
+  // The flight recorder kept every sample of every topic (its own count of what the writers
+  // sent it and what it could not keep), and all the soak's scans.
+  const std::string& rec = figures.recorder_log;
+  const auto rec_count = [&](const char* topic, const char* key) {
+    return counter_in(rec, std::string("summary topic=") + topic + " ", key);
+  };
+  report +=
+      fmt("recorder: rt/scan written %lld (the soak sent %llu in the run), lost %lld; "
+          "rt/scan_filtered written %lld, lost %lld; rt/yaw_cmd written %lld, lost %lld\n",
+          static_cast<long long>(rec_count("rt/scan", "written=")),
+          static_cast<unsigned long long>(c.sent),
+          static_cast<long long>(rec_count("rt/scan", "lost=")),
+          static_cast<long long>(rec_count("rt/scan_filtered", "written=")),
+          static_cast<long long>(rec_count("rt/scan_filtered", "lost=")),
+          static_cast<long long>(rec_count("rt/yaw_cmd", "written=")),
+          static_cast<long long>(rec_count("rt/yaw_cmd", "lost=")));
+  {
+    std::istringstream lines(rec);
+    uint64_t topics = 0, lost = 0, failed = 0;
+    for (std::string line; std::getline(lines, line);) {
+      const std::size_t at = line.find("summary topic=");
+      if (at == std::string::npos) continue;
+      ++topics;
+      const std::string l = line.substr(at);
+      lost += static_cast<uint64_t>(std::max<int64_t>(0, counter_in(l, "summary", "lost=")));
+      failed += static_cast<uint64_t>(std::max<int64_t>(0, counter_in(l, "summary", "rejected=")));
+      failed +=
+          static_cast<uint64_t>(std::max<int64_t>(0, counter_in(l, "summary", "write_errors=")));
+    }
+    checks.require(
+        topics >= 3 && lost == 0 && failed == 0,
+        fmt("the recorder's %llu topics: %llu samples lost, %llu not written",
+            static_cast<unsigned long long>(topics), static_cast<unsigned long long>(lost),
+            static_cast<unsigned long long>(failed)));
+    checks.require(rec_count("rt/scan", "written=") >= static_cast<int64_t>(c.sent),
+                   "the recorder kept fewer rt/scan samples than the soak sent");
+  }
   report += fmt("Fast DDS files left in /dev/shm and removed: %d\n", removed_shm);
 
   const bool growth_ok = judge_csv(csv_path, o.warmup_s, o.limits, &report);

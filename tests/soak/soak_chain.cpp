@@ -33,6 +33,7 @@ const char* stop_marker(const std::string& name) {
   if (name == "viewer") return "summary ";
   if (name == "firmware-host") return "stopped;";
   if (name == "urg-emulator") return "";  // its last line
+  if (name == "recorder") return "summary file=";
   return "stopped ";
 }
 
@@ -103,7 +104,12 @@ bool SoakChain::start(std::string* error) {
   }
   std::vector<std::string> viewer_env = env;
   viewer_env.push_back("DISPLAY=");  // headless even under a desktop session
-  if (!launch("gateway",
+  // The flight recorder first among the DDS processes: every topic, from its first sample.
+  if (!launch("recorder",
+              {PASILLO_CLI, "record", "--all", "-o", o_.run_dir + "/soak.mcap", "--compression",
+               "zstd"},
+              env, error) ||
+      !launch("gateway",
               {PASILLO_GATEWAY, "--port", gw_link, "--transport", "uart", "--config",
                cfg + "/gateway.yaml"},
               env, error) ||
@@ -152,8 +158,8 @@ ChainFigures SoakChain::stop() {
   ChainFigures f;
   // Producers before consumers: every command the navigator sent is in the gateway's count,
   // and every frame the gateway sent (its last neutral included) in the firmware's.
-  for (const char* name :
-       {"navigator", "filter", "viewer", "gateway", "firmware-host", "laser", "urg-emulator"}) {
+  for (const char* name : {"navigator", "filter", "viewer", "gateway", "firmware-host", "laser",
+                           "urg-emulator", "recorder"}) {
     Child* c = find(name);
     if (c == nullptr || !c->process) continue;
     if (std::string(name) == "firmware-host") {
@@ -162,6 +168,7 @@ ChainFigures SoakChain::stop() {
     const std::optional<int> code = c->process->terminate(5.0);
     f.exit_codes[name] = code.value_or(-1);
     f.stop_lines[name] = last_line_with(c->process->stderr_text(), stop_marker(name));
+    if (std::string(name) == "recorder") f.recorder_log = c->process->stderr_text();
     c->process.reset();
   }
   children_.clear();

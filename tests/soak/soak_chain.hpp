@@ -38,6 +38,7 @@ struct ChainOptions {
 struct ChainFigures {
   std::map<std::string, std::string> stop_lines;  ///< name -> its counters line
   std::map<std::string, int> exit_codes;          ///< name -> exit code, -1 killed or a signal
+  std::string recorder_log;  ///< pasillo record's log: its per-topic "summary topic=" lines
 };
 
 class SoakChain {
