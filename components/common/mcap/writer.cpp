@@ -22,6 +22,7 @@ bool McapWriter::fail(const std::string& what) {
 
 bool McapWriter::open(const std::string& path, const WriterOptions& options) {
   if (file_) return fail("already open");
+  reset();  // nothing of a previous file (schemas, channels, indexes, chunk) carries over
   path_ = path;
   options_ = options;
   const int flags = O_WRONLY | O_CREAT | O_CLOEXEC | (options.overwrite ? O_TRUNC : O_EXCL);
@@ -32,12 +33,25 @@ bool McapWriter::open(const std::string& path, const WriterOptions& options) {
     ::close(fd);
     return fail(std::string("cannot open: ") + std::strerror(errno));
   }
-  offset_ = 0;
-  data_crc_ = 0;
-  stats_ = Statistics();
   Bytes start(kMagic, kMagic + sizeof(kMagic));
   append_record(start, Header{options.profile, options.library});
   return put(start);
+}
+
+void McapWriter::reset() {
+  error_.clear();
+  offset_ = 0;
+  data_crc_ = 0;
+  schemas_.clear();
+  channels_.clear();
+  stats_ = Statistics();
+  chunk_indexes_.clear();
+  attachment_indexes_.clear();
+  metadata_indexes_.clear();
+  chunk_.clear();
+  chunk_start_time_ = 0;
+  chunk_end_time_ = 0;
+  chunk_index_.clear();
 }
 
 bool McapWriter::put(const Bytes& bytes) {

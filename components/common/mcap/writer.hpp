@@ -69,6 +69,7 @@ class McapWriter {
   const Statistics& statistics() const { return stats_; }
 
  private:
+  void reset();                  // the state of a new, empty file
   bool put(const Bytes& bytes);  // to the file, counted and CRC'd in the data section
   bool end_chunk();
   bool fail(const std::string& what);

@@ -22,8 +22,9 @@ if(PASILLO_NODE AND PASILLO_NPM)
   set_tests_properties(mcap_independent_reader PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()
 
-# Attachments and metadata, the streaming reader's memory bound, recovery of cut files.
-foreach(name attachments streaming recover)
+# Attachments and metadata, the streaming reader's memory bound, recovery of cut files,
+# one writer for several files.
+foreach(name attachments streaming recover writer_reopen)
   pasillo_add_test(test_mcap_${name} SOURCES test_mcap_${name}.cpp LIBS pasillo_mcap)
   target_include_directories(test_mcap_${name} PRIVATE ${PROJECT_SOURCE_DIR})
 endforeach()
