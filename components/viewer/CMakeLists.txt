@@ -37,7 +37,7 @@ add_library(pasillo_viewer_node STATIC
   bag_player.cpp
   bag_app.cpp)
 target_link_libraries(pasillo_viewer_node PUBLIC pasillo_viewer_render pasillo_mcap
-  opencv_imgcodecs opencv_videoio opencv_highgui)
+  pasillo_recorded_message opencv_imgcodecs opencv_videoio opencv_highgui)
 pasillo_target_warnings(pasillo_viewer_node)
 
 add_executable(pasillo-viewer main.cpp)

@@ -13,6 +13,7 @@
 #include "components/cli/bag/bag_open.hpp"
 #include "components/cli/bag/csv_row.hpp"
 #include "components/cli/bag/message_json.hpp"
+#include "components/common/dds/recorded_message.hpp"
 #include "components/common/one_line.hpp"
 
 namespace pasillo {
@@ -77,11 +78,11 @@ int run_bag_export(const std::string& path, const std::string& topic, const std:
   }
   mcap::McapReader reader;
   if (!open_recording(reader, path, err)) return 2;
-  const std::string wanted = ros_topic_name(topic);
+  const std::string wanted = dds::recorded_topic_name(topic);
   // The channels of that topic (a restarted recorder may define it again) and their decoders.
   std::map<uint16_t, MessageDecoder> decoders;
   for (const auto& kv : reader.channels()) {
-    if (ros_topic_name(kv.second.topic) != wanted) continue;
+    if (dds::recorded_topic_name(kv.second.topic) != wanted) continue;
     auto schema = reader.schemas().find(kv.second.schema_id);
     const std::string type = schema == reader.schemas().end() ? "" : schema->second.name;
     MessageDecoder decoder = kv.second.message_encoding == "cdr" ? decoder_for(type) : nullptr;

@@ -1,4 +1,4 @@
-// open_recording(), ros_topic_name(), iso_utc().
+// open_recording(), iso_utc().
 #include "components/cli/bag/bag_open.hpp"
 
 #include <cstdio>
@@ -13,12 +13,6 @@ bool open_recording(mcap::McapReader& reader, const std::string& path, std::ostr
   if (reader.open(path)) return true;
   err << "pasillo bag: " << one_line(reader.error()) << "\n";
   return false;
-}
-
-std::string ros_topic_name(const std::string& topic) {
-  if (topic.rfind("rt/", 0) == 0) return "/" + topic.substr(3);
-  if (!topic.empty() && topic[0] == '/') return topic;
-  return "/" + topic;
 }
 
 std::string iso_utc(uint64_t ns) {

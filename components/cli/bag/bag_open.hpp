@@ -1,6 +1,6 @@
 // What the bag commands share: opening a recording with one-line errors
-// (missing file, not MCAP), topic names in either form ("/scan", "rt/scan"),
-// and times as ISO 8601 UTC.
+// (missing file, not MCAP) and times as ISO 8601 UTC. (Topic names in either form,
+// "/scan" or "rt/scan", are dds::recorded_topic_name's, recorded_message.hpp.)
 #ifndef PASILLO_COMPONENTS_CLI_BAG_BAG_OPEN_HPP
 #define PASILLO_COMPONENTS_CLI_BAG_BAG_OPEN_HPP
 
@@ -15,9 +15,6 @@ namespace cli {
 
 /// Opens `path`; false after writing "pasillo bag: <reader's error>" to `err`.
 bool open_recording(mcap::McapReader& reader, const std::string& path, std::ostream& err);
-
-/// The ROS form of a topic name: "rt/scan" and "scan" -> "/scan"; "/scan" as it is.
-std::string ros_topic_name(const std::string& topic);
 
 /// "2026-12-22T05:58:59.123456789Z" for a time in ns since the epoch.
 std::string iso_utc(uint64_t ns);

@@ -25,6 +25,7 @@ else()
   target_sources(pasillo_cli_recording PRIVATE yaw_plot_no_png.cpp)
 endif()
 target_link_libraries(pasillo_cli_recording
-  PUBLIC pasillo_cli_offline pasillo_mcap pasillo::dds pasillo_nav_selection pasillo_config
+  PUBLIC pasillo_cli_offline pasillo_mcap pasillo_recorded_message pasillo::dds
+         pasillo_nav_selection pasillo_config
   PRIVATE nlohmann_json::nlohmann_json)
 pasillo_target_warnings(pasillo_cli_recording)

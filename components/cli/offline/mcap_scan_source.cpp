@@ -2,13 +2,14 @@
 #include "components/cli/offline/mcap_scan_source.hpp"
 
 #include "components/common/dds/conversions.hpp"
+#include "components/common/dds/recorded_message.hpp"
 #include "components/common/dds/topics.hpp"
 
 namespace pasillo {
 namespace cli {
 
 bool McapScanSource::open(const std::string& path, const std::string& topic, std::string* error) {
-  topic_ = ros_topic_name(topic);
+  topic_ = dds::recorded_topic_name(topic);
   if (!recording_.open(path)) {
     *error = recording_.error();
     return false;
@@ -37,7 +38,7 @@ bool McapScanSource::next(SourceScan* out, std::string* error) {
   if (index_ >= messages_->size()) return false;
   out->scan.line = ++index_;  // 1-based, in log-time order
   sensor_msgs::msg::LaserScan msg;
-  if (!decode_message<dds::ScanTopic::PubSubType>((*messages_)[index_ - 1], &msg)) {
+  if (!dds::decode_recorded<dds::ScanTopic::PubSubType>((*messages_)[index_ - 1], &msg)) {
     *error = position(*out) + ": cannot decode the CDR bytes as a LaserScan";
     return false;
   }

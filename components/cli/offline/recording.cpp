@@ -1,7 +1,10 @@
 // Recording: an MCAP file's messages grouped by ROS topic name (see recording.hpp).
 #include "components/cli/offline/recording.hpp"
 
+#include <cstring>
 #include <fstream>
+
+#include "components/common/dds/recorded_message.hpp"
 
 namespace pasillo {
 namespace cli {
@@ -11,12 +14,6 @@ bool is_mcap_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   char head[8] = {};
   return in.read(head, sizeof head) && std::memcmp(head, kMagic, sizeof head) == 0;
-}
-
-std::string ros_topic_name(const std::string& topic) {
-  if (topic.rfind("rt/", 0) == 0) return topic.substr(2);
-  if (!topic.empty() && topic[0] == '/') return topic;
-  return "/" + topic;
 }
 
 bool Recording::open(const std::string& path) {
@@ -29,10 +26,9 @@ bool Recording::open(const std::string& path) {
   std::map<uint16_t, std::string> topic_of;
   const std::map<uint16_t, mcap::Schema>& schemas = reader.schemas();
   for (const auto& [id, channel] : reader.channels()) {
-    const std::string topic = ros_topic_name(channel.topic);
+    const std::string topic = dds::recorded_topic_name(channel.topic);
     topic_of[id] = topic;
-    const auto schema = schemas.find(channel.schema_id);
-    schema_by_topic_[topic] = schema == schemas.end() ? "" : schema->second.name;
+    schema_by_topic_[topic] = dds::channel_schema_name(schemas, channel);
   }
   for (mcap::RecordedMessage& m : reader.messages(mcap::MessageOrder::kLogTime)) {
     const auto topic = topic_of.find(m.channel_id);
@@ -44,12 +40,12 @@ bool Recording::open(const std::string& path) {
 
 const std::vector<mcap::RecordedMessage>& Recording::messages(const std::string& topic) const {
   static const std::vector<mcap::RecordedMessage> kNone;
-  const auto it = by_topic_.find(ros_topic_name(topic));
+  const auto it = by_topic_.find(dds::recorded_topic_name(topic));
   return it == by_topic_.end() ? kNone : it->second;
 }
 
 std::string Recording::schema_name(const std::string& topic) const {
-  const auto it = schema_by_topic_.find(ros_topic_name(topic));
+  const auto it = schema_by_topic_.find(dds::recorded_topic_name(topic));
   return it == schema_by_topic_.end() ? "" : it->second;
 }
 

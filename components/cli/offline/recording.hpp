@@ -1,15 +1,12 @@
 // A pasillo recording (MCAP written by `pasillo record`, docs/RECORDING.md) opened
 // for the offline tools: its channels found by topic (ROS form "/scan", or the DDS
-// name "rt/scan"), its messages in log-time order, and each message's CDR bytes
-// (encapsulation header + CDR, as received) decoded with the generated Fast DDS
-// type support. No participant is created.
+// name "rt/scan"), its messages in log-time order. Names and the decoding of a
+// message's CDR bytes are components/common/dds/recorded_message.hpp's
+// (dds::recorded_topic_name, dds::decode_recorded). No participant is created.
 #ifndef PASILLO_COMPONENTS_CLI_OFFLINE_RECORDING_HPP
 #define PASILLO_COMPONENTS_CLI_OFFLINE_RECORDING_HPP
 
-#include <fastdds/rtps/common/SerializedPayload.h>
-
 #include <cstdint>
-#include <cstring>
 #include <map>
 #include <string>
 #include <vector>
@@ -21,9 +18,6 @@ namespace cli {
 
 /// True when the file starts with the MCAP magic (0x89 "MCAP0" CR LF).
 bool is_mcap_file(const std::string& path);
-
-/// The ROS form of a topic name: "rt/scan" -> "/scan"; "/scan" and "scan" -> "/scan".
-std::string ros_topic_name(const std::string& topic);
 
 /// The messages of one recording, by ROS topic name, in log-time order.
 class Recording {
@@ -50,22 +44,6 @@ class Recording {
   std::map<std::string, std::string> schema_by_topic_;
   uint64_t unreadable_bytes_ = 0;
 };
-
-/// Decodes one recorded message with the generated type support `PubSub`
-/// (e.g. sensor_msgs::msg::LaserScanPubSubType); false for bytes it cannot read.
-template <class PubSub>
-bool decode_message(const mcap::RecordedMessage& message, typename PubSub::type* out) {
-  if (message.data.size() < 4 || message.data.size() > UINT32_MAX) return false;
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(message.data.size()));
-  std::memcpy(payload.data, message.data.data(), message.data.size());
-  payload.length = static_cast<uint32_t>(message.data.size());
-  PubSub type;
-  try {
-    return type.deserialize(&payload, out);
-  } catch (...) {  // fastcdr reports other malformed input (a bad string) by exception
-    return false;
-  }
-}
 
 }  // namespace cli
 }  // namespace pasillo

@@ -9,6 +9,7 @@
 
 #include "components/cli/offline/navigator_replay.hpp"
 #include "components/common/dds/conversions.hpp"
+#include "components/common/dds/recorded_message.hpp"
 #include "components/common/dds/topics.hpp"
 
 namespace pasillo {
@@ -41,11 +42,11 @@ struct StampEvidence {
 
 template <class Topic, class F>
 bool for_each_decoded(const Recording& recording, F&& f, std::string* error) {
-  const std::string topic = ros_topic_name(Topic::name);
+  const std::string topic = dds::recorded_topic_name(Topic::name);
   const auto& messages = recording.messages(topic);
   typename Topic::Type msg;
   for (std::size_t i = 0; i < messages.size(); ++i) {
-    if (!decode_message<typename Topic::PubSubType>(messages[i], &msg)) {
+    if (!dds::decode_recorded<typename Topic::PubSubType>(messages[i], &msg)) {
       *error = where(recording, topic, i) + ": cannot decode the CDR bytes as " + Topic::type_name;
       return false;
     }

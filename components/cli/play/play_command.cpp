@@ -1,5 +1,6 @@
 // `pasillo play` (see play_command.hpp): one raw writer per played channel, the
-// messages in log-time order at t0 + (log_time - first) / rate.
+// messages streamed in log-time order (McapReader::for_each_message_by_log_time: one
+// chunk in memory at a time, whatever the file's length) at t0 + (log_time - first) / rate.
 #include "components/cli/play/play_command.hpp"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -21,6 +22,7 @@
 #include "components/common/cli_checks.hpp"
 #include "components/common/dds/node.hpp"
 #include "components/common/dds/raw_cdr_type.hpp"
+#include "components/common/dds/recorded_message.hpp"
 #include "components/common/dds/ros_names.hpp"
 #include "components/common/dds/shutdown_signal.hpp"
 #include "components/common/dds/topics.hpp"
@@ -122,7 +124,6 @@ int run_play(const PlayOptions& options) {
 
   mcap::McapReader reader;
   if (!reader.open(options.path)) return fail("play: " + reader.error(), kExitBadInput);
-  std::vector<mcap::RecordedMessage> messages = reader.messages(mcap::MessageOrder::kLogTime);
   const auto& channels = reader.channels();
   const auto& schemas = reader.schemas();
   route_fastdds_log_to_stderr();
@@ -140,8 +141,7 @@ int run_play(const PlayOptions& options) {
       if (!only.empty() && std::find(only.begin(), only.end(), recorded) == only.end()) continue;
       PlayedTopic p;
       p.dds_topic = remapped(recorded, remap);
-      auto schema = schemas.find(channel.schema_id);
-      if (schema != schemas.end()) p.dds_type = dds::dds_type_name(schema->second.name);
+      p.dds_type = dds::dds_type_name(dds::channel_schema_name(schemas, channel));
       if (p.dds_type.empty()) {
         const dds::TopicInfo* known = dds::find_topic(recorded);
         if (known != nullptr) p.dds_type = dds::dds_type_name(known->type_name);
@@ -184,37 +184,39 @@ int run_play(const PlayOptions& options) {
     // has not matched yet: give the readers' side of discovery this long.
     if (options.wait_s > 0.0) shutdown.wait_for(std::chrono::milliseconds(kReaderSideGraceMs));
 
-    uint64_t first = 0;
-    bool have_first = false;
-    for (const mcap::RecordedMessage& m : messages) {
-      if (played.count(m.channel_id) == 0) continue;
-      if (!have_first || m.log_time < first) first = m.log_time;
-      have_first = true;
-    }
-    const uint64_t start = first + static_cast<uint64_t>(options.start_s * 1e9);
+    // In log-time order the first played message is the earliest: `start` is known from it on.
+    uint64_t start = 0;
+    bool have_start = false;
     dds::RawCdrSample sample;
     bool stopped = shutdown.requested();
-    do {
+    while (!stopped) {
       const auto t0 = std::chrono::steady_clock::now();
-      for (const mcap::RecordedMessage& m : messages) {
-        if (stopped) break;
+      reader.for_each_message_by_log_time([&](const mcap::MessageRef& ref) {
+        const mcap::MessageView& m = ref.message;
         auto it = played.find(m.channel_id);
-        if (it == played.end() || m.log_time < start) continue;
+        if (it == played.end()) return true;
+        if (!have_start) {
+          start = m.log_time + static_cast<uint64_t>(options.start_s * 1e9);
+          have_start = true;
+        }
+        if (m.log_time < start) return true;
         const double offset_s = static_cast<double>(m.log_time - start) * 1e-9 / options.rate;
         const auto when = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                    std::chrono::duration<double>(offset_s));
         if (!sleep_until(when, shutdown)) {
           stopped = true;
-          break;
+          return false;
         }
-        sample.bytes = m.data;
+        sample.bytes.assign(m.data, m.data + m.size);
         if (it->second.writer->write(&sample)) {
           ++it->second.written;
         } else {
           ++it->second.failed;
         }
-      }
-    } while (options.loop && !stopped);
+        return true;
+      });
+      if (!options.loop) break;
+    }
 
     // The last samples leave before the writers go (a best-effort writer has no acknowledgment).
     shutdown.wait_for(std::chrono::milliseconds(kReaderSideGraceMs));

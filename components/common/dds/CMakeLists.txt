@@ -33,3 +33,13 @@ add_library(pasillo_dds_raw STATIC raw_cdr_type.cpp ros_names.cpp)
 target_include_directories(pasillo_dds_raw PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pasillo_dds_raw PUBLIC fastrtps fastcdr)
 pasillo_target_warnings(pasillo_dds_raw)
+
+# Recorded messages (docs/RECORDING.md) back as generated messages: topic and schema
+# names, the topic table's type of a schema, the recorded CDR bytes deserialised. The
+# one copy for `pasillo nav offline|replay`, `bag export`, `play` and `pasillo-viewer
+# --bag`; the generated types and the MCAP codec, no participant.
+add_library(pasillo_recorded_message STATIC recorded_message.cpp)
+target_include_directories(pasillo_recorded_message PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pasillo_recorded_message PUBLIC pasillo::idl pasillo_mcap)
+pasillo_target_warnings(pasillo_recorded_message)
+pasillo_forbid_dependency(pasillo_recorded_message pasillo_dds)

@@ -23,8 +23,8 @@ if(PASILLO_NODE AND PASILLO_NPM)
 endif()
 
 # Attachments and metadata, the streaming reader's memory bound, recovery of cut files,
-# one writer for several files.
-foreach(name attachments streaming recover writer_reopen)
+# one writer for several files, the pull cursor in log-time order.
+foreach(name attachments streaming recover writer_reopen log_time_cursor)
   pasillo_add_test(test_mcap_${name} SOURCES test_mcap_${name}.cpp LIBS pasillo_mcap)
   target_include_directories(test_mcap_${name} PRIVATE ${PROJECT_SOURCE_DIR})
 endforeach()

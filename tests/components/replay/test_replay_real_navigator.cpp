@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "components/cli/offline/recording.hpp"
+#include "components/common/dds/recorded_message.hpp"
 #include "tests/components/replay/flight_recording.hpp"
 #include "tests/kit/loopback_domain.hpp"
 
@@ -131,8 +132,7 @@ TEST(ReplayRealNavigator, RecordedCommandsAreReproducedBitForBit) {
         std::this_thread::sleep_for(
             std::chrono::milliseconds(500));  // applied before the next scan
       }
-      ASSERT_TRUE(
-          pasillo::cli::decode_message<dds::ScanFilteredTopic::PubSubType>(scans[i], &scan));
+      ASSERT_TRUE(dds::decode_recorded<dds::ScanFilteredTopic::PubSubType>(scans[i], &scan));
       std::unique_lock<std::mutex> lock(mutex);
       const std::size_t before = telemetry;
       lock.unlock();

@@ -1,0 +1,93 @@
+// LogTimeCursor: log-time order, pulled one message at a time (see log_time_cursor.hpp).
+#include "components/common/mcap/log_time_cursor.hpp"
+
+#include <algorithm>
+#include <utility>
+
+namespace pasillo {
+namespace mcap {
+
+LogTimeCursor::LogTimeCursor(std::string path, ChannelFilter wanted, std::size_t max_queued)
+    : path_(std::move(path)),
+      wanted_(std::move(wanted)),
+      max_queued_(std::max<std::size_t>(1, max_queued)) {
+  start();
+}
+
+LogTimeCursor::~LogTimeCursor() {
+  stop();
+}
+
+void LogTimeCursor::start() {
+  done_ = false;
+  stopping_ = false;
+  thread_ = std::thread([this] { produce(); });
+}
+
+void LogTimeCursor::stop() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  changed_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void LogTimeCursor::produce() {
+  McapReader reader;
+  if (reader.open(path_)) {
+    reader.for_each_message_by_log_time([this](const MessageRef& ref) {
+      const MessageView& m = ref.message;
+      if (!wanted_(m.channel_id)) return true;
+      RecordedMessage copy;
+      copy.channel_id = m.channel_id;
+      copy.sequence = m.sequence;
+      copy.log_time = m.log_time;
+      copy.publish_time = m.publish_time;
+      copy.data.assign(m.data, m.data + m.size);
+      copy.chunk_offset = ref.chunk_offset;
+      copy.record_offset = ref.record_offset;
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait(lock, [this] { return stopping_ || queue_.size() < max_queued_; });
+      if (stopping_) return false;
+      queue_.push_back(std::move(copy));
+      peak_queued_ = std::max(peak_queued_, queue_.size());
+      lock.unlock();
+      changed_.notify_all();
+      return true;
+    });
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    done_ = true;
+  }
+  changed_.notify_all();
+}
+
+const RecordedMessage* LogTimeCursor::peek() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock, [this] { return !queue_.empty() || done_; });
+  return queue_.empty() ? nullptr : &queue_.front();  // deque: push_back keeps it in place
+}
+
+void LogTimeCursor::pop() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!queue_.empty()) queue_.pop_front();
+  }
+  changed_.notify_all();
+}
+
+void LogTimeCursor::rewind() {
+  stop();
+  queue_.clear();
+  start();
+}
+
+std::size_t LogTimeCursor::peak_queued() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return peak_queued_;
+}
+
+}  // namespace mcap
+}  // namespace pasillo
