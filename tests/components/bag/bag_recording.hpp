@@ -83,11 +83,12 @@ struct RecordingChannels {
   uint16_t yaw = 0;
 };
 
-/// Opens `path` (overwriting) and writes the schemas, channels, two configuration
-/// attachments and a metadata record, as the recorder does at its start.
+/// Opens `path` (overwriting) and writes the schemas, channels (the scans on
+/// `scan_topic`), two configuration attachments and a metadata record, as the
+/// recorder does at its start.
 inline bool begin_recording(mcap::McapWriter& writer, const std::string& path,
                             mcap::Compression compression, uint64_t chunk_size,
-                            RecordingChannels& channels) {
+                            RecordingChannels& channels, const std::string& scan_topic = "/scan") {
   mcap::WriterOptions options;
   options.compression = compression;
   options.chunk_size = chunk_size;
@@ -98,7 +99,7 @@ inline bool begin_recording(mcap::McapWriter& writer, const std::string& path,
       writer.add_schema(dds::ScanTopic::type_name, "ros2msg", mcap_test::laser_scan_definition());
   const uint16_t yaw_schema = writer.add_schema(dds::YawCmdTopic::type_name, "ros2msg",
                                                 "builtin_interfaces/Time stamp\nfloat32 yaw_rad\n");
-  channels.scan = writer.add_channel(scan_schema, "/scan", "cdr", qos);
+  channels.scan = writer.add_channel(scan_schema, scan_topic, "cdr", qos);
   channels.yaw = writer.add_channel(yaw_schema, "/yaw_cmd", "cdr", qos);
   const std::string navigator = "navigator:\n  method: nd\n";
   writer.add_attachment("config/navigator.yaml", "application/yaml", kStartNs, kStartNs,
@@ -129,11 +130,12 @@ inline bool write_step(mcap::McapWriter& writer, const RecordingChannels& channe
 /// configuration files attached, one metadata record; closed unless `close` is false.
 inline Recording write_recording(mcap::McapWriter& writer, const std::string& path,
                                  mcap::Compression compression, uint32_t scans,
-                                 uint64_t chunk_size = 256 * 1024, bool close = true) {
+                                 uint64_t chunk_size = 256 * 1024, bool close = true,
+                                 const std::string& scan_topic = "/scan") {
   Recording r;
   r.path = path;
   RecordingChannels channels;
-  if (!begin_recording(writer, path, compression, chunk_size, channels)) return r;
+  if (!begin_recording(writer, path, compression, chunk_size, channels, scan_topic)) return r;
   r.attachments = {"config/navigator.yaml", "config/filter.yaml"};
   for (uint32_t i = 0; i < scans; ++i) {
     if (!write_step(writer, channels, i, r)) return r;

@@ -2,8 +2,9 @@
 // 40 Hz LaserScans of 1081 ranges and 20 Hz yaw commands, generated CDR, two
 // configuration attachments, the recorder's default chunk size, into
 // OUT_DIR/flight_{none,zstd,lz4}.mcap (or only COMPRESSION). For the streaming
-// measurements of docs/PERFORMANCE.md and by-hand checks of `pasillo bag`.
-// Usage: bag_write_flight OUT_DIR SECONDS [none|zstd|lz4]
+// measurements of docs/PERFORMANCE.md and by-hand checks of `pasillo bag`; the scans
+// on /scan, or on SCAN_TOPIC (/scan_filtered: what `pasillo-viewer --bag` draws).
+// Usage: bag_write_flight OUT_DIR SECONDS [none|zstd|lz4 [SCAN_TOPIC]]
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -12,7 +13,7 @@
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: bag_write_flight OUT_DIR SECONDS [none|zstd|lz4]\n");
+    std::fprintf(stderr, "usage: bag_write_flight OUT_DIR SECONDS [none|zstd|lz4 [SCAN_TOPIC]]\n");
     return 2;
   }
   const std::string dir = argv[1];
@@ -23,7 +24,8 @@ int main(int argc, char** argv) {
     if (argc > 3 && name != argv[3]) continue;
     pasillo::mcap::McapWriter writer;
     const std::string path = dir + "/flight_" + name + ".mcap";
-    const auto r = pasillo::bag_test::write_recording(writer, path, c, scans, 768 * 1024);
+    const auto r = pasillo::bag_test::write_recording(writer, path, c, scans, 768 * 1024, true,
+                                                      argc > 4 ? argv[4] : "/scan");
     if (r.scans != scans || !writer.error().empty()) {
       std::fprintf(stderr, "bag_write_flight: %s\n", writer.error().c_str());
       return 1;
