@@ -49,7 +49,7 @@ bool BagPlayer::open(const std::string& path, std::string* error) {
   // One pass for the counts and the time range; playing streams the file again.
   std::map<std::string, std::size_t> counts;
   uint64_t last_log_time = 0;
-  reader.for_each_message_by_log_time([&](const mcap::MessageRef& ref) {
+  mcap::for_each_message_in_log_time(reader, [&](const mcap::MessageRef& ref) {
     const uint16_t channel = ref.message.channel_id;
     if (by_channel_.count(channel) == 0) return true;
     ++counts[topic_of[channel]];

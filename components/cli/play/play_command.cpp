@@ -1,6 +1,6 @@
 // `pasillo play` (see play_command.hpp): one raw writer per played channel, the
-// messages streamed in log-time order (McapReader::for_each_message_by_log_time: one
-// chunk in memory at a time, whatever the file's length) at t0 + (log_time - first) / rate.
+// messages streamed in log-time order (mcap::for_each_message_in_log_time: one chunk
+// in memory at a time, whatever the file's length) at t0 + (log_time - first) / rate.
 #include "components/cli/play/play_command.hpp"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -26,6 +26,7 @@
 #include "components/common/dds/ros_names.hpp"
 #include "components/common/dds/shutdown_signal.hpp"
 #include "components/common/dds/topics.hpp"
+#include "components/common/mcap/log_time_cursor.hpp"
 #include "components/common/mcap/reader.hpp"
 
 namespace pasillo {
@@ -191,7 +192,7 @@ int run_play(const PlayOptions& options) {
     bool stopped = shutdown.requested();
     while (!stopped) {
       const auto t0 = std::chrono::steady_clock::now();
-      reader.for_each_message_by_log_time([&](const mcap::MessageRef& ref) {
+      mcap::for_each_message_in_log_time(reader, [&](const mcap::MessageRef& ref) {
         const mcap::MessageView& m = ref.message;
         auto it = played.find(m.channel_id);
         if (it == played.end()) return true;

@@ -7,6 +7,29 @@
 namespace pasillo {
 namespace mcap {
 
+bool for_each_message_in_log_time(McapReader& reader, const MessageCallback& callback) {
+  const bool chunked =
+      reader.has_summary() ? !reader.chunk_indexes().empty() : !reader.scanned_chunks().empty();
+  if (chunked) return reader.for_each_message_by_log_time(callback);
+  const std::map<uint16_t, Channel>& channels = reader.channels();
+  const std::map<uint16_t, Schema>& schemas = reader.schemas();
+  for (const RecordedMessage& m : reader.messages(MessageOrder::kLogTime)) {
+    MessageRef ref;
+    ref.message = MessageView{m.channel_id,   m.sequence,    m.log_time,
+                              m.publish_time, m.data.data(), m.data.size()};
+    const auto channel = channels.find(m.channel_id);
+    if (channel != channels.end()) {
+      ref.channel = &channel->second;
+      const auto schema = schemas.find(channel->second.schema_id);
+      if (schema != schemas.end()) ref.schema = &schema->second;
+    }
+    ref.chunk_offset = m.chunk_offset;
+    ref.record_offset = m.record_offset;
+    if (!callback(ref)) return false;
+  }
+  return true;
+}
+
 LogTimeCursor::LogTimeCursor(std::string path, ChannelFilter wanted, std::size_t max_queued)
     : path_(std::move(path)),
       wanted_(std::move(wanted)),
@@ -36,7 +59,7 @@ void LogTimeCursor::stop() {
 void LogTimeCursor::produce() {
   McapReader reader;
   if (reader.open(path_)) {
-    reader.for_each_message_by_log_time([this](const MessageRef& ref) {
+    for_each_message_in_log_time(reader, [this](const MessageRef& ref) {
       const MessageView& m = ref.message;
       if (!wanted_(m.channel_id)) return true;
       RecordedMessage copy;

@@ -3,7 +3,8 @@
 // called back. A thread of its own streams McapReader::for_each_message_by_log_time
 // into a queue of at most `max_queued` messages, so memory stays bounded by the
 // reader's chunk buffers and that queue, whatever the file's length. rewind()
-// starts again from the first message (a new pass over the file).
+// starts again from the first message (a new pass over the file). A file without
+// chunks is read whole (for_each_message_in_log_time).
 #ifndef PASILLO_COMPONENTS_COMMON_MCAP_LOG_TIME_CURSOR_HPP
 #define PASILLO_COMPONENTS_COMMON_MCAP_LOG_TIME_CURSOR_HPP
 
@@ -20,6 +21,12 @@
 
 namespace pasillo {
 namespace mcap {
+
+/// McapReader::for_each_message_by_log_time (streaming, one chunk at a time), except
+/// for a file without chunks (rosbag2's unchunked "fastwrite" preset: every message
+/// outside chunks, which the merge does not give): its messages are read into
+/// memory and sorted, as messages(kLogTime). False when the callback stopped it.
+bool for_each_message_in_log_time(McapReader& reader, const MessageCallback& callback);
 
 class LogTimeCursor {
  public:

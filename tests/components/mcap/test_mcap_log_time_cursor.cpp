@@ -1,6 +1,7 @@
 // LogTimeCursor: the messages McapReader::messages(kLogTime) gives (of the wanted
 // channels, in that order), pulled one at a time through a bounded queue; rewind()
-// gives them again from the first; a cursor dropped mid-file stops its thread.
+// gives them again from the first; a cursor dropped mid-file stops its thread; a
+// file without chunks (messages outside chunks) still gives its messages by log time.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -75,6 +76,50 @@ TEST(LogTimeCursor, DroppedMidFileAndMissingFile) {
   }                                     // and is stopped here
   LogTimeCursor missing(mcap_test::scratch_path("none.mcap"), [](uint16_t) { return true; });
   EXPECT_EQ(missing.peek(), nullptr);
+  std::remove(path.c_str());
+}
+
+// Magic, Header, a schema and a channel, then messages outside any chunk, log times
+// out of file order, and no summary (as rosbag2's unchunked preset, or a cut file).
+TEST(LogTimeCursor, FileWithoutChunksStillByLogTime) {
+  Bytes file(kMagic, kMagic + sizeof(kMagic));
+  append_record(file, Header{"ros2", "test"});
+  Schema schema;
+  schema.id = 1;
+  schema.name = "pasillo/msg/YawCommand";
+  schema.encoding = "ros2msg";
+  append_record(file, schema);
+  Channel channel;
+  channel.id = 1;
+  channel.schema_id = 1;
+  channel.topic = "/yaw_cmd";
+  channel.message_encoding = "cdr";
+  append_record(file, channel);
+  const uint8_t bytes[6] = {0x00, 0x01, 0x00, 0x00, 7, 7};
+  for (uint64_t t : {30u, 10u, 20u}) {
+    append_record(file, MessageView{1, static_cast<uint32_t>(t), t, t, bytes, sizeof bytes});
+  }
+  const std::string path = mcap_test::scratch_path("unchunked.mcap");
+  mcap_test::write_whole(path, file);
+
+  McapReader reader;
+  ASSERT_TRUE(reader.open(path)) << reader.error();
+  std::vector<uint64_t> times;
+  for_each_message_in_log_time(reader, [&](const MessageRef& ref) {
+    EXPECT_NE(ref.channel, nullptr);
+    EXPECT_NE(ref.schema, nullptr);
+    times.push_back(ref.message.log_time);
+    return true;
+  });
+  EXPECT_EQ(times, (std::vector<uint64_t>{10, 20, 30}));
+  LogTimeCursor cursor(path, [](uint16_t) { return true; });
+  for (uint64_t t : {10u, 20u, 30u}) {
+    const RecordedMessage* m = cursor.peek();
+    ASSERT_NE(m, nullptr);
+    EXPECT_EQ(m->log_time, t);
+    cursor.pop();
+  }
+  EXPECT_EQ(cursor.peek(), nullptr);
   std::remove(path.c_str());
 }
 
