@@ -26,6 +26,10 @@ namespace viewer {
 
 class BagPlayer {
  public:
+  BagPlayer() = default;
+  BagPlayer(const BagPlayer&) = delete;  // its cursor's thread calls back into it: never moved
+  BagPlayer& operator=(const BagPlayer&) = delete;
+
   /// Reads the file through once (counts, time range); false with *error (one line naming the file)
   /// when it is missing, not MCAP, or holds no message of a drawable topic.
   bool open(const std::string& path, std::string* error);

@@ -62,14 +62,13 @@ void LogTimeCursor::produce() {
     for_each_message_in_log_time(reader, [this](const MessageRef& ref) {
       const MessageView& m = ref.message;
       if (!wanted_(m.channel_id)) return true;
-      RecordedMessage copy;
-      copy.channel_id = m.channel_id;
-      copy.sequence = m.sequence;
-      copy.log_time = m.log_time;
-      copy.publish_time = m.publish_time;
-      copy.data.assign(m.data, m.data + m.size);
-      copy.chunk_offset = ref.chunk_offset;
-      copy.record_offset = ref.record_offset;
+      RecordedMessage copy{m.channel_id,
+                           m.sequence,
+                           m.log_time,
+                           m.publish_time,
+                           Bytes(m.data, m.data + m.size),
+                           ref.chunk_offset,
+                           ref.record_offset};
       std::unique_lock<std::mutex> lock(mutex_);
       changed_.wait(lock, [this] { return stopping_ || queue_.size() < max_queued_; });
       if (stopping_) return false;
