@@ -80,4 +80,4 @@ pasillo_add_fuzzer(fuzz_bag_export fuzz_bag_export.cpp
   ${PROJECT_SOURCE_DIR}/components/cli/bag/message_json.cpp
   ${PROJECT_SOURCE_DIR}/components/cli/bag/csv_row.cpp
   ${PROJECT_SOURCE_DIR}/components/cli/live/topic_json.cpp
-  LIBS pasillo::idl nlohmann_json::nlohmann_json)
+  LIBS pasillo_recorded_message nlohmann_json::nlohmann_json)
