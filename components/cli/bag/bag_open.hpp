@@ -1,6 +1,6 @@
 // What the bag commands share: opening a recording with one-line errors
-// (missing file, not MCAP), topic names in either form ("/scan", "rt/scan"),
-// and times as ISO 8601 UTC.
+// (missing file, not MCAP) and times as ISO 8601 UTC. (Topic names in either form,
+// "/scan" or "rt/scan", are dds::recorded_topic_name's, recorded_message.hpp.)
 #ifndef PASILLO_COMPONENTS_CLI_BAG_BAG_OPEN_HPP
 #define PASILLO_COMPONENTS_CLI_BAG_BAG_OPEN_HPP
 
