@@ -2,7 +2,8 @@
 # real time, and the real chain flies it as on the quadcopter: the laser driver
 # on the virtual URG-04LX's pty, the median filter, an ND navigator and the
 # gateway on the firmware's link UART pty; a headless viewer records the
-# flight's video and `pasillo record` every topic into ${out}/flight.mcap. The
+# flight's video and `pasillo record` every topic into ${out}/flight.mcap (with
+# the configuration files used attached). The
 # launch ends with the flight (pasillo-sim is required: exit 0 on success, 1 on
 # failure).
 #   pasillo launch deploy/launch/flight_demo.yaml --arg scenario=.../gap.yaml --arg seed=2
@@ -21,7 +22,10 @@ processes:
     ready: {path: "${out}", timeout_s: 10}
     restart: never
   - name: record
-    cmd: [pasillo, record, --all, -o, "${out}/flight.mcap", --min-free-mb, "200"]
+    cmd: [pasillo, record, --all, -o, "${out}/flight.mcap", --min-free-mb, "200",
+          --attach, "${config_dir}/navigator.yaml", --attach, "${config_dir}/filter.yaml",
+          --attach, "${config_dir}/laser.yaml", --attach, "${config_dir}/gateway.yaml",
+          --attach, "${config_dir}/firmware.yaml"]
     restart: on-failure
   - name: sim
     cmd: [pasillo-sim, --scenario, "${scenario}", --seed, "${seed}",

@@ -65,6 +65,10 @@ CLI::App* add_record_command(CLI::App& app, RecordOptions* o) {
   cmd->add_option("--topics", o->topics, "topics to record (rt/scan or /scan)");
   cmd->add_flag("--all", o->all, "every topic, also those that start later");
   cmd->add_option("--exclude", o->exclude, "topics left out (with --all)");
+  cmd->add_option("--attach", o->attach,
+                  "files stored in every recorded file as attachments (the configuration "
+                  "flown: navigator.yaml...): PATH or NAME=PATH; `pasillo nav replay` uses "
+                  "the navigator's");
   cmd->add_option("--compression", o->compression, "chunk compression (default zstd)")
       ->check(CLI::IsMember({"zstd", "lz4", "none"}));
   cmd->add_option("--split-size", o->split_size_mb, "start a new file past this size [MB]")
@@ -94,6 +98,10 @@ int run_record(const RecordOptions& options) {
   settings.exclude = dds_names(options.exclude);
   if (!mcap::parse_compression(options.compression, settings.compression)) {
     return fail("record: unknown compression " + options.compression, 2);
+  }
+  std::string attach_error;
+  if (!read_attached_files(options.attach, &settings.attachments, &attach_error)) {
+    return fail("record: " + attach_error, 2);
   }
   settings.split_size_mb = options.split_size_mb;
   settings.split_duration_s = options.split_duration_s;

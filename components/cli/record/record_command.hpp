@@ -25,6 +25,7 @@ struct RecordOptions {
   std::vector<std::string> topics;   ///< topics to record ("rt/scan" or "/scan")
   bool all = false;                  ///< every topic, also those that start later
   std::vector<std::string> exclude;  ///< topics left out
+  std::vector<std::string> attach;   ///< files stored as attachments: PATH or NAME=PATH
   std::string compression = "zstd";  ///< zstd | lz4 | none
   double split_size_mb = 0.0;        ///< [MB] start a new file past this size, 0 = never
   double split_duration_s = 0.0;     ///< [s] start a new file after this long, 0 = never

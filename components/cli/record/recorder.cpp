@@ -327,10 +327,21 @@ bool Recorder::open_next_file() {
   }
   paths_.push_back(path);
   file_started_ns_ = steady_ns();
+  const uint64_t attached_at = wall_ns();
+  for (const AttachedFile& file : settings_.attachments) {
+    if (!writer_->add_attachment(file.name, file.media_type, attached_at, file.create_time_ns,
+                                 file.data)) {
+      error_ = writer_->error();
+      return false;
+    }
+    logger()->info("attached name={} media_type={} bytes={} path={}", file.name, file.media_type,
+                   file.data.size(), file.path);
+  }
   schema_ids_.clear();
   logger()->info("file path={}", path);
   for (auto& [name, s] : subscriptions_) {
     s->channel_id = 0;
+    s->counts.written_in_file = 0;
     if (s->reader != nullptr) channel_in_current_file(*s);
   }
   return true;
@@ -338,7 +349,8 @@ bool Recorder::open_next_file() {
 
 bool Recorder::close_file() {
   if (!writer_->is_open()) return true;
-  if (!writer_->close()) {
+  if (!writer_->add_metadata(kSummaryMetadataName, summary_metadata(counts_locked())) ||
+      !writer_->close()) {
     error_ = writer_->error();
     return false;
   }
@@ -365,6 +377,7 @@ void Recorder::store(Subscription& s, const dds::RawCdrSample& sample,
   }
   ++s.sequence;
   ++s.counts.written;
+  ++s.counts.written_in_file;
 }
 
 bool Recorder::stop() {
@@ -390,8 +403,12 @@ bool Recorder::stop() {
 }
 
 std::vector<TopicCounts> Recorder::counts() {
-  std::vector<TopicCounts> out;
   std::lock_guard<std::mutex> lock(mutex_);
+  return counts_locked();
+}
+
+std::vector<TopicCounts> Recorder::counts_locked() const {
+  std::vector<TopicCounts> out;
   for (auto& [name, s] : subscriptions_) {
     TopicCounts c = s->counts;
     c.lost = s->lost_before;
@@ -402,6 +419,19 @@ std::vector<TopicCounts> Recorder::counts() {
       c.incompatible_qos += s->listener->incompatible.load();
     }
     out.push_back(c);
+  }
+  return out;
+}
+
+mcap::StringMap Recorder::summary_metadata(const std::vector<TopicCounts>& counts) {
+  mcap::StringMap out;
+  for (const TopicCounts& c : counts) {
+    const std::string topic = dds::ros_topic_name(c.topic);
+    out[topic + ".received"] = std::to_string(c.received);
+    out[topic + ".written"] = std::to_string(c.written);
+    out[topic + ".written_in_file"] = std::to_string(c.written_in_file);
+    out[topic + ".lost"] = std::to_string(c.lost);
+    out[topic + ".rejected"] = std::to_string(c.rejected);
   }
   return out;
 }

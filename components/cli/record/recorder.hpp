@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "components/cli/record/attached_files.hpp"
 #include "components/cli/record/qos_yaml.hpp"
 #include "components/cli/record/recording_files.hpp"
 #include "components/common/dds/node.hpp"
@@ -38,6 +39,7 @@ struct TopicCounts {
   std::string type;               ///< DDS type name
   uint64_t received = 0;          ///< samples taken [samples]
   uint64_t written = 0;           ///< samples in the files [samples]
+  uint64_t written_in_file = 0;   ///< samples in the current (last) file [samples]
   uint64_t lost = 0;              ///< samples DDS reported lost before the reader [samples]
   uint64_t rejected = 0;          ///< samples the reader's resource limits refused [samples]
   uint64_t write_errors = 0;      ///< samples the file did not take [samples]
@@ -53,7 +55,13 @@ struct RecorderSettings {
   mcap::Compression compression = mcap::Compression::kZstd;
   double split_size_mb = 0.0;
   double split_duration_s = 0.0;
+  std::vector<AttachedFile> attachments;  ///< stored at the start of every file
 };
+
+/// The name of the Metadata record each file ends with: per topic (ROS name),
+/// "TOPIC.received", ".written", ".lost", ".rejected" over the whole recording so
+/// far, and ".written_in_file" for this file (decimal strings).
+constexpr const char* kSummaryMetadataName = "pasillo.record.summary";
 
 class Recorder : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
@@ -75,6 +83,8 @@ class Recorder : public eprosima::fastdds::dds::DomainParticipantListener {
 
   /// The per-topic counts, by topic name.
   std::vector<TopicCounts> counts();
+  /// The summary Metadata record's map of `counts` (see kSummaryMetadataName).
+  static mcap::StringMap summary_metadata(const std::vector<TopicCounts>& counts);
   /// Every file written so far.
   std::vector<std::string> files();
   const std::string& error() const { return error_; }
@@ -100,6 +110,7 @@ class Recorder : public eprosima::fastdds::dds::DomainParticipantListener {
   uint16_t channel_in_current_file(Subscription& s);
   bool open_next_file();
   bool close_file();
+  std::vector<TopicCounts> counts_locked() const;
   void store(Subscription& s, const dds::RawCdrSample& sample,
              const eprosima::fastdds::dds::SampleInfo& info);
 

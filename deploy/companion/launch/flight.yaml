@@ -1,8 +1,9 @@
 # The companion board on the quadcopter: the URG-04LX driver, the median
 # filter, the primary ND navigator (owner of rt/yaw_cmd, strength 100) and the
 # gateway to the F28335 over the XBee radio, and the flight recorder (every topic
-# into a new timestamped MCAP file under recordings_dir; the read-only observer
-# identity with the secure profile). The ground PC runs the standby navigator
+# into a new timestamped MCAP file under recordings_dir, with the configuration
+# files flown as attachments; the read-only observer identity with the secure
+# profile). The ground PC runs the standby navigator
 # and the viewer (deploy/ground/launch/ground.yaml).
 #   set -a; . /etc/pasillo/pasillo.env; set +a
 #   pasillo launch /etc/pasillo/launch/flight.yaml --arg laser_port=/dev/ttyACM0
@@ -33,5 +34,7 @@ processes:
     restart: on-failure
   - name: record
     cmd: [pasillo, record, --all, --identity, observer, -o, "${recordings_dir}/",
-          --split-duration, "600", --min-free-mb, "500"]
+          --split-duration, "600", --min-free-mb, "500",
+          --attach, "${shared_config_dir}/navigator.yaml", --attach, "${shared_config_dir}/filter.yaml",
+          --attach, "${shared_config_dir}/laser.yaml", --attach, "${shared_config_dir}/gateway.yaml"]
     restart: on-failure
