@@ -1,14 +1,17 @@
 // `pasillo laser init|start|stop` (a LaserCommand on rt/laser_cmd) and `pasillo nav select`
-// (a NavigatorSelect on rt/nav_select): one sample, written once a reader matched and kept
-// until every matched reader acknowledged it.
+// (a NavigatorSelect on rt/nav_select): one sample, written once a reader of the component
+// it is meant for matched (the topic table's readers, by participant name from discovery:
+// a recorder's reader does not count) and kept until every matched reader acknowledged it.
 #include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "components/cli/commands.hpp"
+#include "components/cli/live/intended_readers.hpp"
 #include "components/cli/live/live_dds.hpp"
 #include "components/common/dds/conversions.hpp"
 #include "components/common/dds/node.hpp"
@@ -30,9 +33,16 @@ int method_code(const std::string& name) {
   return -1;
 }
 
-// Writes msg once on Topic: waits for a matched reader, writes, waits for the
-// acknowledgments, keeps the writer linger_s [s] more (a transient-local sample reaches
-// late readers meanwhile), then checks the acknowledgments again.
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out.empty() ? "none" : out;
+}
+
+// Writes msg once on Topic: waits for a matched reader of Topic::readers (participant
+// names), writes, waits for the acknowledgments of every matched reader, keeps the writer linger_s
+// [s] more (a transient-local sample reaches late readers meanwhile), then checks the
+// acknowledgments again.
 template <class Topic>
 int send_once(const DdsOptions& dds_options, const char* node_name, const typename Topic::Type& msg,
               double timeout_s, double linger_s, const std::string& what) {
@@ -40,9 +50,18 @@ int send_once(const DdsOptions& dds_options, const char* node_name, const typena
   return run_guarded([&] {
     dds::ShutdownSignal shutdown;
     route_fastdds_log_to_stderr();
-    dds::Node node(node_options(dds_options, node_name));
+    IntendedReaders intended(participant_names(Topic::readers));
+    dds::NodeOptions options = node_options(dds_options, node_name);
+    options.listener = &intended;
+    dds::Node node(options);
     auto* writer = node.make_writer<Topic>();
-    const bool matched = wait_matched([&] { return writer->matched(); }, timeout_s, shutdown);
+    const bool matched = wait_matched([&] { return intended.matched(); }, timeout_s, shutdown);
+    if (!matched) {
+      return fail("no " + intended.wanted() + " reader matched " + std::string(topic) + " within " +
+                      seconds_text(timeout_s) + " s (readers matched: " +
+                      joined(intended.matched_participants()) + "): " + what + " not delivered",
+                  kExitNotDone);
+    }
     const int readers_at_write = writer->matched();
     if (!writer->write(msg)) {
       return fail("writing " + std::string(topic) + " failed", kExitNotDone);
@@ -53,18 +72,13 @@ int send_once(const DdsOptions& dds_options, const char* node_name, const typena
       acknowledged = wait_acknowledged(writer->get(), timeout_s) && acknowledged;
     }
     const int readers = std::max(readers_at_write, writer->matched());
-    if (!matched || readers == 0) {
-      return fail("no reader matched " + std::string(topic) + " within " + seconds_text(timeout_s) +
-                      " s: " + what + " not delivered",
-                  kExitNotDone);
-    }
     if (!acknowledged) {
       return fail(
           what + " on " + topic + " not acknowledged within " + seconds_text(timeout_s) + " s",
           kExitNotDone);
     }
-    std::printf("sent %s on %s: acknowledged by %d reader%s\n", what.c_str(), topic, readers,
-                readers == 1 ? "" : "s");
+    std::printf("sent %s on %s: acknowledged by %d reader%s (%s)\n", what.c_str(), topic, readers,
+                readers == 1 ? "" : "s", joined(intended.matched_participants()).c_str());
     std::fflush(stdout);
     return 0;
   });

@@ -13,12 +13,6 @@ bool is_mcap_file(const std::string& path) {
   return in.read(head, sizeof head) && std::memcmp(head, kMagic, sizeof head) == 0;
 }
 
-std::string ros_topic_name(const std::string& topic) {
-  if (topic.rfind("rt/", 0) == 0) return topic.substr(2);
-  if (!topic.empty() && topic[0] == '/') return topic;
-  return "/" + topic;
-}
-
 bool Recording::open(const std::string& path) {
   path_ = path;
   mcap::McapReader reader;

@@ -23,7 +23,13 @@ namespace cli {
 bool is_mcap_file(const std::string& path);
 
 /// The ROS form of a topic name: "rt/scan" -> "/scan"; "/scan" and "scan" -> "/scan".
-std::string ros_topic_name(const std::string& topic);
+/// Inline (stop-gap): pasillo_cli_bag defines the same function, and the two
+/// definitions did not link together into `pasillo` (wt-shared removes this one).
+inline std::string ros_topic_name(const std::string& topic) {
+  if (topic.rfind("rt/", 0) == 0) return topic.substr(2);
+  if (!topic.empty() && topic[0] == '/') return topic;
+  return "/" + topic;
+}
 
 /// The messages of one recording, by ROS topic name, in log-time order.
 class Recording {

@@ -10,6 +10,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -86,11 +87,12 @@ class CliLive : public ::testing::Test {
     EXPECT_TRUE(shm_.new_files().empty()) << "Fast DDS files left in /dev/shm";
   }
 
-  // This test's participant on the test's domain.
-  dds::Node& node() {
+  // This test's participant on the test's domain, named `name` when made (the CLI's laser
+  // and nav select wait for a reader of the component's participant: pasillo-laser...).
+  dds::Node& node(const std::string& name = "cli-live-test") {
     if (!node_) {
       dds::NodeOptions options;
-      options.name = "cli-live-test";
+      options.name = name;
       options.profiles_dir = kProfiles;
       options.domain_id = domain_;
       node_ = std::make_unique<dds::Node>(options);
@@ -356,12 +358,13 @@ TEST_F(CliLive, TopicHzMeasuresA20HzPublisher) {
 TEST_F(CliLive, LaserStartReachesTheLaserReader) {
   std::mutex mutex;
   std::vector<int> commands;
-  node().make_reader<pasillo::msg::LaserCommandPubSubType>(
-      "rt/laser_cmd", "command",
-      [&](const pasillo::msg::LaserCommand& m, const eprosima::fastdds::dds::SampleInfo&) {
-        std::lock_guard<std::mutex> lock(mutex);
-        commands.push_back(m.command());
-      });
+  node("pasillo-laser")
+      .make_reader<pasillo::msg::LaserCommandPubSubType>(
+          "rt/laser_cmd", "command",
+          [&](const pasillo::msg::LaserCommand& m, const eprosima::fastdds::dds::SampleInfo&) {
+            std::lock_guard<std::mutex> lock(mutex);
+            commands.push_back(m.command());
+          });
   const CliRun start_run = run({"laser", "start", "--timeout-s", kWaitS});
   EXPECT_EQ(start_run.status, 0) << start_run.err;
   EXPECT_NE(start_run.out.find("sent START on rt/laser_cmd"), std::string::npos) << start_run.out;
@@ -379,12 +382,13 @@ TEST_F(CliLive, LaserStartReachesTheLaserReader) {
 TEST_F(CliLive, NavSelectNamedAndBroadcast) {
   std::mutex mutex;
   std::vector<pasillo::msg::NavigatorSelect> got;
-  node().make_reader<pasillo::msg::NavigatorSelectPubSubType>(
-      "rt/nav_select", "select",
-      [&](const pasillo::msg::NavigatorSelect& m, const eprosima::fastdds::dds::SampleInfo&) {
-        std::lock_guard<std::mutex> lock(mutex);
-        got.push_back(m);
-      });
+  node("pasillo-navigator")
+      .make_reader<pasillo::msg::NavigatorSelectPubSubType>(
+          "rt/nav_select", "select",
+          [&](const pasillo::msg::NavigatorSelect& m, const eprosima::fastdds::dds::SampleInfo&) {
+            std::lock_guard<std::mutex> lock(mutex);
+            got.push_back(m);
+          });
   auto received = [&](std::size_t n) {
     return wait_until(
         [&] {
@@ -424,6 +428,64 @@ TEST_F(CliLive, NavSelectNamedAndBroadcast) {
   EXPECT_EQ(got[2].method(), 255);  // no --method: the navigator keeps its method
   EXPECT_FALSE(got[2].active());
   EXPECT_EQ(got[2].strength(), 7);
+}
+
+// A recorder on the domain matches rt/laser_cmd as soon as `pasillo laser` appears; its
+// acknowledgment is not the laser's: the command waits for the laser's reader (here one
+// that joins 3 s later) and reaches it.
+TEST_F(CliLive, LaserStartWithARecorderWaitsForTheLaser) {
+  const std::string out = ::testing::TempDir() + "cli_live_recorder_" + std::to_string(domain_);
+  kit::ChildProcess& recorder =
+      start({"record", "--all", "-o", out + ".mcap", "--min-free-mb", "0", "--duration-s", "60"});
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  kit::ChildProcess& laser = start({"laser", "start", "--timeout-s", kWaitS});
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  // The recorder had time to match and acknowledge: the command still waits for the laser.
+  EXPECT_TRUE(laser.running()) << laser.stdout_text() << laser.stderr_text();
+
+  std::mutex mutex;
+  std::vector<int> commands;
+  node("pasillo-laser")
+      .make_reader<pasillo::msg::LaserCommandPubSubType>(
+          "rt/laser_cmd", "command",
+          [&](const pasillo::msg::LaserCommand& m, const eprosima::fastdds::dds::SampleInfo&) {
+            std::lock_guard<std::mutex> lock(mutex);
+            commands.push_back(m.command());
+          });
+  const CliRun r = finish(laser);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("pasillo-laser"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("pasillo-record"), std::string::npos) << r.out;
+  EXPECT_TRUE(wait_until(
+      [&] {
+        std::lock_guard<std::mutex> lock(mutex);
+        return !commands.empty();
+      },
+      10.0));
+  recorder.signal(SIGINT);
+  const CliRun rec = finish(recorder);
+  EXPECT_EQ(rec.status, 0) << rec.err;
+  std::lock_guard<std::mutex> lock(mutex);
+  ASSERT_EQ(commands.size(), 1u);
+  EXPECT_EQ(commands[0], 2);  // LaserCommand_Constants::START
+  std::remove((out + ".mcap").c_str());
+}
+
+// Only a recorder reads rt/laser_cmd: not delivered, and the message says who matched.
+TEST_F(CliLive, LaserStartWithOnlyARecorderIsNotDelivered) {
+  const std::string out =
+      ::testing::TempDir() + "cli_live_recorder_only_" + std::to_string(domain_);
+  kit::ChildProcess& recorder =
+      start({"record", "--all", "-o", out + ".mcap", "--min-free-mb", "0", "--duration-s", "60"});
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  const CliRun r = run({"laser", "start", "--timeout-s", "4"});
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
+  EXPECT_NE(r.err.find("not delivered"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("readers matched: pasillo-record"), std::string::npos) << r.err;
+  recorder.signal(SIGINT);
+  EXPECT_EQ(finish(recorder).status, 0);
+  std::remove((out + ".mcap").c_str());
 }
 
 // ---- (5) bad input: exit 2, one line on stderr ----------------------------------------
