@@ -22,6 +22,11 @@ namespace pasillo {
 namespace cli {
 namespace {
 
+// After our writer matched the component's reader, the time left for the reader's
+// side of that match [ms]: a volatile reader that matches the writer after the write
+// never gets the sample (and acknowledges it all the same); as `pasillo play` waits.
+constexpr int kReaderSideMatchMs = 300;
+
 // A method code outside 0..2: the navigator keeps its method (components/navigator/selection.cpp).
 constexpr uint8_t kKeepMethod = 255;
 
@@ -62,6 +67,7 @@ int send_once(const DdsOptions& dds_options, const char* node_name, const typena
                       joined(intended.matched_participants()) + "): " + what + " not delivered",
                   kExitNotDone);
     }
+    shutdown.wait_for(std::chrono::milliseconds(kReaderSideMatchMs));
     const int readers_at_write = writer->matched();
     if (!writer->write(msg)) {
       return fail("writing " + std::string(topic) + " failed", kExitNotDone);
