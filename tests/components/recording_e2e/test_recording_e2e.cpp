@@ -227,6 +227,8 @@ TEST_F(RecordingE2e, RecordCheckPlayReplayRecoverRead) {
               recorded_summary[std::string(topic) + ".received"])
         << topic;
   }
+  // Every laser command reached the recorder too (the 300 ms after the laser's match).
+  EXPECT_EQ(written.count("/laser_cmd") ? written.at("/laser_cmd") : 0u, 3u) << summary;
   std::vector<std::string> attachments;
   for (const auto& a : j["attachments"]) attachments.push_back(a["name"]);
   EXPECT_EQ(attachments, (std::vector<std::string>{"navigator.yaml", "filter.yaml"}));
