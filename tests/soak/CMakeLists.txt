@@ -35,5 +35,7 @@ pasillo_target_warnings(soak)
 
 # 60 s of the chain at 40 Hz x 1081 readings; alone on the machine (RUN_SERIAL): its CPU
 # figures and drops are the chain's, not a neighbour test's.
-add_test(NAME soak_short COMMAND soak --seconds 60 --out ${CMAKE_BINARY_DIR}/soak_short)
+# Warm-up 30 s: the recorder's heap settles in 25 s (its readers' histories and the
+# compressor's buffers; steps seen at 17 and 24 s in a fresh-clone CI run, none after).
+add_test(NAME soak_short COMMAND soak --seconds 60 --warmup-s 30 --out ${CMAKE_BINARY_DIR}/soak_short)
 set_tests_properties(soak_short PROPERTIES LABELS "soak" RUN_SERIAL TRUE TIMEOUT 180)

@@ -104,10 +104,12 @@ bool SoakChain::start(std::string* error) {
   }
   std::vector<std::string> viewer_env = env;
   viewer_env.push_back("DISPLAY=");  // headless even under a desktop session
-  // The flight recorder first among the DDS processes: every topic, from its first sample.
+  // The flight recorder first among the DDS processes: every topic, from its first sample;
+  // a new file every 5 min, as the deployed unit rotates (a file's chunk indexes, kept for its
+  // summary, grow with it: about 40 KiB a minute at this rate).
   if (!launch("recorder",
               {PASILLO_CLI, "record", "--all", "-o", o_.run_dir + "/soak.mcap", "--compression",
-               "zstd"},
+               "zstd", "--split-duration", "300"},
               env, error) ||
       !launch("gateway",
               {PASILLO_GATEWAY, "--port", gw_link, "--transport", "uart", "--config",
