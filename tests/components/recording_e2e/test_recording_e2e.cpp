@@ -231,9 +231,9 @@ TEST_F(RecordingE2e, RecordCheckPlayReplayRecoverRead) {
   // and a reader that has not matched it yet when it writes skips the sample (the CLI gives
   // the readers 300 ms after the laser's reader matched): a recorder can miss one on a loaded
   // machine (2 of 3 in one fresh-clone CI run), and no one-shot writer can guarantee it.
-  std::printf("laser commands recorded: %llu of 3\n",
-              static_cast<unsigned long long>(
-                  written.count("/laser_cmd") ? written.at("/laser_cmd") : 0u));
+  std::printf(
+      "laser commands recorded: %llu of 3\n",
+      static_cast<unsigned long long>(written.count("/laser_cmd") ? written.at("/laser_cmd") : 0u));
   std::vector<std::string> attachments;
   for (const auto& a : j["attachments"]) attachments.push_back(a["name"]);
   EXPECT_EQ(attachments, (std::vector<std::string>{"navigator.yaml", "filter.yaml"}));
