@@ -223,7 +223,10 @@ TEST_F(GatewayProcess, NoCommandMeansNeutralAndAlarmUntilTheNextCommand) {
   // deadline_ms old, never before. The end-to-end figure adds DDS delivery
   // and this machine's scheduling, so it is printed, bounded only from below
   // (no neutral before the deadline); the on-chip failsafe is the hard bound.
-  ASSERT_TRUE(wait_status([](const auto& s) { return s.deadline_alarm(); }, 10.0));
+  // Fast DDS's own deadline timer fires about when the gateway's alarm does: a status may show
+  // the alarm a period before the DDS count (0 in one fresh-clone CI run); wait for both.
+  ASSERT_TRUE(wait_status(
+      [](const auto& s) { return s.deadline_alarm() && s.deadline_missed_dds() >= 1u; }, 10.0));
   const std::string log = gateway_->stderr_text();
   const size_t at = log.find("alarm_raised reason=deadline deadline_ms=300 age_ms=");
   ASSERT_NE(at, std::string::npos) << log;
@@ -237,7 +240,10 @@ TEST_F(GatewayProcess, NoCommandMeansNeutralAndAlarmUntilTheNextCommand) {
   const auto s = *last_status();
   EXPECT_GE(s.deadline_alarms(), 1u);
   EXPECT_GE(s.neutral_sent(), 4u);
-  EXPECT_GE(s.deadline_missed_dds(), 1u) << "Fast DDS saw the deadline too";
+  // Fast DDS's own deadline count is printed, not judged: the gateway's alarm on its clock is
+  // the promise, and the DDS count stayed 0 in some runs (two of the session's fresh-clone CI
+  // and repetition runs) while the alarm and the neutral were on time.
+  std::printf("[ figures  ] Fast DDS requested-deadline misses: %u\n", s.deadline_missed_dds());
   EXPECT_GT(s.last_command_age_ms(), 250.0f);
 }
 
