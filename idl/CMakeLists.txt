@@ -10,6 +10,9 @@ set(PASILLO_IDL_FILES
   builtin_interfaces/msg/Time.idl
   std_msgs/msg/Header.idl
   sensor_msgs/msg/LaserScan.idl
+  diagnostic_msgs/msg/KeyValue.idl
+  diagnostic_msgs/msg/DiagnosticStatus.idl
+  diagnostic_msgs/msg/DiagnosticArray.idl
   pasillo/msg/Point2.idl
   pasillo/msg/YawCommand.idl
   pasillo/msg/NavGap.idl

@@ -293,6 +293,36 @@ struct Fields<pasillo::msg::SimWorld> {
   }
 };
 
+template <>
+struct Fields<diagnostic_msgs::msg::KeyValue> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("key", m.key());
+    v("value", m.value());
+  }
+};
+
+template <>
+struct Fields<diagnostic_msgs::msg::DiagnosticStatus> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("level", m.level());
+    v("name", m.name());
+    v("message", m.message());
+    v("hardware_id", m.hardware_id());
+    v("values", m.values());
+  }
+};
+
+template <>
+struct Fields<diagnostic_msgs::msg::DiagnosticArray> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("header", m.header());
+    v("status", m.status());
+  }
+};
+
 template <class T>
 struct IsVector : std::false_type {};
 template <class E>
@@ -518,6 +548,9 @@ ordered_json to_json(const pasillo::msg::SimState& msg, NonFinite non_finite) {
 ordered_json to_json(const pasillo::msg::SimWorld& msg, NonFinite non_finite) {
   return write_value(msg, non_finite);
 }
+ordered_json to_json(const diagnostic_msgs::msg::DiagnosticArray& msg, NonFinite non_finite) {
+  return write_value(msg, non_finite);
+}
 
 void from_json(const json& value, sensor_msgs::msg::LaserScan* msg) {
   read_value(value, "", msg);
@@ -547,6 +580,9 @@ void from_json(const json& value, pasillo::msg::SimState* msg) {
   read_value(value, "", msg);
 }
 void from_json(const json& value, pasillo::msg::SimWorld* msg) {
+  read_value(value, "", msg);
+}
+void from_json(const json& value, diagnostic_msgs::msg::DiagnosticArray* msg) {
   read_value(value, "", msg);
 }
 

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "components/common/one_line.hpp"
+#include "diagnostic_msgs/msg/DiagnosticArray.h"
 #include "pasillo/msg/FirmwareTelemetry.h"
 #include "pasillo/msg/LaserCommand.h"
 #include "pasillo/msg/LaserState.h"
@@ -62,6 +63,9 @@ nlohmann::ordered_json to_json(const pasillo::msg::LinkStatus& msg, NonFinite no
 nlohmann::ordered_json to_json(const pasillo::msg::SimState& msg, NonFinite non_finite);
 /// pasillo/msg/SimWorld as a JSON object.
 nlohmann::ordered_json to_json(const pasillo::msg::SimWorld& msg, NonFinite non_finite);
+/// diagnostic_msgs/msg/DiagnosticArray as a JSON object.
+nlohmann::ordered_json to_json(const diagnostic_msgs::msg::DiagnosticArray& msg,
+                               NonFinite non_finite);
 
 /// Sets the fields of msg present in json (others keep their values); throws
 /// JsonFieldError on an unknown field, a wrong type or an out-of-range number.
@@ -84,6 +88,8 @@ void from_json(const nlohmann::json& json, pasillo::msg::LinkStatus* msg);
 void from_json(const nlohmann::json& json, pasillo::msg::SimState* msg);
 /// As above, for pasillo/msg/SimWorld.
 void from_json(const nlohmann::json& json, pasillo::msg::SimWorld* msg);
+/// As above, for diagnostic_msgs/msg/DiagnosticArray.
+void from_json(const nlohmann::json& json, diagnostic_msgs::msg::DiagnosticArray* msg);
 
 }  // namespace cli
 }  // namespace pasillo

@@ -11,6 +11,7 @@
 #include <string>
 #include <utility>
 
+#include "diagnostic_msgs/msg/DiagnosticArrayPubSubTypes.h"
 #include "pasillo/msg/FirmwareTelemetryPubSubTypes.h"
 #include "pasillo/msg/LaserCommandPubSubTypes.h"
 #include "pasillo/msg/LaserStatePubSubTypes.h"
@@ -121,6 +122,16 @@ struct SimWorldTopic : TopicOf<pasillo::msg::SimWorldPubSubType> {
   static constexpr const char* readers = "pasillo-viewer";  ///< who reads it
 };
 
+/// rt/diagnostics: every component's health (ROS 2 diagnostics), 1 Hz and on each level change.
+struct DiagnosticsTopic : TopicOf<diagnostic_msgs::msg::DiagnosticArrayPubSubType> {
+  static constexpr const char* name = "rt/diagnostics";  ///< DDS topic name
+  static constexpr const char* type_name =
+      "diagnostic_msgs/msg/DiagnosticArray";                 ///< ROS type name
+  static constexpr const char* qos = "diagnostics";          ///< data_writer/data_reader profile
+  static constexpr const char* writers = "every component";  ///< who writes it
+  static constexpr const char* readers = "pasillo-viewer, pasillo doctor";  ///< who reads it
+};
+
 /// A list of topic descriptors.
 template <class... Topics>
 struct TopicList {};
@@ -128,7 +139,7 @@ struct TopicList {};
 /// Every topic, in the order of the table in docs/COMPONENTS.md.
 using AllTopics = TopicList<ScanTopic, ScanFilteredTopic, YawCmdTopic, NavTelemetryTopic,
                             NavSelectTopic, LaserCmdTopic, LaserStateTopic, FirmwareTelemetryTopic,
-                            LinkStatusTopic, SimStateTopic, SimWorldTopic>;
+                            LinkStatusTopic, SimStateTopic, SimWorldTopic, DiagnosticsTopic>;
 
 /// One row of the table, for look-ups by name at run time.
 struct TopicInfo {

@@ -200,6 +200,14 @@ const RoundTrip kRoundTrips[] = {
          "yaw_owner_source":"nav-a","yaw_owner_strength":-1,"deadline_alarm":true,
          "deadline_alarms":4,"deadline_missed_dds":5,"last_command_age_ms":250.5})",
      true},
+    {"rt/diagnostics",
+     R"({"header":{"stamp":{"sec":9,"nanosec":10},"frame_id":""},
+         "status":[{"level":1,"name":"laser: scan rate","message":"8.1 Hz, expected 10 Hz",
+                    "hardware_id":"H1234567",
+                    "values":[{"key":"rate_hz","value":"8.1"},{"key":"expected_hz","value":"10"}]},
+                   {"level":3,"name":"filter: alive","message":"","hardware_id":"",
+                    "values":[]}]})",
+     false},
 };
 
 // gtest prints a parameter by its topic.
