@@ -110,6 +110,23 @@ const ParamEntry kNdEntries[] = {
           "narrow gaps: aim at the gap's centre line this far ahead", "0 = off"),
 };
 
+const ParamEntry kDriftEntries[] = {
+    param(PASILLO_PARAM_SLOT(DriftConfig, enabled), "", unranged(),
+          "estimate the sideways drift from the scans and steer the track, not the nose"),
+    param(PASILLO_PARAM_SLOT(DriftConfig, gain), "", closed(0.0f, 1.0f),
+          "share of the measured sideslip turned into a crab angle"),
+    param(PASILLO_PARAM_SLOT(DriftConfig, filter_tau_s), "s", closed(0.0f, 10.0f),
+          "low-pass time constant of the velocity estimate", "0 = no filter"),
+    param(PASILLO_PARAM_SLOT(DriftConfig, max_crab_rad), "rad", closed(0.0f, 1.0f),
+          "largest crab angle"),
+    param(PASILLO_PARAM_SLOT(DriftConfig, min_speed_m_s), "m/s", open_closed(0.0f, 5.0f),
+          "forward speed below which the crab fades out (hovering)"),
+    param(PASILLO_PARAM_SLOT(DriftConfig, max_range_m), "m", open_closed(0.0f, 60.0f),
+          "farthest reading used to register consecutive scans"),
+    param(PASILLO_PARAM_SLOT(DriftConfig, max_velocity_m_s), "m/s", open_closed(0.0f, 20.0f),
+          "a registration implying a faster motion is rejected"),
+};
+
 const ParamEntry kYawEntries[] = {
     param(PASILLO_PARAM_SLOT(YawSetpointConfig, max_yaw_rad), "rad", open_closed(0.0f, kPi),
           "|set-point| limit"),
@@ -126,6 +143,8 @@ const ParamTable kPotentialFieldParams = {"PotentialFieldConfig", kPotentialEntr
                                           potential_rules};
 const ParamTable kNdParams = {"NdConfig", kNdEntries, sizeof kNdEntries / sizeof kNdEntries[0],
                               nullptr};
+const ParamTable kDriftParams = {"DriftConfig", kDriftEntries,
+                                 sizeof kDriftEntries / sizeof kDriftEntries[0], nullptr};
 const ParamTable kYawSetpointParams = {"YawSetpointConfig", kYawEntries,
                                        sizeof kYawEntries / sizeof kYawEntries[0], nullptr};
 
@@ -142,6 +161,8 @@ const ParamEntry kNavigatorEntries[] = {
     param_group("potential", offsetof(NavigatorConfig, potential), kPotentialFieldParams,
                 "potential field (method potential)"),
     param_group("nd", offsetof(NavigatorConfig, nd), kNdParams, "simplified ND (method nd)"),
+    param_group("drift", offsetof(NavigatorConfig, drift), kDriftParams,
+                "sideways drift from the scans and the crab angle against it"),
     param_group("yaw", offsetof(NavigatorConfig, yaw), kYawSetpointParams,
                 "clamp and rate limit of the yaw set-point"),
 };

@@ -67,7 +67,10 @@ Navigator::Navigator(const NavigatorConfig& config, NdWorkspace& nd, PotentialWo
       nd_ws_(&nd),
       field_(config.potential, field),
       yaw_(config.yaw),
-      nd_state_{false, 0.0f} {}
+      nd_state_{false, 0.0f},
+      drift_(config.drift) {
+  nd.drift.count = 0;
+}
 
 Status Navigator::set_method(Method method) {
   if (!method_known(method)) return Status::kInvalidArgument;
@@ -79,6 +82,7 @@ Status Navigator::set_method(Method method) {
 void Navigator::reset() {
   yaw_.reset();
   nd_state_.reset();
+  drift_.reset();
 }
 
 Status Navigator::step(const ScanView& scan, float dt_s, NavResult* out) {
@@ -94,6 +98,7 @@ Status Navigator::step(const ScanView& scan, float dt_s, NavResult* out) {
   out->nd.obstacle_in_radius = false;
   out->nd.blocked = false;
   out->nd.safety_push_rad = 0.0f;
+  out->drift = DriftEstimate{false, 0u, 0.0f, 0.0f, 0.0f, 0.0f};
   out->potential.valid = false;
   out->potential.path_count = 0;
   out->potential.local_minimum = false;
@@ -101,6 +106,10 @@ Status Navigator::step(const ScanView& scan, float dt_s, NavResult* out) {
       (scan.range_m == nullptr && scan.count > 0)) {
     return Status::kInvalidArgument;
   }
+
+  // The drift estimate sees every scan, whatever the method and the situation.
+  const Status drift_status = drift_.update(scan, dt_s, &nd_ws_->drift, &out->drift);
+  if (drift_status != Status::kOk) return drift_status;
 
   const Status axis_status = compute_principal_axis(config_.axis, scan, 0.0f, &out->axis);
   if (axis_status == Status::kInvalidArgument) return axis_status;
@@ -154,6 +163,8 @@ Status Navigator::step(const ScanView& scan, float dt_s, NavResult* out) {
     out->target_yaw_rad = 0.0f;
     out->yaw_rad = yaw_.hold();
   } else {
+    // Steer the track, not the nose: take the sideslip off the direction.
+    target = wrap_angle(target - out->drift.crab_rad);
     out->target_yaw_rad = target;
     out->yaw_rad = yaw_.update(target, dt_s);
   }

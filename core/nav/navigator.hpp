@@ -9,6 +9,7 @@
 
 #include "core/common/scan.hpp"
 #include "core/common/status.hpp"
+#include "core/nav/drift_estimator.hpp"
 #include "core/nav/nd.hpp"
 #include "core/nav/potential_field.hpp"
 #include "core/nav/principal_axis.hpp"
@@ -51,6 +52,7 @@ struct NavigatorConfig {
   PrincipalAxisConfig axis;        ///< principal axis (the goal direction of every method)
   PotentialFieldConfig potential;  ///< potential field (method kPotential)
   NdConfig nd;                     ///< simplified ND (method kNd)
+  DriftConfig drift;               ///< drift estimate and crab angle (every method)
   YawSetpointConfig yaw;           ///< clamp and rate limit of the set-point
 
   /// Ok, or the offending field ("safety_radius_m", "nd.margin_m", ...) and why:
@@ -80,6 +82,7 @@ struct NavResult {
   float nearest_m;                 ///< nearest usable reading (+inf when none) [m]
   AxisResult axis;                 ///< principal axis (always computed)
   NdResult nd;                     ///< ND result (method kNd)
+  DriftEstimate drift;             ///< the drift estimate and the crab taken off the direction
   PotentialResult potential;       ///< potential command (method kPotential, obstacle inside R)
 };
 
@@ -116,6 +119,7 @@ class Navigator {
   PotentialField field_;
   YawSetpoint yaw_;
   NdState nd_state_;
+  DriftEstimator drift_;
 };
 
 }  // namespace core

@@ -62,6 +62,7 @@
 #include "core/common/params.hpp"
 #include "core/common/scan.hpp"
 #include "core/common/status.hpp"
+#include "core/nav/drift_estimator.hpp"
 
 namespace pasillo {
 namespace core {
@@ -177,6 +178,8 @@ struct NdWorkspace {
   uint16_t obstacle_end[kNdMaxObstacles];         ///< one past its last point
   NdBox box_lo[kMaxScanReadings / kNdBlock + 1];  ///< block boxes of the lower side
   NdBox box_hi[kMaxScanReadings / kNdBlock + 1];  ///< block boxes of the higher side
+  DriftWorkspace drift;  ///< the navigator's previous scan, for its drift estimate (not ND's:
+                         ///< kept between steps, here so that every method's one storage holds it)
 };
 
 /// Runs the simplified ND on scan with safety radius R = safety_radius_m [m]

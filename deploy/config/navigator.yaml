@@ -33,6 +33,14 @@ nd:
   hysteresis_match_rad: 0.3    # [rad]
   security_distance_m: 0.8     # [m] Ds: nearer points push the direction away (0 = off)
   axis_lookahead_m: 0.6        # [m] narrow gap: pursue its centre line this far ahead (0 = off)
+drift:
+  enabled: true          # estimate the sideways drift from the scans, steer the track
+  gain: 1.0              # [-] share of the sideslip turned into crab
+  filter_tau_s: 0.3      # [s] low-pass of the velocity estimate
+  max_crab_rad: 0.35     # [rad] largest crab angle
+  min_speed_m_s: 0.2     # [m/s] slower: the crab fades out
+  max_range_m: 4.0       # [m] farthest reading registered
+  max_velocity_m_s: 3.0  # [m/s] faster registrations are rejected
 yaw:
   max_yaw_rad: 1.0      # [rad] (0, pi]
   max_rate_rad_s: 3.0   # [rad/s] 0 = unlimited

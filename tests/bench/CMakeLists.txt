@@ -16,9 +16,10 @@ pasillo_target_warnings(instructions_per_scan)
 find_program(VALGRIND valgrind)
 if(VALGRIND)
   # Instruction counts are exact and repeatable, so this is a real check, not a timing.
+  # 180 000 since issue 13's finding 7: the drift estimate costs ~30 000 per scan.
   add_test(NAME instructions_per_scan_budget
     COMMAND ${PROJECT_SOURCE_DIR}/scripts/count_instructions.sh $<TARGET_FILE:instructions_per_scan>
-            ${PASILLO_SHARED_DIR}/data/real/urg04lx-breezyslam/exp1.dat 150000)
+            ${PASILLO_SHARED_DIR}/data/real/urg04lx-breezyslam/exp1.dat 180000)
 endif()
 
 add_executable(kernel_instructions kernel_instructions.cpp)

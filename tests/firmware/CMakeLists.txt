@@ -38,7 +38,9 @@ if(TARGET pasillo-xbee-emulator)
   add_dependencies(test_firmware_rogue_injection pasillo-firmware-host pasillo-xbee-emulator)
 endif()
 
-# Static RAM of app + core for a Cortex-M4 (< 33 KiB) and no heap/exceptions/stdio.
+# Static RAM of app + core for a Cortex-M4 (< 36 KiB) and no heap/exceptions/stdio.
+# 36 KiB since issue 13's finding 7: the drift estimate keeps the previous scan
+# (as int16 mm points) and its scratch, 2.3 KB; 36 408 B measured.
 # 33 KiB since issue 12: the app flies every method through core::ScanPipeline,
 # so its navigation result holds the potential command too (PotentialResult with
 # its 65-point descent path, ~0.6 KB); 33268 B measured. The F28335 has 68 KiB
@@ -47,7 +49,7 @@ find_program(PASILLO_ARM_GXX arm-none-eabi-g++)
 if(PASILLO_ARM_GXX)
   add_test(NAME firmware_static_ram
     COMMAND ${PROJECT_SOURCE_DIR}/scripts/firmware_ram_report.sh ${PROJECT_SOURCE_DIR}
-            ${CMAKE_BINARY_DIR}/firmware-ram 33792)
+            ${CMAKE_BINARY_DIR}/firmware-ram 36864)
   set_tests_properties(firmware_static_ram PROPERTIES TIMEOUT 600)
 endif()
 

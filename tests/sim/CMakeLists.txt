@@ -6,6 +6,7 @@ pasillo_add_test(test_sim SOURCES
   test_urg_sensor.cpp
   test_vehicle.cpp
   test_scenario.cpp
+  test_drift_estimate.cpp
   LIBS pasillo_sim)
 # Closed loop with deploy/config/*.yaml, read by the components' loader.
 pasillo_add_test(test_sim_closed_loop SOURCES test_closed_loop.cpp LIBS pasillo_sim pasillo_dds)

@@ -45,7 +45,7 @@ TEST(Params, FormatsNumbersShortest) {
 
 TEST(Params, EveryNavigatorKeyIsUniqueReachableAndAtItsMember) {
   const std::vector<Leaf> all = leaves(core::kNavigatorParams);
-  ASSERT_EQ(all.size(), 2u + 5u + 13u + 8u + 2u);
+  ASSERT_EQ(all.size(), 2u + 5u + 13u + 8u + 7u + 2u);  // ..., nd, drift, yaw
   std::set<std::string> paths;
   for (const Leaf& l : all) {
     EXPECT_TRUE(paths.insert(l.path).second) << l.path;
