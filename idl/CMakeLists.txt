@@ -21,7 +21,12 @@ set(PASILLO_IDL_FILES
   pasillo/msg/FirmwareTelemetry.idl
   pasillo/msg/LinkStatus.idl
   pasillo/msg/SimState.idl
-  pasillo/msg/SimWorld.idl)
+  pasillo/msg/SimWorld.idl
+  pasillo/msg/ParamRequest.idl
+  pasillo/msg/ParamDescription.idl
+  pasillo/msg/ParamReply.idl
+  pasillo/msg/ParamChange.idl
+  pasillo/msg/ParamEvent.idl)
 
 set(PASILLO_IDL_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/gen)
 set(PASILLO_IDL_SCRATCH_DIR ${CMAKE_CURRENT_BINARY_DIR}/scratch)

@@ -10,6 +10,7 @@
 #include "components/cli/commands.hpp"
 #include "components/cli/config/config_command.hpp"
 #include "components/cli/launch/launch_command.hpp"
+#include "components/cli/param/param_command.hpp"
 #include "components/cli/play/play_command.hpp"
 #include "components/cli/record/record_command.hpp"
 #include "components/common/cli_checks.hpp"
@@ -251,6 +252,9 @@ int main(int argc, char** argv) {
   PlayOptions play;
   CLI::App* play_cmd = add_play_command(app, &play);
   add_dds_options(play_cmd, &play.dds);
+  ParamOptions param;
+  CLI::App* param_cmd = add_param_command(app, &param);
+  add_dds_options(param_cmd, &param.dds);
 
   try {
     app.parse(argc, argv);
@@ -280,5 +284,6 @@ int main(int argc, char** argv) {
   if (*bag_cmd) return run_bag(bag);
   if (*record_cmd) return run_record(record);
   if (*play_cmd) return run_play(play);
+  if (*param_cmd) return run_param(param);
   return kExitBadInput;
 }

@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
   pasillo::dds::add_dds_options(app, options);
   if (auto status = pasillo::dds::parse_options(app, argc, argv, kName)) return *status;
   if (identity.id.empty()) return usage_error("--id: must not be empty", true);
+  identity.config_file = config_path;
   identity.hold.hold_s = hold_ms / 1e3;
   identity.hold.period_s = resend_ms / 1e3;
   identity.hold.neutral_s = neutral_ms / 1e3;

@@ -47,6 +47,7 @@ NavigatorNode::NavigatorNode(const core::NavigatorConfig& config, const Navigato
       [this](const pasillo::msg::NavigatorSelect& msg, const eprosima::fastdds::dds::SampleInfo&) {
         on_select(msg);
       });
+  start_param_server();
   scan_reader_ = node_->make_reader<dds::ScanFilteredTopic>(
       [this](const sensor_msgs::msg::LaserScan& msg, const eprosima::fastdds::dds::SampleInfo&) {
         on_scan(msg);
@@ -69,6 +70,40 @@ NavigatorNode::~NavigatorNode() {
   node_.reset();
   log_->info("stopped id={} scans={} commands={} held={} invalid={} selections={}", identity_.id,
              scans_.load(), commands_.load(), held_.load(), invalid_.load(), selections_.load());
+}
+
+void NavigatorNode::start_param_server() {
+  params::ParamServerOptions options;
+  options.node = identity_.id;
+  options.table = &core::kNavigatorParams;
+  options.read_only = {{"method", "set by rt/nav_select (pasillo nav select)"}};
+  options.yaml_file = identity_.config_file;
+  params::ParamHooks<core::NavigatorConfig> hooks;
+  hooks.validate = [](const core::NavigatorConfig& c) { return c.validate(); };
+  hooks.apply = [this](const core::NavigatorConfig& next) { apply_config(next); };
+  hooks.observe = [this](core::NavigatorConfig* c) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    c->method = policy_.role().method;
+  };
+  try {
+    params_ = std::make_unique<params::ParamServer>(*node_, options, config_, hooks, log_);
+  } catch (const dds::DdsError& e) {  // e.g. permissions issued before rt/param_*
+    log_->warn("params_unavailable error={}", e.what());
+  }
+}
+
+void NavigatorNode::apply_config(const core::NavigatorConfig& next) {
+  // Under the lock every scan step holds: between two scans, never inside one. The yaw
+  // writer (and its ownership strength) and the set-point's state stay as they are.
+  std::lock_guard<std::mutex> lock(mutex_);
+  core::NavigatorConfig live = next;
+  live.method = policy_.role().method;
+  if (pipeline_->navigator().set_config(live) != core::Status::kOk) {
+    log_->warn("config_not_applied");  // not reached: the server validated it
+    return;
+  }
+  config_ = live;
+  log_->info("config_applied after_scans={}", scans_.load());
 }
 
 NavigatorCounters NavigatorNode::counters() const {

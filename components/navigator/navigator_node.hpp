@@ -1,7 +1,8 @@
 // NavigatorNode: rt/scan_filtered -> core::ScanPipeline's navigator stage (the
 // filter stage is pasillo-filter's) -> rt/yaw_cmd (EXCLUSIVE
 // ownership, strength from the selection rules) and rt/nav_telemetry; obeys
-// rt/nav_select at run time (method, role, strength) without a restart.
+// rt/nav_select at run time (method, role, strength) without a restart, and its
+// parameters on rt/param_request (applied between two scans, same writer and strength).
 #ifndef PASILLO_COMPONENTS_NAVIGATOR_NAVIGATOR_NODE_HPP
 #define PASILLO_COMPONENTS_NAVIGATOR_NAVIGATOR_NODE_HPP
 
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "components/common/dds/node.hpp"
+#include "components/common/params/param_server.hpp"
 #include "components/navigator/command_hold.hpp"
 #include "components/navigator/selection.hpp"
 #include "core/nav/scan_pipeline.hpp"
@@ -37,6 +39,7 @@ struct NavigatorIdentity {
   int32_t active_strength = 1000;  ///< ownership strength once selected [-]
   uint32_t grid_every = 0;         ///< attach a potential grid every N scans, 0 = never [scans]
   HoldConfig hold;                 ///< copies of the last command for a lossy link
+  std::string config_file;         ///< its YAML file (`pasillo param set --save`), "" = none
 };
 
 /// Counters since start [samples].
@@ -71,6 +74,8 @@ class NavigatorNode {
   void worker_loop();
   std::chrono::microseconds hold_step();  // one copy if due; the wait until the next
   void replace_yaw_writer(int32_t strength);
+  void start_param_server();
+  void apply_config(const core::NavigatorConfig& next);
 
   core::NavigatorConfig config_;
   NavigatorIdentity identity_;
@@ -101,6 +106,7 @@ class NavigatorNode {
   dds::Writer<pasillo::msg::NavTelemetryPubSubType>* telemetry_writer_ = nullptr;
   dds::Reader<sensor_msgs::msg::LaserScanPubSubType>* scan_reader_ = nullptr;
   dds::Reader<pasillo::msg::NavigatorSelectPubSubType>* select_reader_ = nullptr;
+  std::unique_ptr<params::ParamServer> params_;  // after node_: deleted once node_ is gone
 };
 
 }  // namespace navigator

@@ -76,6 +76,16 @@ Status Navigator::set_method(Method method) {
   return Status::kOk;
 }
 
+Status Navigator::set_config(const NavigatorConfig& config) {
+  if (!config.validate().is_ok()) return Status::kInvalidArgument;
+  if (field_.set_config(config.potential) != Status::kOk) return Status::kInvalidArgument;
+  if (yaw_.set_config(config.yaw) != Status::kOk) return Status::kInvalidArgument;
+  if (config.method != config_.method) nd_state_.reset();
+  config_ = config;
+  config_ok_ = true;
+  return Status::kOk;
+}
+
 void Navigator::reset() {
   yaw_.reset();
   nd_state_.reset();

@@ -96,6 +96,10 @@ class Navigator {
   Status set_method(Method method);
   /// Current method.
   Method method() const { return config_.method; }
+  /// Replaces the whole configuration between two steps (live tuning): kInvalidArgument
+  /// and no change when config fails validate(). The set-point (so the rate limit goes
+  /// on from the last command) and, unless the method changes, the ND hysteresis stay.
+  Status set_config(const NavigatorConfig& config);
   /// One step on a filtered scan, dt_s [s] (> 0, finite) since the previous one.
   /// kInvalidArgument for a bad config, dt, scan or null out; otherwise kOk
   /// with out filled (kNoValidData situations included).

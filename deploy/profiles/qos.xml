@@ -6,8 +6,11 @@
        telemetry   : rt/nav_telemetry, rt/firmware_telemetry, rt/link_status, rt/sim_state
                                                  best effort, keep last 1
        select      : rt/nav_select               reliable, transient local, keep last 1
-       command     : rt/laser_cmd                reliable, volatile, keep last 10
+       command     : rt/laser_cmd, rt/param_request, rt/param_reply
+                                                 reliable, volatile, keep last 10
        state       : rt/laser_state              reliable, transient local, keep last 1
+       events      : rt/param_events             reliable, transient local, keep last 10 (a late
+                                                 recorder or viewer gets each node's last changes)
      Data sharing is off everywhere: no /dev/shm files. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -151,6 +154,28 @@
     <data_reader profile_name="state">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+    <data_writer profile_name="events">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="events">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>

@@ -102,6 +102,7 @@ struct Fields<pasillo::msg::PotentialGrid> {
     v("y_min_m", m.y_min_m());
     v("cell_m", m.cell_m());
     v("values", m.values());
+    v("save", m.save());
   }
 };
 
@@ -290,6 +291,70 @@ struct Fields<pasillo::msg::SimWorld> {
     v("goal", m.goal());
     v("centre_line", m.centre_line());
     v("footprint_radius_m", m.footprint_radius_m());
+  }
+};
+
+template <>
+struct Fields<pasillo::msg::ParamRequest> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("request_id", m.request_id());
+    v("client", m.client());
+    v("node", m.node());
+    v("op", m.op());
+    v("keys", m.keys());
+    v("values", m.values());
+    v("save", m.save());
+  }
+};
+
+template <>
+struct Fields<pasillo::msg::ParamDescription> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("key", m.key());
+    v("type", m.type());
+    v("unit", m.unit());
+    v("range", m.range());
+    v("default_value", m.default_value());
+    v("value", m.value());
+    v("doc", m.doc());
+    v("read_only", m.read_only());
+  }
+};
+
+template <>
+struct Fields<pasillo::msg::ParamReply> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("request_id", m.request_id());
+    v("client", m.client());
+    v("node", m.node());
+    v("accepted", m.accepted());
+    v("reason", m.reason());
+    v("params", m.params());
+  }
+};
+
+template <>
+struct Fields<pasillo::msg::ParamChange> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("key", m.key());
+    v("old_value", m.old_value());
+    v("new_value", m.new_value());
+  }
+};
+
+template <>
+struct Fields<pasillo::msg::ParamEvent> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("stamp", m.stamp());
+    v("node", m.node());
+    v("who", m.who());
+    v("request_id", m.request_id());
+    v("changes", m.changes());
   }
 };
 
@@ -519,6 +584,16 @@ ordered_json to_json(const pasillo::msg::SimWorld& msg, NonFinite non_finite) {
   return write_value(msg, non_finite);
 }
 
+ordered_json to_json(const pasillo::msg::ParamRequest& msg, NonFinite non_finite) {
+  return write_value(msg, non_finite);
+}
+ordered_json to_json(const pasillo::msg::ParamReply& msg, NonFinite non_finite) {
+  return write_value(msg, non_finite);
+}
+ordered_json to_json(const pasillo::msg::ParamEvent& msg, NonFinite non_finite) {
+  return write_value(msg, non_finite);
+}
+
 void from_json(const json& value, sensor_msgs::msg::LaserScan* msg) {
   read_value(value, "", msg);
 }
@@ -547,6 +622,15 @@ void from_json(const json& value, pasillo::msg::SimState* msg) {
   read_value(value, "", msg);
 }
 void from_json(const json& value, pasillo::msg::SimWorld* msg) {
+  read_value(value, "", msg);
+}
+void from_json(const json& value, pasillo::msg::ParamRequest* msg) {
+  read_value(value, "", msg);
+}
+void from_json(const json& value, pasillo::msg::ParamReply* msg) {
+  read_value(value, "", msg);
+}
+void from_json(const json& value, pasillo::msg::ParamEvent* msg) {
   read_value(value, "", msg);
 }
 

@@ -16,6 +16,9 @@
 #include "pasillo/msg/LinkStatus.h"
 #include "pasillo/msg/NavTelemetry.h"
 #include "pasillo/msg/NavigatorSelect.h"
+#include "pasillo/msg/ParamEvent.h"
+#include "pasillo/msg/ParamReply.h"
+#include "pasillo/msg/ParamRequest.h"
 #include "pasillo/msg/SimState.h"
 #include "pasillo/msg/SimWorld.h"
 #include "pasillo/msg/YawCommand.h"
@@ -62,6 +65,12 @@ nlohmann::ordered_json to_json(const pasillo::msg::LinkStatus& msg, NonFinite no
 nlohmann::ordered_json to_json(const pasillo::msg::SimState& msg, NonFinite non_finite);
 /// pasillo/msg/SimWorld as a JSON object.
 nlohmann::ordered_json to_json(const pasillo::msg::SimWorld& msg, NonFinite non_finite);
+/// pasillo/msg/ParamRequest as a JSON object.
+nlohmann::ordered_json to_json(const pasillo::msg::ParamRequest& msg, NonFinite non_finite);
+/// pasillo/msg/ParamReply as a JSON object.
+nlohmann::ordered_json to_json(const pasillo::msg::ParamReply& msg, NonFinite non_finite);
+/// pasillo/msg/ParamEvent as a JSON object.
+nlohmann::ordered_json to_json(const pasillo::msg::ParamEvent& msg, NonFinite non_finite);
 
 /// Sets the fields of msg present in json (others keep their values); throws
 /// JsonFieldError on an unknown field, a wrong type or an out-of-range number.
@@ -84,6 +93,12 @@ void from_json(const nlohmann::json& json, pasillo::msg::LinkStatus* msg);
 void from_json(const nlohmann::json& json, pasillo::msg::SimState* msg);
 /// As above, for pasillo/msg/SimWorld.
 void from_json(const nlohmann::json& json, pasillo::msg::SimWorld* msg);
+/// As above, for pasillo/msg/ParamRequest.
+void from_json(const nlohmann::json& json, pasillo::msg::ParamRequest* msg);
+/// As above, for pasillo/msg/ParamReply.
+void from_json(const nlohmann::json& json, pasillo::msg::ParamReply* msg);
+/// As above, for pasillo/msg/ParamEvent.
+void from_json(const nlohmann::json& json, pasillo::msg::ParamEvent* msg);
 
 }  // namespace cli
 }  // namespace pasillo

@@ -17,6 +17,9 @@
 #include "pasillo/msg/LinkStatusPubSubTypes.h"
 #include "pasillo/msg/NavTelemetryPubSubTypes.h"
 #include "pasillo/msg/NavigatorSelectPubSubTypes.h"
+#include "pasillo/msg/ParamEventPubSubTypes.h"
+#include "pasillo/msg/ParamReplyPubSubTypes.h"
+#include "pasillo/msg/ParamRequestPubSubTypes.h"
 #include "pasillo/msg/SimStatePubSubTypes.h"
 #include "pasillo/msg/SimWorldPubSubTypes.h"
 #include "pasillo/msg/YawCommandPubSubTypes.h"
@@ -120,15 +123,40 @@ struct SimWorldTopic : TopicOf<pasillo::msg::SimWorldPubSubType> {
   static constexpr const char* writers = "pasillo-sim";     ///< who writes it
   static constexpr const char* readers = "pasillo-viewer";  ///< who reads it
 };
+/// rt/param_request: list, describe, get or set one node's parameters (docs/PARAMS_LIVE.md).
+struct ParamRequestTopic : TopicOf<pasillo::msg::ParamRequestPubSubType> {
+  static constexpr const char* name = "rt/param_request";               ///< DDS topic name
+  static constexpr const char* type_name = "pasillo/msg/ParamRequest";  ///< ROS type name
+  static constexpr const char* qos = "command";            ///< data_writer/data_reader profile
+  static constexpr const char* writers = "pasillo param";  ///< who writes it
+  static constexpr const char* readers = "pasillo-navigator, pasillo-filter";  ///< who reads it
+};
+/// rt/param_reply: a node's answer to a parameter request (accepted, or why not).
+struct ParamReplyTopic : TopicOf<pasillo::msg::ParamReplyPubSubType> {
+  static constexpr const char* name = "rt/param_reply";               ///< DDS topic name
+  static constexpr const char* type_name = "pasillo/msg/ParamReply";  ///< ROS type name
+  static constexpr const char* qos = "command";  ///< data_writer/data_reader profile
+  static constexpr const char* writers = "pasillo-navigator, pasillo-filter";  ///< who writes it
+  static constexpr const char* readers = "pasillo param";                      ///< who reads it
+};
+/// rt/param_events: every accepted parameter change once applied; transient local, last 10.
+struct ParamEventsTopic : TopicOf<pasillo::msg::ParamEventPubSubType> {
+  static constexpr const char* name = "rt/param_events";              ///< DDS topic name
+  static constexpr const char* type_name = "pasillo/msg/ParamEvent";  ///< ROS type name
+  static constexpr const char* qos = "events";  ///< data_writer/data_reader profile
+  static constexpr const char* writers = "pasillo-navigator, pasillo-filter";  ///< who writes it
+  static constexpr const char* readers = "pasillo record";                     ///< who reads it
+};
 
 /// A list of topic descriptors.
 template <class... Topics>
 struct TopicList {};
 
 /// Every topic, in the order of the table in docs/COMPONENTS.md.
-using AllTopics = TopicList<ScanTopic, ScanFilteredTopic, YawCmdTopic, NavTelemetryTopic,
-                            NavSelectTopic, LaserCmdTopic, LaserStateTopic, FirmwareTelemetryTopic,
-                            LinkStatusTopic, SimStateTopic, SimWorldTopic>;
+using AllTopics =
+    TopicList<ScanTopic, ScanFilteredTopic, YawCmdTopic, NavTelemetryTopic, NavSelectTopic,
+              LaserCmdTopic, LaserStateTopic, FirmwareTelemetryTopic, LinkStatusTopic,
+              SimStateTopic, SimWorldTopic, ParamRequestTopic, ParamReplyTopic, ParamEventsTopic>;
 
 /// One row of the table, for look-ups by name at run time.
 struct TopicInfo {

@@ -53,7 +53,7 @@ TEST(TopicTable, NamesAreUniqueAndFound) {
     EXPECT_EQ(std::string(t.name).rfind("rt/", 0), 0u) << t.name << ": ROS 2 topics start rt/";
   }
   EXPECT_EQ(dds::find_topic("rt/no_such_topic"), nullptr);
-  EXPECT_EQ(dds::kTopics.size(), 11u);
+  EXPECT_EQ(dds::kTopics.size(), 14u);
 }
 
 TEST(TopicTable, EveryProfileIsInQosXml) {
@@ -153,7 +153,7 @@ TEST(TopicTable, OtherDocTablesAgree) {
     }
   }
   closedir(dir);
-  EXPECT_GE(checked, 20);  // COMPONENTS.md's 11 rows and the gateway's and viewer's tables
+  EXPECT_GE(checked, 20);  // COMPONENTS.md's 14 rows and the gateway's and viewer's tables
 }
 
 }  // namespace

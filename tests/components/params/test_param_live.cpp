@@ -1,0 +1,253 @@
+// Parameters changed in flight (docs/PARAMS_LIVE.md): two real pasillo-navigator
+// processes (nav_active, strength 20, owns rt/yaw_cmd; nav_standby, strength 10) steer
+// from scans this test publishes on rt/scan_filtered at 25 Hz; in the middle of it the
+// real `pasillo param set nav_active nd.security_distance_m=... nd.margin_m=...` is
+// accepted, its ParamEvent is on the bus, every scan still got exactly one command from
+// nav_active (each command carries its scan's stamp), the sequence numbers have no gap,
+// and every command came from the same writer (no ownership change); an out-of-range set
+// is refused with the table's reason and exit status 1, an unknown node times out (3).
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <set>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "components/common/dds/topics.hpp"
+#include "tests/kit/child_process.hpp"
+#include "tests/kit/loopback_domain.hpp"
+
+namespace pasillo {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// A corridor 3 m wide with a post 1.2 m ahead: ND avoids it, so the safety distance counts.
+sensor_msgs::msg::LaserScan corridor_scan(uint64_t stamp_ns) {
+  constexpr int kBeams = 681;
+  sensor_msgs::msg::LaserScan scan;
+  scan.header().stamp().sec(static_cast<int32_t>(stamp_ns / 1000000000u));
+  scan.header().stamp().nanosec(static_cast<uint32_t>(stamp_ns % 1000000000u));
+  scan.header().frame_id("laser");
+  const float min = -2.0943951f;
+  const float inc = 4.1887902f / static_cast<float>(kBeams - 1);
+  scan.angle_min(min);
+  scan.angle_increment(inc);
+  scan.angle_max(min + inc * static_cast<float>(kBeams - 1));
+  scan.range_min(0.02f);
+  scan.range_max(5.6f);
+  std::vector<float> ranges(kBeams);
+  for (int i = 0; i < kBeams; ++i) {
+    const float a = min + inc * static_cast<float>(i);
+    const float s = std::fabs(std::sin(a));
+    ranges[static_cast<std::size_t>(i)] = s > 0.3f ? std::fmin(1.5f / s, 5.5f) : 5.5f;
+    if (a > -0.05f && a < 0.12f) ranges[static_cast<std::size_t>(i)] = 1.2f;
+  }
+  scan.ranges(ranges);
+  return scan;
+}
+
+struct Command {
+  uint64_t stamp_ns;
+  uint32_t sequence;
+  std::string source;
+  eprosima::fastrtps::rtps::InstanceHandle_t writer;
+};
+
+uint64_t ns_of(const builtin_interfaces::msg::Time& t) {
+  return uint64_t(uint32_t(t.sec())) * 1000000000u + t.nanosec();
+}
+
+class ParamLive : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    domain_ = std::make_unique<kit::LoopbackDomain>("test-param-live");
+    events_ = domain_->sample<pasillo::msg::ParamEventPubSubType>(dds::ParamEventsTopic::name,
+                                                                  dds::ParamEventsTopic::qos);
+    domain_->node().make_reader<dds::YawCmdTopic>(
+        [this](const pasillo::msg::YawCommand& m, const eprosima::fastdds::dds::SampleInfo& info) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          commands_.push_back(
+              Command{ns_of(m.stamp()), m.sequence_number(), m.source(), info.publication_handle});
+        });
+    scans_ = domain_->node().make_writer<dds::ScanFilteredTopic>();
+    active_ = start({PASILLO_NAVIGATOR, "--id", "nav_active", "--method", "nd", "--strength", "20",
+                     "--active-strength", "1020"});
+    standby_ = start({PASILLO_NAVIGATOR, "--id", "nav_standby", "--method", "nd", "--strength",
+                      "10", "--active-strength", "1010"});
+    ASSERT_TRUE(kit::wait_until([&] { return scans_->matched() >= 2; }, 20.0))
+        << active_->stderr_text() << standby_->stderr_text();
+  }
+  void TearDown() override {
+    stop_scans();
+    for (auto* p : {&active_, &standby_}) {
+      if (*p && (*p)->running()) EXPECT_EQ((*p)->terminate(), 0) << (*p)->stderr_text();
+    }
+    domain_.reset();
+    EXPECT_TRUE(shm_.new_files().empty()) << "Fast DDS files left in /dev/shm";
+  }
+
+  std::unique_ptr<kit::ChildProcess> start(std::vector<std::string> argv) {
+    return std::make_unique<kit::ChildProcess>(std::move(argv), domain_->env());
+  }
+
+  // `pasillo param ARGS...` to completion: exit status, stdout, stderr.
+  struct Run {
+    int status;
+    std::string out;
+    std::string err;
+  };
+  Run param(std::vector<std::string> args) {
+    std::vector<std::string> argv = {PASILLO_CLI, "param"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    kit::ChildProcess cli(argv, domain_->env());
+    const std::optional<int> status = cli.wait_exit(30.0);
+    EXPECT_TRUE(status.has_value()) << "pasillo param did not end";
+    const int code = status && WIFEXITED(*status) ? WEXITSTATUS(*status) : -1;
+    return Run{code, cli.stdout_text(), cli.stderr_text()};
+  }
+
+  // Publishes a scan every 40 ms until stop_scans(); their stamps are kept.
+  void start_scans() {
+    running_ = true;
+    publisher_ = std::thread([this] {
+      uint64_t stamp = uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                    std::chrono::system_clock::now().time_since_epoch())
+                                    .count());
+      auto next = Clock::now();
+      while (running_) {
+        stamp += 40000000u;
+        const sensor_msgs::msg::LaserScan scan = corridor_scan(stamp);
+        if (scans_->write(scan)) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          published_.push_back(stamp);
+        }
+        next += std::chrono::milliseconds(40);
+        std::this_thread::sleep_until(next);
+      }
+    });
+  }
+  void stop_scans() {
+    running_ = false;
+    if (publisher_.joinable()) publisher_.join();
+  }
+  std::size_t published() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return published_.size();
+  }
+
+  kit::ShmGuard shm_;
+  std::unique_ptr<kit::LoopbackDomain> domain_;
+  std::shared_ptr<kit::Sampler<pasillo::msg::ParamEventPubSubType>> events_;
+  dds::Writer<sensor_msgs::msg::LaserScanPubSubType>* scans_ = nullptr;
+  std::unique_ptr<kit::ChildProcess> active_, standby_;
+  std::mutex mutex_;
+  std::vector<Command> commands_;
+  std::vector<uint64_t> published_;
+  std::atomic<bool> running_{false};
+  std::thread publisher_;
+};
+
+TEST_F(ParamLive, SafetyDistanceChangesInFlightWithoutALostCommandOrAnOwnerChange) {
+  // Warm up until nav_active owns rt/yaw_cmd at the test's reader, then count from a
+  // fresh start of the scans.
+  start_scans();
+  ASSERT_TRUE(kit::wait_until(
+      [&] {
+        std::lock_guard<std::mutex> lock(mutex_);
+        return commands_.size() >= 10 && commands_.back().source == "nav_active";
+      },
+      20.0))
+      << active_->stderr_text();
+  stop_scans();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    commands_.clear();
+    published_.clear();
+  }
+  start_scans();
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  const std::size_t before = published();
+
+  const Run set = param({"set", "nav_active", "nd.security_distance_m=0.5", "nd.margin_m=0.15"});
+  EXPECT_EQ(set.status, 0) << set.out << set.err;
+  EXPECT_NE(set.out.find("nav_active: accepted"), std::string::npos) << set.out;
+  EXPECT_NE(set.out.find("nd.security_distance_m: 0.5"), std::string::npos) << set.out;
+  const std::size_t at_change = published();
+
+  // The event is on the bus: who, what, old -> new.
+  ASSERT_TRUE(events_->wait_for(1, 10.0));
+  const pasillo::msg::ParamEvent event = *events_->last();
+  EXPECT_EQ(event.node(), "nav_active");
+  EXPECT_EQ(event.who().rfind("pasillo-param-", 0), 0u) << event.who();
+  ASSERT_EQ(event.changes().size(), 2u);
+  EXPECT_EQ(event.changes()[0].key(), "nd.security_distance_m");
+  EXPECT_EQ(event.changes()[0].old_value(), "0.8");
+  EXPECT_EQ(event.changes()[0].new_value(), "0.5");
+  EXPECT_EQ(event.changes()[1].key(), "nd.margin_m");
+  EXPECT_EQ(event.changes()[1].new_value(), "0.15");
+
+  // Refused: out of range, with the reason on one line, nothing changed.
+  const Run bad = param({"set", "nav_active", "nd.security_distance_m=9", "--timeout", "10"});
+  EXPECT_EQ(bad.status, 1) << bad.out << bad.err;
+  EXPECT_EQ(bad.err,
+            "pasillo: nav_active refused: nd.security_distance_m: must be in [0, 5] m, got '9'\n");
+  const Run get =
+      param({"get", "nav_active", "nd.security_distance_m", "nd.margin_m", "--format", "json"});
+  EXPECT_EQ(get.status, 0) << get.err;
+  EXPECT_EQ(get.out, "{\"nd.security_distance_m\":\"0.5\",\"nd.margin_m\":\"0.15\"}\n");
+  // The standby was not touched.
+  const Run standby = param({"get", "nav_standby", "nd.security_distance_m"});
+  EXPECT_EQ(standby.out, "nd.security_distance_m: 0.8\n");
+
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  stop_scans();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the last commands arrive
+
+  std::lock_guard<std::mutex> lock(mutex_);
+  ASSERT_FALSE(commands_.empty());
+  // Every scan published got exactly one command, from nav_active, through the same writer.
+  std::set<uint64_t> scans(published_.begin(), published_.end());
+  std::set<uint64_t> commanded;
+  std::size_t from_active = 0;
+  for (const Command& c : commands_) {
+    EXPECT_EQ(c.source, "nav_active");
+    EXPECT_EQ(c.writer, commands_.front().writer) << "the rt/yaw_cmd writer changed";
+    if (c.source != "nav_active") continue;
+    ++from_active;
+    EXPECT_TRUE(commanded.insert(c.stamp_ns).second) << "two commands for one scan";
+  }
+  EXPECT_EQ(commanded, scans) << "a scan without its command (or a command without a scan)";
+  for (std::size_t i = 1; i < commands_.size(); ++i) {
+    EXPECT_EQ(commands_[i].sequence, commands_[i - 1].sequence + 1) << "sequence gap at " << i;
+  }
+  // No role or strength change in the navigators' own logs.
+  EXPECT_EQ(active_->stderr_text().find("strength_applied"), std::string::npos);
+  EXPECT_EQ(active_->stderr_text().find("selected"), std::string::npos);
+  EXPECT_NE(active_->stderr_text().find("config_applied"), std::string::npos);
+  std::printf(
+      "[ figures  ] scans %zu (%zu before the set, %zu when it returned), commands from "
+      "nav_active %zu, event changes %zu\n",
+      published_.size(), before, at_change, from_active, event.changes().size());
+}
+
+TEST_F(ParamLive, UnknownNodeTimesOutNamingIt) {
+  const Run run = param({"list", "nav_missing", "--timeout", "1"});
+  EXPECT_EQ(run.status, 3);
+  EXPECT_NE(run.err.find("no reply from node 'nav_missing' in 1 s"), std::string::npos) << run.err;
+  const Run usage = param({"set", "nav_active", "nd.margin_m"});
+  EXPECT_EQ(usage.status, 2);
+  EXPECT_NE(usage.err.find("'nd.margin_m' is not KEY=VALUE"), std::string::npos) << usage.err;
+}
+
+}  // namespace
+}  // namespace pasillo
