@@ -1,6 +1,7 @@
 // FilterNode: one median filter call per received scan (see filter_node.hpp).
 #include "components/filter/filter_node.hpp"
 
+#include "components/common/config/config.hpp"
 #include "components/common/dds/conversions.hpp"
 #include "components/common/dds/topics.hpp"
 
@@ -8,11 +9,27 @@ namespace pasillo {
 namespace filter {
 
 FilterNode::FilterNode(const core::MedianFilterConfig& config, const dds::NodeOptions& options,
-                       std::shared_ptr<spdlog::logger> logger)
+                       std::shared_ptr<spdlog::logger> logger, const std::string& config_file)
     : config_(config), log_(std::move(logger)) {
   ranges_.resize(core::kMaxScanReadings);
   node_ = std::make_unique<dds::Node>(options);
   writer_ = node_->make_writer<dds::ScanFilteredTopic>();
+  params::ParamServerOptions served;
+  served.node = "filter";
+  served.table = &config::kFilterFileParams;
+  served.yaml_file = config_file;
+  params::ParamHooks<core::MedianFilterConfig> hooks;
+  hooks.validate = [](const core::MedianFilterConfig& c) { return c.validate(); };
+  hooks.apply = [this](const core::MedianFilterConfig& next) {
+    std::lock_guard<std::mutex> lock(mutex_);  // on_scan holds it: between two scans
+    config_ = next;
+    log_->info("config_applied half_window={}", config_.half_window);
+  };
+  try {
+    params_ = std::make_unique<params::ParamServer>(*node_, served, config_, hooks, log_);
+  } catch (const dds::DdsError& e) {  // e.g. permissions issued before rt/param_*
+    log_->warn("params_unavailable error={}", e.what());
+  }
   reader_ = node_->make_reader<dds::ScanTopic>(
       [this](const sensor_msgs::msg::LaserScan& msg, const eprosima::fastdds::dds::SampleInfo&) {
         on_scan(msg);

@@ -1,5 +1,6 @@
 // FilterNode: rt/scan -> core::median_filter -> rt/scan_filtered, with the same
-// header, angles, range limits and intensities; counts every rejected scan.
+// header, angles, range limits and intensities; counts every rejected scan. Its
+// parameters (node "filter") are served on rt/param_request, applied between two scans.
 #ifndef PASILLO_COMPONENTS_FILTER_FILTER_NODE_HPP
 #define PASILLO_COMPONENTS_FILTER_FILTER_NODE_HPP
 
@@ -9,9 +10,11 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include "components/common/dds/node.hpp"
+#include "components/common/params/param_server.hpp"
 #include "core/filter/median_filter.hpp"
 #include "sensor_msgs/msg/LaserScanPubSubTypes.h"
 
@@ -30,9 +33,10 @@ struct FilterCounters {
 /// The filter process' node: one reader, one writer, one median filter.
 class FilterNode {
  public:
-  /// Creates the participant and the topics; throws dds::DdsError. config must be valid.
+  /// Creates the participant and the topics; throws dds::DdsError. config must be valid;
+  /// config_file is what `pasillo param set --save` rewrites ("" = none).
   FilterNode(const core::MedianFilterConfig& config, const dds::NodeOptions& options,
-             std::shared_ptr<spdlog::logger> logger);
+             std::shared_ptr<spdlog::logger> logger, const std::string& config_file = "");
   /// Deletes the DDS entities (readers first), then logs the counters.
   ~FilterNode();
   FilterNode(const FilterNode&) = delete;
@@ -57,6 +61,7 @@ class FilterNode {
   std::unique_ptr<dds::Node> node_;
   dds::Writer<sensor_msgs::msg::LaserScanPubSubType>* writer_ = nullptr;
   dds::Reader<sensor_msgs::msg::LaserScanPubSubType>* reader_ = nullptr;
+  std::unique_ptr<params::ParamServer> params_;  // after node_: deleted once node_ is gone
 };
 
 }  // namespace filter

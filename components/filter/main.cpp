@@ -29,6 +29,6 @@ int main(int argc, char** argv) {
   }
   auto log = dds::make_logger("filter");
   return dds::run_until_signal(kName, log, [&] {
-    return std::make_unique<pasillo::filter::FilterNode>(config, options, log);
+    return std::make_unique<pasillo::filter::FilterNode>(config, options, log, config_path);
   });
 }

@@ -209,6 +209,14 @@ TEST(MakeSecurity, IssuesEveryIdentityOfTheTableWithSignedPermissionsThatFollowI
   EXPECT_EQ(who_may(out, "publish", "rt/link_status"), (Names{"gateway"}));
   EXPECT_EQ(who_may(out, "publish", "rt/sim_state"), (Names{"sim"}));
   EXPECT_EQ(who_may(out, "publish", "rt/sim_world"), (Names{"sim"}));
+  // Parameters at run time: only the operator and the viewer may ask (and so set); every
+  // component reads the requests and publishes its replies and change events.
+  const Names components = {"laser", "filter", "navigator", "navigator_ground", "gateway", "sim"};
+  EXPECT_EQ(who_may(out, "publish", "rt/param_request"), (Names{"viewer", "operator"}));
+  EXPECT_EQ(who_may(out, "subscribe", "rt/param_request"), plus(readers_of_all, components));
+  EXPECT_EQ(who_may(out, "publish", "rt/param_reply"), components);
+  EXPECT_EQ(who_may(out, "publish", "rt/param_events"), components);
+  EXPECT_EQ(who_may(out, "subscribe", "rt/param_events"), readers_of_all);
   // Fast DDS statistics (FASTDDS_STATISTICS): everyone may publish them (Fast DDS 2.9 crashes
   // when they are denied), only the observer read them; the observer publishes nothing else.
   const std::string statistics = "_fastdds_statistics_history2history_latency";

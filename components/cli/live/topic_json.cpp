@@ -102,7 +102,6 @@ struct Fields<pasillo::msg::PotentialGrid> {
     v("y_min_m", m.y_min_m());
     v("cell_m", m.cell_m());
     v("values", m.values());
-    v("save", m.save());
   }
 };
 
