@@ -89,7 +89,9 @@ class ParamLive : public ::testing::Test {
   void TearDown() override {
     stop_scans();
     for (auto* p : {&active_, &standby_}) {
-      if (*p && (*p)->running()) EXPECT_EQ((*p)->terminate(), 0) << (*p)->stderr_text();
+      if (*p && (*p)->running()) {
+        EXPECT_EQ((*p)->terminate(), 0) << (*p)->stderr_text();
+      }
     }
     domain_.reset();
     EXPECT_TRUE(shm_.new_files().empty()) << "Fast DDS files left in /dev/shm";
