@@ -159,8 +159,8 @@ class ParamLive : public ::testing::Test {
 };
 
 TEST_F(ParamLive, SafetyDistanceChangesInFlightWithoutALostCommandOrAnOwnerChange) {
-  // Warm up until nav_active owns rt/yaw_cmd at the test's reader, then count from a
-  // fresh start of the scans.
+  // Warm up until nav_active owns rt/yaw_cmd at the test's reader; the scans never stop
+  // (a pause longer than the 300 ms deadline hands ownership to whoever writes first).
   start_scans();
   ASSERT_TRUE(kit::wait_until(
       [&] {
@@ -169,22 +169,16 @@ TEST_F(ParamLive, SafetyDistanceChangesInFlightWithoutALostCommandOrAnOwnerChang
       },
       20.0))
       << active_->stderr_text();
-  stop_scans();
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    commands_.clear();
-    published_.clear();
-  }
-  start_scans();
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  const std::size_t window = published();  // judged from this scan on
   std::this_thread::sleep_for(std::chrono::seconds(2));
-  const std::size_t before = published();
+  const std::size_t before = published() - window;
 
   const Run set = param({"set", "nav_active", "nd.security_distance_m=0.5", "nd.margin_m=0.15"});
   EXPECT_EQ(set.status, 0) << set.out << set.err;
   EXPECT_NE(set.out.find("nav_active: accepted"), std::string::npos) << set.out;
   EXPECT_NE(set.out.find("nd.security_distance_m: 0.5"), std::string::npos) << set.out;
-  const std::size_t at_change = published();
+  const std::size_t at_change = published() - window;
 
   // The event is on the bus: who, what, old -> new.
   ASSERT_TRUE(events_->wait_for(1, 10.0));
@@ -216,21 +210,23 @@ TEST_F(ParamLive, SafetyDistanceChangesInFlightWithoutALostCommandOrAnOwnerChang
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the last commands arrive
 
   std::lock_guard<std::mutex> lock(mutex_);
-  ASSERT_FALSE(commands_.empty());
-  // Every scan published got exactly one command, from nav_active, through the same writer.
-  std::set<uint64_t> scans(published_.begin(), published_.end());
-  std::set<uint64_t> commanded;
-  std::size_t from_active = 0;
+  // Every scan of the window got exactly one command, from nav_active, through one writer.
+  const std::set<uint64_t> scans(published_.begin() + static_cast<std::ptrdiff_t>(window),
+                                 published_.end());
+  std::vector<Command> judged;
   for (const Command& c : commands_) {
+    if (c.stamp_ns >= *scans.begin()) judged.push_back(c);
+  }
+  ASSERT_FALSE(judged.empty());
+  std::set<uint64_t> commanded;
+  for (const Command& c : judged) {
     EXPECT_EQ(c.source, "nav_active");
-    EXPECT_EQ(c.writer, commands_.front().writer) << "the rt/yaw_cmd writer changed";
-    if (c.source != "nav_active") continue;
-    ++from_active;
+    EXPECT_EQ(c.writer, judged.front().writer) << "the rt/yaw_cmd writer changed";
     EXPECT_TRUE(commanded.insert(c.stamp_ns).second) << "two commands for one scan";
   }
   EXPECT_EQ(commanded, scans) << "a scan without its command (or a command without a scan)";
-  for (std::size_t i = 1; i < commands_.size(); ++i) {
-    EXPECT_EQ(commands_[i].sequence, commands_[i - 1].sequence + 1) << "sequence gap at " << i;
+  for (std::size_t i = 1; i < judged.size(); ++i) {
+    EXPECT_EQ(judged[i].sequence, judged[i - 1].sequence + 1) << "sequence gap at " << i;
   }
   // No role or strength change in the navigators' own logs.
   EXPECT_EQ(active_->stderr_text().find("strength_applied"), std::string::npos);
@@ -239,7 +235,7 @@ TEST_F(ParamLive, SafetyDistanceChangesInFlightWithoutALostCommandOrAnOwnerChang
   std::printf(
       "[ figures  ] scans %zu (%zu before the set, %zu when it returned), commands from "
       "nav_active %zu, event changes %zu\n",
-      published_.size(), before, at_change, from_active, event.changes().size());
+      scans.size(), before, at_change, judged.size(), event.changes().size());
 }
 
 TEST_F(ParamLive, UnknownNodeTimesOutNamingIt) {
