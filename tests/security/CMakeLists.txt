@@ -60,3 +60,11 @@ if(TARGET pasillo-navigator)
     PASILLO_NAVIGATOR="$<TARGET_FILE:pasillo-navigator>")
   add_dependencies(test_secure_select pasillo-navigator)
 endif()
+
+if(TARGET pasillo-navigator AND TARGET pasillo)
+  pasillo_add_test(test_secure_params SOURCES test_secure_params.cpp LIBS pasillo_testkit_dds)
+  target_compile_definitions(test_secure_params PRIVATE ${security_defs}
+    PASILLO_CLI="$<TARGET_FILE:pasillo>"
+    PASILLO_NAVIGATOR="$<TARGET_FILE:pasillo-navigator>")
+  add_dependencies(test_secure_params pasillo pasillo-navigator)
+endif()
