@@ -200,6 +200,21 @@ const RoundTrip kRoundTrips[] = {
          "yaw_owner_source":"nav-a","yaw_owner_strength":-1,"deadline_alarm":true,
          "deadline_alarms":4,"deadline_missed_dds":5,"last_command_age_ms":250.5})",
      true},
+    {"rt/param_request",
+     R"({"request_id":18446744073709551615,"client":"pasillo-param-42","node":"nav_a","op":4,
+         "keys":["nd.margin_m","method"],"values":["0.2","nd"],"save":true})",
+     false},
+    {"rt/param_reply",
+     R"({"request_id":7,"client":"pasillo-param-42","node":"nav_a","accepted":false,
+         "reason":"nd.margin_m: must be in [0, 2] m, got '9'",
+         "params":[{"key":"nd.margin_m","type":"float","unit":"m","range":"[0, 2]",
+                    "default_value":"0.1","value":"0.1","doc":"ND margin","read_only":false}]})",
+     false},
+    {"rt/param_events",
+     R"({"stamp":{"sec":1700000000,"nanosec":1},"node":"filter","who":"pasillo-param-42",
+         "request_id":3,"changes":[{"key":"median.half_window","old_value":"2",
+                                    "new_value":"3"}]})",
+     false},
 };
 
 // gtest prints a parameter by its topic.

@@ -13,5 +13,6 @@ pasillo_add_test(test_param_live SOURCES test_param_live.cpp LIBS pasillo::dds p
 target_compile_definitions(test_param_live PRIVATE
   PASILLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PASILLO_CLI="$<TARGET_FILE:pasillo>"
-  PASILLO_NAVIGATOR="$<TARGET_FILE:pasillo-navigator>")
-add_dependencies(test_param_live pasillo pasillo-navigator)
+  PASILLO_NAVIGATOR="$<TARGET_FILE:pasillo-navigator>"
+  PASILLO_FILTER="$<TARGET_FILE:pasillo-filter>")
+add_dependencies(test_param_live pasillo pasillo-navigator pasillo-filter)

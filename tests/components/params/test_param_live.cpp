@@ -14,8 +14,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <mutex>
 #include <set>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <utility>
@@ -245,6 +247,54 @@ TEST_F(ParamLive, UnknownNodeTimesOutNamingIt) {
   const Run usage = param({"set", "nav_active", "nd.margin_m"});
   EXPECT_EQ(usage.status, 2);
   EXPECT_NE(usage.err.find("'nd.margin_m' is not KEY=VALUE"), std::string::npos) << usage.err;
+}
+
+// The filter's one parameter through the real CLI, saved into a copy of the deployed
+// filter.yaml with its comments; out of range refused; load of a dump changes nothing.
+TEST(ParamLiveFilter, HalfWindowSetSavedAndRefused) {
+  kit::ShmGuard shm;
+  const std::string yaml = ::testing::TempDir() + "param-filter-" + std::to_string(::getpid());
+  {
+    std::ifstream in(kit::source_path("deploy/config/filter.yaml"));
+    std::ofstream out(yaml);
+    out << in.rdbuf();
+  }
+  {
+    kit::LoopbackDomain domain("test-param-filter");
+    kit::ChildProcess filter({PASILLO_FILTER, "--config", yaml}, domain.env());
+    auto cli = [&](std::vector<std::string> args) {
+      std::vector<std::string> argv = {PASILLO_CLI, "param"};
+      argv.insert(argv.end(), args.begin(), args.end());
+      kit::ChildProcess run(argv, domain.env());
+      const std::optional<int> status = run.wait_exit(30.0);
+      const int code = status && WIFEXITED(*status) ? WEXITSTATUS(*status) : -1;
+      return std::make_pair(code, run.stdout_text() + run.stderr_text());
+    };
+    auto r = cli({"set", "filter", "median.half_window=3", "--save", "--timeout", "20"});
+    EXPECT_EQ(r.first, 0) << r.second << filter.stderr_text();
+    r = cli({"set", "filter", "median.half_window=16"});
+    EXPECT_EQ(r.first, 1) << r.second;
+    EXPECT_NE(r.second.find("filter refused: median.half_window: must be in 0..15"),
+              std::string::npos)
+        << r.second;
+    r = cli({"dump", "filter"});
+    EXPECT_EQ(r.second, "median:\n  half_window: 3\n");
+    const std::string dump = yaml + ".dump";
+    std::ofstream(dump) << r.second;
+    r = cli({"load", "filter", dump});
+    EXPECT_EQ(r.first, 0) << r.second;
+    std::remove(dump.c_str());
+    EXPECT_EQ(filter.terminate(), 0) << filter.stderr_text();
+  }
+  std::ifstream in(yaml);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(),
+            "# pasillo-filter: median filter of window 2K+1 over neighbouring readings.\n"
+            "median:\n"
+            "  half_window: 3  # K [readings], 0..15; 0 copies the scan\n");
+  std::remove(yaml.c_str());
+  EXPECT_TRUE(shm.new_files().empty());
 }
 
 }  // namespace
