@@ -18,18 +18,18 @@ namespace op = pasillo::msg::ParamRequest_Constants;
 
 }  // namespace
 
-ParamClient::ParamClient(dds::Node& node, std::string client)
-    : client_(client.empty() ? "client-" + std::to_string(::getpid()) : std::move(client)) {
+ParamClient::ParamClient(dds::Node& node, std::string client) : state_(std::make_shared<State>()) {
+  state_->client = client.empty() ? "client-" + std::to_string(::getpid()) : std::move(client);
   writer_ = node.make_writer<dds::ParamRequestTopic>();
   reader_ = node.make_reader<dds::ParamReplyTopic>(
-      [this](const Reply& reply, const eprosima::fastdds::dds::SampleInfo&) {
-        if (reply.client() != client_) return;
+      [state = state_](const Reply& reply, const eprosima::fastdds::dds::SampleInfo&) {
+        if (reply.client() != state->client) return;
         {
-          std::lock_guard<std::mutex> lock(mutex_);
-          if (pending_.erase(reply.request_id()) == 0) return;  // a duplicate, or not ours
-          replies_[reply.request_id()] = reply;
+          std::lock_guard<std::mutex> lock(state->mutex);
+          if (state->pending.erase(reply.request_id()) == 0) return;  // a duplicate, not ours
+          state->replies[reply.request_id()] = reply;
         }
-        cv_.notify_all();
+        state->cv.notify_all();
       });
 }
 
@@ -41,16 +41,16 @@ uint64_t ParamClient::send(const std::string& node_name, uint8_t operation,
                            const std::vector<std::string>& keys,
                            const std::vector<std::string>& values, bool save) {
   pasillo::msg::ParamRequest request;
-  request.client(client_);
+  request.client(state_->client);
   request.node(node_name);
   request.op(operation);
   request.keys(keys);
   request.values(values);
   request.save(save);
   {
-    std::lock_guard<std::mutex> lock(mutex_);
-    request.request_id(++next_id_);
-    pending_[request.request_id()] = request;
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    request.request_id(++state_->next_id);
+    state_->pending[request.request_id()] = request;
   }
   writer_->write(request);
   return request.request_id();
@@ -59,20 +59,20 @@ uint64_t ParamClient::send(const std::string& node_name, uint8_t operation,
 bool ParamClient::resend(uint64_t id) {
   pasillo::msg::ParamRequest request;
   {
-    std::lock_guard<std::mutex> lock(mutex_);
-    const auto it = pending_.find(id);
-    if (it == pending_.end()) return false;
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    const auto it = state_->pending.find(id);
+    if (it == state_->pending.end()) return false;
     request = it->second;
   }
   return writer_->write(request);
 }
 
 std::optional<Reply> ParamClient::reply(uint64_t id) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  const auto it = replies_.find(id);
-  if (it == replies_.end()) return std::nullopt;
+  std::lock_guard<std::mutex> lock(state_->mutex);
+  const auto it = state_->replies.find(id);
+  if (it == state_->replies.end()) return std::nullopt;
   Reply r = it->second;
-  replies_.erase(it);
+  state_->replies.erase(it);
   return r;
 }
 
@@ -88,17 +88,18 @@ std::optional<Reply> ParamClient::call(const std::string& node_name, uint8_t ope
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   const uint64_t id = send(node_name, operation, keys, values, save);
-  std::unique_lock<std::mutex> lock(mutex_);
+  State& s = *state_;
+  std::unique_lock<std::mutex> lock(s.mutex);
   while (true) {
     const auto next = std::min(deadline, Clock::now() + kResend);
-    cv_.wait_until(lock, next, [&] { return replies_.count(id) > 0; });
-    if (replies_.count(id) > 0) {
-      Reply r = replies_[id];
-      replies_.erase(id);
+    s.cv.wait_until(lock, next, [&] { return s.replies.count(id) > 0; });
+    if (s.replies.count(id) > 0) {
+      Reply r = s.replies[id];
+      s.replies.erase(id);
       return r;
     }
     if (Clock::now() >= deadline) {
-      pending_.erase(id);
+      s.pending.erase(id);
       return std::nullopt;
     }
     lock.unlock();

@@ -8,6 +8,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -24,7 +25,8 @@ namespace params {
 /// One request's answer: nullopt from the calls below means no reply in time.
 using Reply = pasillo::msg::ParamReply;
 
-/// A client of every node's ParamServer on one participant.
+/// A client of every node's ParamServer on one participant. Its reply reader lives as
+/// long as the Node; what it fills is shared with it, so the client may go first.
 class ParamClient {
  public:
   /// Makes the request writer and reply reader on node (which must outlive this);
@@ -58,15 +60,19 @@ class ParamClient {
   /// Readers of rt/param_request matched (ParamServers seen, at most one per node).
   int servers_matched() const;
   /// This client's name.
-  const std::string& client() const { return client_; }
+  const std::string& client() const { return state_->client; }
 
  private:
-  std::string client_;
-  mutable std::mutex mutex_;
-  std::condition_variable cv_;
-  uint64_t next_id_ = 0;
-  std::map<uint64_t, pasillo::msg::ParamRequest> pending_;
-  std::map<uint64_t, Reply> replies_;
+  // What the reply reader's callback fills (shared with it: it may outlive this client).
+  struct State {
+    std::string client;
+    std::mutex mutex;
+    std::condition_variable cv;
+    uint64_t next_id = 0;
+    std::map<uint64_t, pasillo::msg::ParamRequest> pending;
+    std::map<uint64_t, Reply> replies;
+  };
+  std::shared_ptr<State> state_;
   dds::Writer<pasillo::msg::ParamRequestPubSubType>* writer_ = nullptr;
   dds::ReaderBase* reader_ = nullptr;
 };

@@ -12,6 +12,7 @@ namespace params {
 namespace {
 
 namespace op = pasillo::msg::ParamRequest_Constants;
+constexpr std::size_t kRememberedClients = 32;  // last replies kept for re-sends
 
 pasillo::msg::ParamDescription to_msg(const ParamInfo& info) {
   pasillo::msg::ParamDescription d;
@@ -71,6 +72,9 @@ pasillo::msg::ParamReply ParamServer::handle(const pasillo::msg::ParamRequest& r
     return last->second;
   }
   pasillo::msg::ParamReply reply = answer(request);
+  // Only in-flight requests are re-sent: a bounded memory of clients is enough (a forgotten
+  // re-send of a set is applied again, which changes nothing).
+  if (last_reply_.size() >= kRememberedClients) last_reply_.clear();
   last_reply_[request.client()] = reply;
   return reply;
 }
@@ -173,7 +177,7 @@ void ParamServer::set(const pasillo::msg::ParamRequest& request, pasillo::msg::P
   } else if (save_asked) {
     log_->info("param_saved file={}", options_.yaml_file);
   }
-  describe(request.keys(), reply);
+  if (!request.keys().empty()) describe(request.keys(), reply);
   reply->accepted(true);
 }
 

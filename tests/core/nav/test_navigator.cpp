@@ -196,5 +196,34 @@ TEST(Navigator, MethodNamesParseAndSwitch) {
   EXPECT_EQ(nav.out->method, Method::kNd);
 }
 
+// Live tuning (pasillo param set): a new configuration counts from the next step, the
+// set-point goes on from the last one (rate limit), and an invalid one changes nothing.
+TEST(Navigator, SetConfigTakesEffectOnTheNextStepKeepingTheSetPoint) {
+  NavigatorConfig c;
+  c.safety_radius_m = 1.0f;
+  Nav nav(Method::kNd, c);
+  const std::vector<float> corridor = test::corridor(2.4).scan(0.0, 0.0, 0.3);
+  EXPECT_FALSE(nav.step(corridor).obstacle_in_safety_radius);
+  NavigatorConfig wider = nav.nav->config();
+  wider.safety_radius_m = 2.5f;
+  wider.yaw.max_rate_rad_s = 1.0f;
+  ASSERT_EQ(nav.nav->set_config(wider), Status::kOk);
+  EXPECT_FLOAT_EQ(nav.nav->config().safety_radius_m, 2.5f);
+  EXPECT_TRUE(nav.step(corridor).obstacle_in_safety_radius);
+  // Rate limited from where it was: one step moves at most 0.1 rad (1 rad/s over 0.1 s).
+  const float before = nav.out->yaw_rad;
+  NavigatorConfig margin = nav.nav->config();
+  margin.nd.margin_m = 0.2f;
+  ASSERT_EQ(nav.nav->set_config(margin), Status::kOk);
+  nav.step(test::corridor(2.4).scan(0.0, 0.0, -0.3));
+  EXPECT_LE(std::fabs(nav.out->yaw_rad - before), 0.1f + 1e-5f);
+  // Refused whole: the combination validate() rejects.
+  NavigatorConfig bad = nav.nav->config();
+  bad.nd.vehicle_diameter_m = 5.0f;
+  bad.nd.margin_m = 2.0f;
+  EXPECT_EQ(nav.nav->set_config(bad), Status::kInvalidArgument);
+  EXPECT_FLOAT_EQ(nav.nav->config().nd.margin_m, 0.2f);
+}
+
 }  // namespace
 }  // namespace pasillo
