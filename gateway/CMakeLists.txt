@@ -16,7 +16,8 @@ pasillo_forbid_dependency(pasillo_gateway_link fastrtps fastcdr pasillo_idl pasi
 
 find_package(CLI11 CONFIG REQUIRED)
 add_library(pasillo_gateway_node STATIC gateway_node.cpp)
-target_link_libraries(pasillo_gateway_node PUBLIC pasillo_gateway_link pasillo_link_conversions pasillo::dds)
+target_link_libraries(pasillo_gateway_node PUBLIC pasillo_gateway_link pasillo_link_conversions pasillo::dds
+  pasillo::params)
 pasillo_target_warnings(pasillo_gateway_node)
 
 add_executable(pasillo-gateway main.cpp)

@@ -62,7 +62,7 @@ int32_t YawWriterStrengths::strength_of(const rtps::InstanceHandle_t& publicatio
 }
 
 GatewayNode::GatewayNode(const GatewayConfig& config, const dds::NodeOptions& options,
-                         std::shared_ptr<spdlog::logger> logger)
+                         std::shared_ptr<spdlog::logger> logger, const std::string& config_file)
     : config_(config), log_(std::move(logger)), start_(std::chrono::steady_clock::now()) {
   wake_fd_ = ::eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
   if (wake_fd_ < 0) throw std::runtime_error("cannot create an eventfd");
@@ -106,6 +106,7 @@ GatewayNode::GatewayNode(const GatewayConfig& config, const dds::NodeOptions& op
   try {
     node_ = std::make_unique<dds::Node>(node_options);
     make_entities();
+    start_param_server(config_file);
   } catch (...) {
     node_.reset();
     ::close(wake_fd_);
@@ -131,6 +132,54 @@ GatewayNode::GatewayNode(const GatewayConfig& config, const dds::NodeOptions& op
     log_->info("signing off");
   }
   thread_ = std::thread([this] { run(); });
+}
+
+void GatewayNode::start_param_server(const std::string& config_file) {
+  // Live: what the node itself reads on the link thread. The rest is the link session's
+  // (built once), the ports' or a QoS' (rt/yaw_cmd's deadline): read only.
+  params::ParamServerOptions options;
+  options.node = "gateway";
+  options.table = &kGatewayParams;
+  options.read_only = {{"transport", ""},
+                       {"serial.", ""},
+                       {"xbee.", "built into the link session at start"},
+                       {"timing.setpoint_period_ms", "built into the link session at start"},
+                       {"timing.heartbeat_period_ms", "built into the link session at start"},
+                       {"timing.deadline_ms", "built into the link session and rt/yaw_cmd's QoS"},
+                       {"timing.status_period_ms", ""},
+                       {"timing.frame_timeout_ms", "built into the link session at start"},
+                       {"signing.", ""}};
+  options.yaml_file = config_file;
+  params::ParamHooks<GatewayConfig> hooks;
+  hooks.validate = [](const GatewayConfig& c) { return c.validate(); };
+  hooks.apply = [this](const GatewayConfig& next) { apply_config(next); };
+  try {
+    params_ = std::make_unique<params::ParamServer>(*node_, options, config_, hooks, log_);
+  } catch (const dds::DdsError& e) {  // e.g. permissions issued before rt/param_*
+    log_->warn("params_unavailable error={}", e.what());
+  }
+}
+
+void GatewayNode::apply_config(const GatewayConfig& next) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  pending_config_ = next;
+  wake();
+  // The link thread takes it at the top of its next loop; it never waits for DDS.
+  config_cv_.wait_for(lock, std::chrono::seconds(2),
+                      [this] { return !pending_config_ || stop_.load(); });
+}
+
+void GatewayNode::take_pending_config() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!pending_config_) return;
+    config_ = *pending_config_;
+    pending_config_.reset();
+  }
+  config_cv_.notify_all();
+  backoff_ms_ = std::min(std::max(backoff_ms_, config_.backoff_min_ms), config_.backoff_max_ms);
+  log_->info("config_applied max_command_age_ms={} backoff_min_ms={} backoff_max_ms={}",
+             config_.max_command_age_ms, config_.backoff_min_ms, config_.backoff_max_ms);
 }
 
 void GatewayNode::make_entities() {
@@ -376,6 +425,7 @@ void GatewayNode::run() {
   uint8_t buf[512];
   while (!stop_.load()) {
     uint32_t now = now_ms();
+    take_pending_config();
     if (!port_.is_open() && static_cast<int32_t>(now - next_open_ms_) >= 0) try_open(now);
     drain_mail(now);
     session_->tick(now, wall_ms());

@@ -12,15 +12,18 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <deque>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 
 #include "components/common/dds/node.hpp"
+#include "components/common/params/param_server.hpp"
 #include "components/common/serial/serial_port.hpp"
 #include "gateway/command_order.hpp"
 #include "gateway/gateway_config.hpp"
@@ -55,8 +58,9 @@ class YawWriterStrengths : public eprosima::fastdds::dds::DomainParticipantListe
 class GatewayNode {
  public:
   /// Creates the DDS entities and starts the link thread; throws dds::DdsError.
+  /// config_file: what `pasillo param set --save` rewrites ("" = none).
   GatewayNode(const GatewayConfig& config, const dds::NodeOptions& options,
-              std::shared_ptr<spdlog::logger> logger);
+              std::shared_ptr<spdlog::logger> logger, const std::string& config_file = "");
   /// Sends a last neutral set-point, stops the link thread, then the DDS entities.
   ~GatewayNode();
   GatewayNode(const GatewayNode&) = delete;
@@ -88,6 +92,9 @@ class GatewayNode {
   void log_rejections();
   void publish_status(uint32_t now_ms);
   void keep_signing_state();
+  void start_param_server(const std::string& config_file);
+  void apply_config(const GatewayConfig& next);  // DDS thread: hands it to run()
+  void take_pending_config();                    // link thread: the clean point
   uint32_t now_ms() const;
 
   GatewayConfig config_;
@@ -105,6 +112,8 @@ class GatewayNode {
   std::atomic<uint32_t> laser_rejected_{0};
   std::atomic<bool> stop_{false};
   int wake_fd_ = -1;
+  std::optional<GatewayConfig> pending_config_;  // under mutex_: a live change for run()
+  std::condition_variable config_cv_;            // run() took pending_config_
 
   // Link thread only.
   serial::SerialPort port_;
@@ -136,6 +145,7 @@ class GatewayNode {
   dds::Writer<pasillo::msg::NavTelemetryPubSubType>* nav_writer_ = nullptr;
   dds::Writer<pasillo::msg::LinkStatusPubSubType>* status_writer_ = nullptr;
   std::thread thread_;
+  std::unique_ptr<params::ParamServer> params_;  // deleted after node_ (its reader calls it)
 };
 
 }  // namespace gateway

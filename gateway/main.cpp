@@ -84,6 +84,6 @@ int main(int argc, char** argv) {
 
   auto log = pasillo::dds::make_logger("gateway");
   return pasillo::dds::run_until_signal(kName, log, [&] {
-    return std::make_unique<pasillo::gateway::GatewayNode>(config, node, log);
+    return std::make_unique<pasillo::gateway::GatewayNode>(config, node, log, config_path);
   });
 }

@@ -129,23 +129,26 @@ struct ParamRequestTopic : TopicOf<pasillo::msg::ParamRequestPubSubType> {
   static constexpr const char* type_name = "pasillo/msg/ParamRequest";  ///< ROS type name
   static constexpr const char* qos = "command";            ///< data_writer/data_reader profile
   static constexpr const char* writers = "pasillo param";  ///< who writes it
-  static constexpr const char* readers = "pasillo-navigator, pasillo-filter";  ///< who reads it
+  static constexpr const char* readers =
+      "pasillo-navigator, pasillo-filter, pasillo-gateway";  ///< who reads it
 };
 /// rt/param_reply: a node's answer to a parameter request (accepted, or why not).
 struct ParamReplyTopic : TopicOf<pasillo::msg::ParamReplyPubSubType> {
   static constexpr const char* name = "rt/param_reply";               ///< DDS topic name
   static constexpr const char* type_name = "pasillo/msg/ParamReply";  ///< ROS type name
   static constexpr const char* qos = "command";  ///< data_writer/data_reader profile
-  static constexpr const char* writers = "pasillo-navigator, pasillo-filter";  ///< who writes it
-  static constexpr const char* readers = "pasillo param";                      ///< who reads it
+  static constexpr const char* writers =
+      "pasillo-navigator, pasillo-filter, pasillo-gateway";  ///< who writes it
+  static constexpr const char* readers = "pasillo param";    ///< who reads it
 };
 /// rt/param_events: every accepted parameter change once applied; transient local, last 10.
 struct ParamEventsTopic : TopicOf<pasillo::msg::ParamEventPubSubType> {
   static constexpr const char* name = "rt/param_events";              ///< DDS topic name
   static constexpr const char* type_name = "pasillo/msg/ParamEvent";  ///< ROS type name
   static constexpr const char* qos = "events";  ///< data_writer/data_reader profile
-  static constexpr const char* writers = "pasillo-navigator, pasillo-filter";  ///< who writes it
-  static constexpr const char* readers = "pasillo record";                     ///< who reads it
+  static constexpr const char* writers =
+      "pasillo-navigator, pasillo-filter, pasillo-gateway";  ///< who writes it
+  static constexpr const char* readers = "pasillo record";   ///< who reads it
 };
 
 /// A list of topic descriptors.

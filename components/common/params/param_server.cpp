@@ -200,10 +200,12 @@ void ParamServer::publish_event(const pasillo::msg::ParamRequest& request,
 
 bool ParamServer::save(std::string* error) {
   // Every key the file has gets its running value; a key it lacks is added only when
-  // its running value is not the default (the file stays as short as it was).
+  // its running value is not the default (the file stays as short as it was). Read-only
+  // keys are left as written (their running value may be a command-line override).
   std::vector<YamlValue> values;
   for (const ParamInfo& info : describe_all(*options_.table, running_->data(), defaults_->data())) {
     if (info.type == "text") continue;  // the loader's own keys: left as written
+    if (read_only_rule(options_.read_only, info.key) != nullptr) continue;
     values.push_back(YamlValue{info.key, info.value, info.value != info.default_value});
   }
   return save_yaml_values(options_.yaml_file, values, error);

@@ -14,5 +14,6 @@ target_compile_definitions(test_param_live PRIVATE
   PASILLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PASILLO_CLI="$<TARGET_FILE:pasillo>"
   PASILLO_NAVIGATOR="$<TARGET_FILE:pasillo-navigator>"
-  PASILLO_FILTER="$<TARGET_FILE:pasillo-filter>")
-add_dependencies(test_param_live pasillo pasillo-navigator pasillo-filter)
+  PASILLO_FILTER="$<TARGET_FILE:pasillo-filter>"
+  PASILLO_GATEWAY="$<TARGET_FILE:pasillo-gateway>")
+add_dependencies(test_param_live pasillo pasillo-navigator pasillo-filter pasillo-gateway)

@@ -297,5 +297,54 @@ TEST(ParamLiveFilter, HalfWindowSetSavedAndRefused) {
   EXPECT_TRUE(shm.new_files().empty());
 }
 
+// The gateway (its device absent: it keeps retrying): the keys its link thread reads change
+// and are saved into a copy of gateway.yaml with the comments; the link session's are read
+// only, with the reason.
+TEST(ParamLiveGateway, LinkThreadKeysChangeTheSessionsAreReadOnly) {
+  kit::ShmGuard shm;
+  const std::string yaml = ::testing::TempDir() + "param-gateway-" + std::to_string(::getpid());
+  std::string deployed;
+  {
+    std::ifstream in(kit::source_path("deploy/config/gateway.yaml"));
+    std::stringstream text;
+    text << in.rdbuf();
+    deployed = text.str();
+    std::ofstream(yaml) << deployed;
+  }
+  {
+    kit::LoopbackDomain domain("test-param-gateway");
+    kit::ChildProcess gateway({PASILLO_GATEWAY, "--config", yaml, "--port", yaml + ".absent"},
+                              domain.env());
+    auto cli = [&](std::vector<std::string> args) {
+      std::vector<std::string> argv = {PASILLO_CLI, "param"};
+      argv.insert(argv.end(), args.begin(), args.end());
+      kit::ChildProcess run(argv, domain.env());
+      const std::optional<int> status = run.wait_exit(30.0);
+      const int code = status && WIFEXITED(*status) ? WEXITSTATUS(*status) : -1;
+      return std::make_pair(code, run.stdout_text() + run.stderr_text());
+    };
+    auto r = cli({"set", "gateway", "timing.max_command_age_ms=500",
+                  "reconnect.backoff_max_ms=2000", "--save", "--timeout", "20"});
+    EXPECT_EQ(r.first, 0) << r.second << gateway.stderr_text();
+    r = cli({"set", "gateway", "timing.deadline_ms=400"});
+    EXPECT_EQ(r.first, 1) << r.second;
+    EXPECT_NE(r.second.find("gateway refused: timing.deadline_ms: read only"), std::string::npos)
+        << r.second;
+    EXPECT_EQ(gateway.terminate(), 0) << gateway.stderr_text();
+    EXPECT_NE(gateway.stderr_text().find("config_applied max_command_age_ms=500"),
+              std::string::npos)
+        << gateway.stderr_text();
+  }
+  std::ifstream in(yaml);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string expected = deployed;
+  expected.replace(expected.find("max_command_age_ms: 300"), 23, "max_command_age_ms: 500");
+  expected.replace(expected.find("backoff_max_ms: 5000 "), 21, "backoff_max_ms: 2000 ");
+  EXPECT_EQ(text.str(), expected);
+  std::remove(yaml.c_str());
+  EXPECT_TRUE(shm.new_files().empty());
+}
+
 }  // namespace
 }  // namespace pasillo
