@@ -7,7 +7,7 @@ pasillo_target_warnings(pasillo_laser_session)
 
 find_package(CLI11 CONFIG REQUIRED)
 add_library(pasillo_laser_node STATIC laser_node.cpp)
-target_link_libraries(pasillo_laser_node PUBLIC pasillo_laser_session pasillo::dds)
+target_link_libraries(pasillo_laser_node PUBLIC pasillo_laser_session pasillo::dds pasillo::params)
 pasillo_target_warnings(pasillo_laser_node)
 
 add_executable(pasillo-laser main.cpp)

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "components/common/config/config.hpp"
 #include "components/common/dds/conversions.hpp"
 #include "components/common/dds/topics.hpp"
 #include "components/common/serial/serial_port.hpp"
@@ -38,6 +39,7 @@ LaserNode::LaserNode(const LaserOptions& options, const core::scip::SessionConfi
       [this](const pasillo::msg::LaserCommand& msg, const eprosima::fastdds::dds::SampleInfo&) {
         on_command(msg);
       });
+  start_param_server();
   if (session_config_.autostart) {
     commands_.push_back(cmd::INIT);
     commands_.push_back(cmd::START);
@@ -46,6 +48,23 @@ LaserNode::LaserNode(const LaserOptions& options, const core::scip::SessionConfi
   log_->info("started device={} baud={} autostart={} domain={}", options_.device,
              session_config_.baud, session_config_.autostart, node_->domain_id());
   thread_ = std::thread([this] { run(); });
+}
+
+void LaserNode::start_param_server() {
+  // Listed, described and read live; not set: the session is negotiated with the sensor
+  // at init (scan request, rates, timeouts), so a change needs a restart with --config.
+  params::ParamServerOptions served;
+  served.node = "laser";
+  served.table = &config::kLaserSettingsParams;
+  served.read_only = {{"session.", "the SCIP session is set up at init (restart with --config)"}};
+  params::ParamHooks<config::LaserSettings> hooks;
+  hooks.apply = [](const config::LaserSettings&) {};  // never called: every key is read only
+  try {
+    params_ = std::make_unique<params::ParamServer>(
+        *node_, served, config::LaserSettings{session_config_, options_.frame_id}, hooks, log_);
+  } catch (const dds::DdsError& e) {  // e.g. permissions issued before rt/param_*
+    log_->warn("params_unavailable error={}", e.what());
+  }
 }
 
 LaserNode::~LaserNode() {

@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "components/common/dds/node.hpp"
+#include "components/common/params/param_server.hpp"
 #include "components/laser/scip_session.hpp"
 #include "components/laser/serial_link.hpp"
 #include "core/link/messages.hpp"
@@ -62,6 +63,7 @@ class LaserNode {
 
  private:
   void run();
+  void start_param_server();
   bool initialise(std::string* error);
   core::link::LaserStateCode session_state() const;
   void drop_session();
@@ -95,6 +97,7 @@ class LaserNode {
   dds::Writer<pasillo::msg::LaserStatePubSubType>* state_writer_ = nullptr;
   dds::Reader<pasillo::msg::LaserCommandPubSubType>* command_reader_ = nullptr;
   std::thread thread_;
+  std::unique_ptr<params::ParamServer> params_;  // deleted after node_ (its reader calls it)
 };
 
 }  // namespace laser

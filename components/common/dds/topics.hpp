@@ -130,7 +130,7 @@ struct ParamRequestTopic : TopicOf<pasillo::msg::ParamRequestPubSubType> {
   static constexpr const char* qos = "command";            ///< data_writer/data_reader profile
   static constexpr const char* writers = "pasillo param";  ///< who writes it
   static constexpr const char* readers =
-      "pasillo-navigator, pasillo-filter, pasillo-gateway";  ///< who reads it
+      "pasillo-laser, pasillo-filter, pasillo-navigator, pasillo-gateway";  ///< who reads it
 };
 /// rt/param_reply: a node's answer to a parameter request (accepted, or why not).
 struct ParamReplyTopic : TopicOf<pasillo::msg::ParamReplyPubSubType> {
@@ -138,8 +138,8 @@ struct ParamReplyTopic : TopicOf<pasillo::msg::ParamReplyPubSubType> {
   static constexpr const char* type_name = "pasillo/msg/ParamReply";  ///< ROS type name
   static constexpr const char* qos = "command";  ///< data_writer/data_reader profile
   static constexpr const char* writers =
-      "pasillo-navigator, pasillo-filter, pasillo-gateway";  ///< who writes it
-  static constexpr const char* readers = "pasillo param";    ///< who reads it
+      "pasillo-laser, pasillo-filter, pasillo-navigator, pasillo-gateway";  ///< who writes it
+  static constexpr const char* readers = "pasillo param";                   ///< who reads it
 };
 /// rt/param_events: every accepted parameter change once applied; transient local, last 10.
 struct ParamEventsTopic : TopicOf<pasillo::msg::ParamEventPubSubType> {
@@ -147,8 +147,8 @@ struct ParamEventsTopic : TopicOf<pasillo::msg::ParamEventPubSubType> {
   static constexpr const char* type_name = "pasillo/msg/ParamEvent";  ///< ROS type name
   static constexpr const char* qos = "events";  ///< data_writer/data_reader profile
   static constexpr const char* writers =
-      "pasillo-navigator, pasillo-filter, pasillo-gateway";  ///< who writes it
-  static constexpr const char* readers = "pasillo record";   ///< who reads it
+      "pasillo-laser, pasillo-filter, pasillo-navigator, pasillo-gateway";  ///< who writes it
+  static constexpr const char* readers = "pasillo record";                  ///< who reads it
 };
 
 /// A list of topic descriptors.

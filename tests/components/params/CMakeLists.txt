@@ -15,5 +15,7 @@ target_compile_definitions(test_param_live PRIVATE
   PASILLO_CLI="$<TARGET_FILE:pasillo>"
   PASILLO_NAVIGATOR="$<TARGET_FILE:pasillo-navigator>"
   PASILLO_FILTER="$<TARGET_FILE:pasillo-filter>"
-  PASILLO_GATEWAY="$<TARGET_FILE:pasillo-gateway>")
-add_dependencies(test_param_live pasillo pasillo-navigator pasillo-filter pasillo-gateway)
+  PASILLO_GATEWAY="$<TARGET_FILE:pasillo-gateway>"
+  PASILLO_LASER="$<TARGET_FILE:pasillo-laser>")
+add_dependencies(test_param_live pasillo pasillo-navigator pasillo-filter pasillo-gateway
+  pasillo-laser)

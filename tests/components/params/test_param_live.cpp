@@ -346,5 +346,34 @@ TEST(ParamLiveGateway, LinkThreadKeysChangeTheSessionsAreReadOnly) {
   EXPECT_TRUE(shm.new_files().empty());
 }
 
+// The laser serves its table read only: the running values, a change refused with why.
+TEST(ParamLiveLaser, ListsItsSessionAndRefusesChanges) {
+  kit::ShmGuard shm;
+  {
+    kit::LoopbackDomain domain("test-param-laser");
+    kit::ChildProcess laser({PASILLO_LASER, "--port", ::testing::TempDir() + "param-laser-absent",
+                             "--wait-for-commands", "--baud", "19200"},
+                            domain.env());
+    auto cli = [&](std::vector<std::string> args) {
+      std::vector<std::string> argv = {PASILLO_CLI, "param"};
+      argv.insert(argv.end(), args.begin(), args.end());
+      kit::ChildProcess run(argv, domain.env());
+      const std::optional<int> status = run.wait_exit(30.0);
+      const int code = status && WIFEXITED(*status) ? WEXITSTATUS(*status) : -1;
+      return std::make_pair(code, run.stdout_text() + run.stderr_text());
+    };
+    auto r = cli({"get", "laser", "session.baud", "session.autostart", "--timeout", "20"});
+    EXPECT_EQ(r.first, 0) << r.second << laser.stderr_text();
+    EXPECT_EQ(r.second, "session.baud: 19200\nsession.autostart: false\n");
+    r = cli({"set", "laser", "session.baud=115200"});
+    EXPECT_EQ(r.first, 1) << r.second;
+    EXPECT_NE(r.second.find("laser refused: session.baud: read only: the SCIP session is set up"),
+              std::string::npos)
+        << r.second;
+    EXPECT_EQ(laser.terminate(), 0) << laser.stderr_text();
+  }
+  EXPECT_TRUE(shm.new_files().empty());
+}
+
 }  // namespace
 }  // namespace pasillo
