@@ -17,6 +17,9 @@
 #include "pasillo/msg/LinkStatus.h"
 #include "pasillo/msg/NavTelemetry.h"
 #include "pasillo/msg/NavigatorSelect.h"
+#include "pasillo/msg/ParamEvent.h"
+#include "pasillo/msg/ParamReply.h"
+#include "pasillo/msg/ParamRequest.h"
 #include "pasillo/msg/SimState.h"
 #include "pasillo/msg/SimWorld.h"
 #include "pasillo/msg/YawCommand.h"
@@ -66,6 +69,12 @@ nlohmann::ordered_json to_json(const pasillo::msg::SimWorld& msg, NonFinite non_
 /// diagnostic_msgs/msg/DiagnosticArray as a JSON object.
 nlohmann::ordered_json to_json(const diagnostic_msgs::msg::DiagnosticArray& msg,
                                NonFinite non_finite);
+/// pasillo/msg/ParamRequest as a JSON object.
+nlohmann::ordered_json to_json(const pasillo::msg::ParamRequest& msg, NonFinite non_finite);
+/// pasillo/msg/ParamReply as a JSON object.
+nlohmann::ordered_json to_json(const pasillo::msg::ParamReply& msg, NonFinite non_finite);
+/// pasillo/msg/ParamEvent as a JSON object.
+nlohmann::ordered_json to_json(const pasillo::msg::ParamEvent& msg, NonFinite non_finite);
 
 /// Sets the fields of msg present in json (others keep their values); throws
 /// JsonFieldError on an unknown field, a wrong type or an out-of-range number.
@@ -90,6 +99,12 @@ void from_json(const nlohmann::json& json, pasillo::msg::SimState* msg);
 void from_json(const nlohmann::json& json, pasillo::msg::SimWorld* msg);
 /// As above, for diagnostic_msgs/msg/DiagnosticArray.
 void from_json(const nlohmann::json& json, diagnostic_msgs::msg::DiagnosticArray* msg);
+/// As above, for pasillo/msg/ParamRequest.
+void from_json(const nlohmann::json& json, pasillo::msg::ParamRequest* msg);
+/// As above, for pasillo/msg/ParamReply.
+void from_json(const nlohmann::json& json, pasillo::msg::ParamReply* msg);
+/// As above, for pasillo/msg/ParamEvent.
+void from_json(const nlohmann::json& json, pasillo::msg::ParamEvent* msg);
 
 }  // namespace cli
 }  // namespace pasillo

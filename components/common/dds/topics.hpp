@@ -18,6 +18,9 @@
 #include "pasillo/msg/LinkStatusPubSubTypes.h"
 #include "pasillo/msg/NavTelemetryPubSubTypes.h"
 #include "pasillo/msg/NavigatorSelectPubSubTypes.h"
+#include "pasillo/msg/ParamEventPubSubTypes.h"
+#include "pasillo/msg/ParamReplyPubSubTypes.h"
+#include "pasillo/msg/ParamRequestPubSubTypes.h"
 #include "pasillo/msg/SimStatePubSubTypes.h"
 #include "pasillo/msg/SimWorldPubSubTypes.h"
 #include "pasillo/msg/YawCommandPubSubTypes.h"
@@ -121,6 +124,33 @@ struct SimWorldTopic : TopicOf<pasillo::msg::SimWorldPubSubType> {
   static constexpr const char* writers = "pasillo-sim";     ///< who writes it
   static constexpr const char* readers = "pasillo-viewer";  ///< who reads it
 };
+/// rt/param_request: list, describe, get or set one node's parameters (docs/PARAMS_LIVE.md).
+struct ParamRequestTopic : TopicOf<pasillo::msg::ParamRequestPubSubType> {
+  static constexpr const char* name = "rt/param_request";               ///< DDS topic name
+  static constexpr const char* type_name = "pasillo/msg/ParamRequest";  ///< ROS type name
+  static constexpr const char* qos = "command";            ///< data_writer/data_reader profile
+  static constexpr const char* writers = "pasillo param";  ///< who writes it
+  static constexpr const char* readers =
+      "pasillo-laser, pasillo-filter, pasillo-navigator, pasillo-gateway";  ///< who reads it
+};
+/// rt/param_reply: a node's answer to a parameter request (accepted, or why not).
+struct ParamReplyTopic : TopicOf<pasillo::msg::ParamReplyPubSubType> {
+  static constexpr const char* name = "rt/param_reply";               ///< DDS topic name
+  static constexpr const char* type_name = "pasillo/msg/ParamReply";  ///< ROS type name
+  static constexpr const char* qos = "command";  ///< data_writer/data_reader profile
+  static constexpr const char* writers =
+      "pasillo-laser, pasillo-filter, pasillo-navigator, pasillo-gateway";  ///< who writes it
+  static constexpr const char* readers = "pasillo param";                   ///< who reads it
+};
+/// rt/param_events: every accepted parameter change once applied; transient local, last 10.
+struct ParamEventsTopic : TopicOf<pasillo::msg::ParamEventPubSubType> {
+  static constexpr const char* name = "rt/param_events";              ///< DDS topic name
+  static constexpr const char* type_name = "pasillo/msg/ParamEvent";  ///< ROS type name
+  static constexpr const char* qos = "events";  ///< data_writer/data_reader profile
+  static constexpr const char* writers =
+      "pasillo-laser, pasillo-filter, pasillo-navigator, pasillo-gateway";  ///< who writes it
+  static constexpr const char* readers = "pasillo record";                  ///< who reads it
+};
 
 /// rt/diagnostics: every component's health (ROS 2 diagnostics), 1 Hz and on each level change.
 struct DiagnosticsTopic : TopicOf<diagnostic_msgs::msg::DiagnosticArrayPubSubType> {
@@ -139,7 +169,8 @@ struct TopicList {};
 /// Every topic, in the order of the table in docs/COMPONENTS.md.
 using AllTopics = TopicList<ScanTopic, ScanFilteredTopic, YawCmdTopic, NavTelemetryTopic,
                             NavSelectTopic, LaserCmdTopic, LaserStateTopic, FirmwareTelemetryTopic,
-                            LinkStatusTopic, SimStateTopic, SimWorldTopic, DiagnosticsTopic>;
+                            LinkStatusTopic, SimStateTopic, SimWorldTopic, DiagnosticsTopic,
+                            ParamRequestTopic, ParamReplyTopic, ParamEventsTopic>;
 
 /// One row of the table, for look-ups by name at run time.
 struct TopicInfo {

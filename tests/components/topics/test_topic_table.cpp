@@ -153,7 +153,7 @@ TEST(TopicTable, OtherDocTablesAgree) {
     }
   }
   closedir(dir);
-  EXPECT_GE(checked, 20);  // COMPONENTS.md's 11 rows and the gateway's and viewer's tables
+  EXPECT_GE(checked, 20);  // COMPONENTS.md's 14 rows and the gateway's and viewer's tables
 }
 
 }  // namespace
