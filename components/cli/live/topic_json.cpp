@@ -299,371 +299,374 @@ struct Fields<diagnostic_msgs::msg::KeyValue> {
   static void visit(M& m, V& v) {
     v("key", m.key());
     v("value", m.value());
-    struct Fields<pasillo::msg::ParamRequest> {
-      template <class M, class V>
-      static void visit(M& m, V& v) {
-        v("request_id", m.request_id());
-        v("client", m.client());
-        v("node", m.node());
-        v("op", m.op());
-        v("keys", m.keys());
-        v("values", m.values());
-        v("save", m.save());
+  }
+};
+
+template <>
+struct Fields<diagnostic_msgs::msg::DiagnosticStatus> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("level", m.level());
+    v("name", m.name());
+    v("message", m.message());
+    v("hardware_id", m.hardware_id());
+    v("values", m.values());
+  }
+};
+
+template <>
+struct Fields<diagnostic_msgs::msg::DiagnosticArray> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("header", m.header());
+    v("status", m.status());
+  }
+};
+
+template <>
+struct Fields<pasillo::msg::ParamRequest> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("request_id", m.request_id());
+    v("client", m.client());
+    v("node", m.node());
+    v("op", m.op());
+    v("keys", m.keys());
+    v("values", m.values());
+    v("save", m.save());
+  }
+};
+
+template <>
+struct Fields<pasillo::msg::ParamDescription> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("key", m.key());
+    v("type", m.type());
+    v("unit", m.unit());
+    v("range", m.range());
+    v("default_value", m.default_value());
+    v("value", m.value());
+    v("doc", m.doc());
+    v("read_only", m.read_only());
+  }
+};
+
+template <>
+struct Fields<pasillo::msg::ParamReply> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("request_id", m.request_id());
+    v("client", m.client());
+    v("node", m.node());
+    v("accepted", m.accepted());
+    v("reason", m.reason());
+    v("params", m.params());
+  }
+};
+
+template <>
+struct Fields<pasillo::msg::ParamChange> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("key", m.key());
+    v("old_value", m.old_value());
+    v("new_value", m.new_value());
+  }
+};
+
+template <>
+struct Fields<pasillo::msg::ParamEvent> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("stamp", m.stamp());
+    v("node", m.node());
+    v("who", m.who());
+    v("request_id", m.request_id());
+    v("changes", m.changes());
+  }
+};
+
+template <class T>
+struct IsVector : std::false_type {};
+template <class E>
+struct IsVector<std::vector<E>> : std::true_type {};
+
+// The double whose shortest decimal form is the float's, so that 0.1f prints as 0.1.
+double float_as_double(float value) {
+  char buf[32];
+  const std::to_chars_result end = std::to_chars(buf, buf + sizeof(buf), value);
+  double out = static_cast<double>(value);
+  std::from_chars(buf, end.ptr, out);
+  return out;
+}
+
+template <class T>
+ordered_json write_value(const T& value, NonFinite non_finite);
+
+// Writes every field of a struct into a JSON object.
+class ToJson {
+ public:
+  ToJson(ordered_json* object, NonFinite non_finite) : object_(object), non_finite_(non_finite) {}
+  template <class T>
+  void operator()(const char* name, const T& field) {
+    (*object_)[name] = write_value(field, non_finite_);
+  }
+
+ private:
+  ordered_json* object_;
+  NonFinite non_finite_;
+};
+
+template <class T>
+ordered_json write_value(const T& value, NonFinite non_finite) {
+  if constexpr (std::is_same_v<T, bool>) {
+    return ordered_json(value);
+  } else if constexpr (std::is_floating_point_v<T>) {
+    if (std::isfinite(value)) {
+      if constexpr (std::is_same_v<T, float>) return ordered_json(float_as_double(value));
+      return ordered_json(static_cast<double>(value));
+    }
+    if (non_finite == NonFinite::kNull) return ordered_json(nullptr);
+    if (std::isnan(value)) return ordered_json("nan");
+    return ordered_json(value > 0 ? "inf" : "-inf");
+  } else if constexpr (std::is_integral_v<T> && std::is_signed_v<T>) {
+    return ordered_json(static_cast<int64_t>(value));
+  } else if constexpr (std::is_integral_v<T>) {
+    return ordered_json(static_cast<uint64_t>(value));
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    return ordered_json(value);
+  } else if constexpr (IsVector<T>::value) {
+    ordered_json array = ordered_json::array();
+    for (const auto& element : value) array.push_back(write_value(element, non_finite));
+    return array;
+  } else {
+    ordered_json object = ordered_json::object();
+    ToJson visitor(&object, non_finite);
+    Fields<T>::visit(value, visitor);
+    return object;
+  }
+}
+
+[[noreturn]] void fail(const std::string& path, const std::string& what, const json& got) {
+  std::string shown = got.dump();
+  if (shown.size() > 40) shown = shown.substr(0, 37) + "...";
+  throw JsonFieldError("field '" + path + "': " + what + ", got " + got.type_name() + " " + shown);
+}
+
+std::string join(const std::string& path, const std::string& name) {
+  return path.empty() ? name : path + "." + name;
+}
+
+template <class T>
+void read_value(const json& j, const std::string& path, T* out);
+
+// Reads the fields of a struct from a JSON object: present fields are set, missing ones
+// kept, unknown ones rejected.
+class FromJson {
+ public:
+  FromJson(const json& object, std::string path) : object_(object), path_(std::move(path)) {}
+  template <class T>
+  void operator()(const char* name, T& field) {
+    known_.emplace_back(name);
+    const auto it = object_.find(name);
+    if (it != object_.end()) read_value(*it, join(path_, name), &field);
+  }
+  void reject_unknown() const {
+    for (auto it = object_.begin(); it != object_.end(); ++it) {
+      bool found = false;
+      for (const std::string& k : known_) found = found || k == it.key();
+      if (found) continue;
+      std::string list;
+      for (const std::string& k : known_) list += (list.empty() ? "" : ", ") + k;
+      throw JsonFieldError("unknown field '" + join(path_, it.key()) + "' (fields here: " + list +
+                           ")");
+    }
+  }
+
+ private:
+  const json& object_;
+  std::string path_;
+  std::vector<std::string> known_;
+};
+
+template <class T>
+void read_integer(const json& j, const std::string& path, T* out) {
+  const std::string range = "an integer in " + std::to_string(std::numeric_limits<T>::min()) +
+                            ".." + std::to_string(std::numeric_limits<T>::max());
+  if (j.is_number_unsigned()) {
+    const uint64_t v = j.get<uint64_t>();
+    if (v > static_cast<uint64_t>(std::numeric_limits<T>::max()))
+      fail(path, "expected " + range, j);
+    *out = static_cast<T>(v);
+  } else if (j.is_number_integer()) {
+    const int64_t v = j.get<int64_t>();
+    if (v < static_cast<int64_t>(std::numeric_limits<T>::min()) ||
+        (v > 0 &&
+         static_cast<uint64_t>(v) > static_cast<uint64_t>(std::numeric_limits<T>::max()))) {
+      fail(path, "expected " + range, j);
+    }
+    *out = static_cast<T>(v);
+  } else {
+    fail(path, "expected " + range, j);
+  }
+}
+
+template <class T>
+void read_float(const json& j, const std::string& path, T* out) {
+  constexpr const char* kExpected = "expected a number, null (NaN), \"nan\", \"inf\" or \"-inf\"";
+  if (j.is_null()) {
+    *out = std::numeric_limits<T>::quiet_NaN();
+  } else if (j.is_number()) {
+    const double v = j.get<double>();
+    if (std::fabs(v) > static_cast<double>(std::numeric_limits<T>::max())) {
+      fail(path, std::is_same_v<T, float> ? "out of range of a 32-bit float" : "out of range", j);
+    }
+    *out = static_cast<T>(v);
+  } else if (j.is_string()) {
+    const std::string& s = j.get_ref<const std::string&>();
+    if (s == "nan") {
+      *out = std::numeric_limits<T>::quiet_NaN();
+    } else if (s == "inf" || s == "+inf") {
+      *out = std::numeric_limits<T>::infinity();
+    } else if (s == "-inf") {
+      *out = -std::numeric_limits<T>::infinity();
+    } else {
+      fail(path, kExpected, j);
+    }
+  } else {
+    fail(path, kExpected, j);
+  }
+}
+
+template <class T>
+void read_value(const json& j, const std::string& path, T* out) {
+  if constexpr (std::is_same_v<T, bool>) {
+    if (!j.is_boolean()) fail(path, "expected true or false", j);
+    *out = j.get<bool>();
+  } else if constexpr (std::is_floating_point_v<T>) {
+    read_float(j, path, out);
+  } else if constexpr (std::is_integral_v<T>) {
+    read_integer(j, path, out);
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    if (!j.is_string()) fail(path, "expected a string", j);
+    *out = j.get<std::string>();
+  } else if constexpr (IsVector<T>::value) {
+    if (!j.is_array()) fail(path, "expected an array", j);
+    out->assign(j.size(), typename T::value_type{});
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      read_value(j[i], path + "[" + std::to_string(i) + "]", &(*out)[i]);
+    }
+  } else {
+    if (!j.is_object()) {
+      if (path.empty()) {
+        throw JsonFieldError(std::string("the message must be a JSON object, got ") +
+                             j.type_name());
       }
-    };
+      fail(path, "expected an object", j);
+    }
+    FromJson visitor(j, path);
+    Fields<T>::visit(*out, visitor);
+    visitor.reject_unknown();
+  }
+}
 
-    template <>
-    struct Fields<pasillo::msg::ParamDescription> {
-      template <class M, class V>
-      static void visit(M& m, V& v) {
-        v("key", m.key());
-        v("type", m.type());
-        v("unit", m.unit());
-        v("range", m.range());
-        v("default_value", m.default_value());
-        v("value", m.value());
-        v("doc", m.doc());
-        v("read_only", m.read_only());
-      }
-    };
+}  // namespace
 
-    template <>
-    struct Fields<diagnostic_msgs::msg::DiagnosticStatus> {
-      template <class M, class V>
-      static void visit(M& m, V& v) {
-        v("level", m.level());
-        v("name", m.name());
-        v("message", m.message());
-        v("hardware_id", m.hardware_id());
-        v("values", m.values());
-        struct Fields<pasillo::msg::ParamReply> {
-          template <class M, class V>
-          static void visit(M& m, V& v) {
-            v("request_id", m.request_id());
-            v("client", m.client());
-            v("node", m.node());
-            v("accepted", m.accepted());
-            v("reason", m.reason());
-            v("params", m.params());
-          }
-        };
+json parse_json_text(const std::string& text) {
+  try {
+    return json::parse(text);
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e400
+    throw JsonFieldError(e.what());
+  }
+}
 
-        template <>
-        struct Fields<diagnostic_msgs::msg::DiagnosticArray> {
-          template <class M, class V>
-          static void visit(M& m, V& v) {
-            v("header", m.header());
-            v("status", m.status());
-            struct Fields<pasillo::msg::ParamChange> {
-              template <class M, class V>
-              static void visit(M& m, V& v) {
-                v("key", m.key());
-                v("old_value", m.old_value());
-                v("new_value", m.new_value());
-              }
-            };
+ordered_json to_json(const sensor_msgs::msg::LaserScan& msg, NonFinite non_finite) {
+  return write_value(msg, non_finite);
+}
+ordered_json to_json(const pasillo::msg::YawCommand& msg, NonFinite non_finite) {
+  return write_value(msg, non_finite);
+}
+ordered_json to_json(const pasillo::msg::NavTelemetry& msg, NonFinite non_finite) {
+  return write_value(msg, non_finite);
+}
+ordered_json to_json(const pasillo::msg::NavigatorSelect& msg, NonFinite non_finite) {
+  return write_value(msg, non_finite);
+}
+ordered_json to_json(const pasillo::msg::LaserCommand& msg, NonFinite non_finite) {
+  return write_value(msg, non_finite);
+}
+ordered_json to_json(const pasillo::msg::LaserState& msg, NonFinite non_finite) {
+  return write_value(msg, non_finite);
+}
 
-            template <>
-            struct Fields<pasillo::msg::ParamEvent> {
-              template <class M, class V>
-              static void visit(M& m, V& v) {
-                v("stamp", m.stamp());
-                v("node", m.node());
-                v("who", m.who());
-                v("request_id", m.request_id());
-                v("changes", m.changes());
-              }
-            };
+ordered_json to_json(const pasillo::msg::FirmwareTelemetry& msg, NonFinite non_finite) {
+  return write_value(msg, non_finite);
+}
+ordered_json to_json(const pasillo::msg::LinkStatus& msg, NonFinite non_finite) {
+  return write_value(msg, non_finite);
+}
+ordered_json to_json(const pasillo::msg::SimState& msg, NonFinite non_finite) {
+  return write_value(msg, non_finite);
+}
+ordered_json to_json(const pasillo::msg::SimWorld& msg, NonFinite non_finite) {
+  return write_value(msg, non_finite);
+}
+ordered_json to_json(const diagnostic_msgs::msg::DiagnosticArray& msg, NonFinite non_finite) {
+  return write_value(msg, non_finite);
+}
+ordered_json to_json(const pasillo::msg::ParamRequest& msg, NonFinite non_finite) {
+  return write_value(msg, non_finite);
+}
+ordered_json to_json(const pasillo::msg::ParamReply& msg, NonFinite non_finite) {
+  return write_value(msg, non_finite);
+}
+ordered_json to_json(const pasillo::msg::ParamEvent& msg, NonFinite non_finite) {
+  return write_value(msg, non_finite);
+}
 
-            template <class T>
-            struct IsVector : std::false_type {};
-            template <class E>
-            struct IsVector<std::vector<E>> : std::true_type {};
+void from_json(const json& value, sensor_msgs::msg::LaserScan* msg) {
+  read_value(value, "", msg);
+}
+void from_json(const json& value, pasillo::msg::YawCommand* msg) {
+  read_value(value, "", msg);
+}
+void from_json(const json& value, pasillo::msg::NavTelemetry* msg) {
+  read_value(value, "", msg);
+}
+void from_json(const json& value, pasillo::msg::NavigatorSelect* msg) {
+  read_value(value, "", msg);
+}
+void from_json(const json& value, pasillo::msg::LaserCommand* msg) {
+  read_value(value, "", msg);
+}
+void from_json(const json& value, pasillo::msg::LaserState* msg) {
+  read_value(value, "", msg);
+}
+void from_json(const json& value, pasillo::msg::FirmwareTelemetry* msg) {
+  read_value(value, "", msg);
+}
+void from_json(const json& value, pasillo::msg::LinkStatus* msg) {
+  read_value(value, "", msg);
+}
+void from_json(const json& value, pasillo::msg::SimState* msg) {
+  read_value(value, "", msg);
+}
+void from_json(const json& value, pasillo::msg::SimWorld* msg) {
+  read_value(value, "", msg);
+}
+void from_json(const json& value, diagnostic_msgs::msg::DiagnosticArray* msg) {
+  read_value(value, "", msg);
+}
+void from_json(const json& value, pasillo::msg::ParamRequest* msg) {
+  read_value(value, "", msg);
+}
+void from_json(const json& value, pasillo::msg::ParamReply* msg) {
+  read_value(value, "", msg);
+}
+void from_json(const json& value, pasillo::msg::ParamEvent* msg) {
+  read_value(value, "", msg);
+}
 
-            // The double whose shortest decimal form is the float's, so that 0.1f prints as 0.1.
-            double float_as_double(float value) {
-              char buf[32];
-              const std::to_chars_result end = std::to_chars(buf, buf + sizeof(buf), value);
-              double out = static_cast<double>(value);
-              std::from_chars(buf, end.ptr, out);
-              return out;
-            }
-
-            template <class T>
-            ordered_json write_value(const T& value, NonFinite non_finite);
-
-            // Writes every field of a struct into a JSON object.
-            class ToJson {
-             public:
-              ToJson(ordered_json* object, NonFinite non_finite)
-                  : object_(object), non_finite_(non_finite) {}
-              template <class T>
-              void operator()(const char* name, const T& field) {
-                (*object_)[name] = write_value(field, non_finite_);
-              }
-
-             private:
-              ordered_json* object_;
-              NonFinite non_finite_;
-            };
-
-            template <class T>
-            ordered_json write_value(const T& value, NonFinite non_finite) {
-              if constexpr (std::is_same_v<T, bool>) {
-                return ordered_json(value);
-              } else if constexpr (std::is_floating_point_v<T>) {
-                if (std::isfinite(value)) {
-                  if constexpr (std::is_same_v<T, float>)
-                    return ordered_json(float_as_double(value));
-                  return ordered_json(static_cast<double>(value));
-                }
-                if (non_finite == NonFinite::kNull) return ordered_json(nullptr);
-                if (std::isnan(value)) return ordered_json("nan");
-                return ordered_json(value > 0 ? "inf" : "-inf");
-              } else if constexpr (std::is_integral_v<T> && std::is_signed_v<T>) {
-                return ordered_json(static_cast<int64_t>(value));
-              } else if constexpr (std::is_integral_v<T>) {
-                return ordered_json(static_cast<uint64_t>(value));
-              } else if constexpr (std::is_same_v<T, std::string>) {
-                return ordered_json(value);
-              } else if constexpr (IsVector<T>::value) {
-                ordered_json array = ordered_json::array();
-                for (const auto& element : value) array.push_back(write_value(element, non_finite));
-                return array;
-              } else {
-                ordered_json object = ordered_json::object();
-                ToJson visitor(&object, non_finite);
-                Fields<T>::visit(value, visitor);
-                return object;
-              }
-            }
-
-            [[noreturn]] void fail(const std::string& path, const std::string& what,
-                                   const json& got) {
-              std::string shown = got.dump();
-              if (shown.size() > 40) shown = shown.substr(0, 37) + "...";
-              throw JsonFieldError("field '" + path + "': " + what + ", got " + got.type_name() +
-                                   " " + shown);
-            }
-
-            std::string join(const std::string& path, const std::string& name) {
-              return path.empty() ? name : path + "." + name;
-            }
-
-            template <class T>
-            void read_value(const json& j, const std::string& path, T* out);
-
-            // Reads the fields of a struct from a JSON object: present fields are set, missing ones
-            // kept, unknown ones rejected.
-            class FromJson {
-             public:
-              FromJson(const json& object, std::string path)
-                  : object_(object), path_(std::move(path)) {}
-              template <class T>
-              void operator()(const char* name, T& field) {
-                known_.emplace_back(name);
-                const auto it = object_.find(name);
-                if (it != object_.end()) read_value(*it, join(path_, name), &field);
-              }
-              void reject_unknown() const {
-                for (auto it = object_.begin(); it != object_.end(); ++it) {
-                  bool found = false;
-                  for (const std::string& k : known_) found = found || k == it.key();
-                  if (found) continue;
-                  std::string list;
-                  for (const std::string& k : known_) list += (list.empty() ? "" : ", ") + k;
-                  throw JsonFieldError("unknown field '" + join(path_, it.key()) +
-                                       "' (fields here: " + list + ")");
-                }
-              }
-
-             private:
-              const json& object_;
-              std::string path_;
-              std::vector<std::string> known_;
-            };
-
-            template <class T>
-            void read_integer(const json& j, const std::string& path, T* out) {
-              const std::string range = "an integer in " +
-                                        std::to_string(std::numeric_limits<T>::min()) + ".." +
-                                        std::to_string(std::numeric_limits<T>::max());
-              if (j.is_number_unsigned()) {
-                const uint64_t v = j.get<uint64_t>();
-                if (v > static_cast<uint64_t>(std::numeric_limits<T>::max()))
-                  fail(path, "expected " + range, j);
-                *out = static_cast<T>(v);
-              } else if (j.is_number_integer()) {
-                const int64_t v = j.get<int64_t>();
-                if (v < static_cast<int64_t>(std::numeric_limits<T>::min()) ||
-                    (v > 0 && static_cast<uint64_t>(v) >
-                                  static_cast<uint64_t>(std::numeric_limits<T>::max()))) {
-                  fail(path, "expected " + range, j);
-                }
-                *out = static_cast<T>(v);
-              } else {
-                fail(path, "expected " + range, j);
-              }
-            }
-
-            template <class T>
-            void read_float(const json& j, const std::string& path, T* out) {
-              constexpr const char* kExpected =
-                  "expected a number, null (NaN), \"nan\", \"inf\" or \"-inf\"";
-              if (j.is_null()) {
-                *out = std::numeric_limits<T>::quiet_NaN();
-              } else if (j.is_number()) {
-                const double v = j.get<double>();
-                if (std::fabs(v) > static_cast<double>(std::numeric_limits<T>::max())) {
-                  fail(path,
-                       std::is_same_v<T, float> ? "out of range of a 32-bit float" : "out of range",
-                       j);
-                }
-                *out = static_cast<T>(v);
-              } else if (j.is_string()) {
-                const std::string& s = j.get_ref<const std::string&>();
-                if (s == "nan") {
-                  *out = std::numeric_limits<T>::quiet_NaN();
-                } else if (s == "inf" || s == "+inf") {
-                  *out = std::numeric_limits<T>::infinity();
-                } else if (s == "-inf") {
-                  *out = -std::numeric_limits<T>::infinity();
-                } else {
-                  fail(path, kExpected, j);
-                }
-              } else {
-                fail(path, kExpected, j);
-              }
-            }
-
-            template <class T>
-            void read_value(const json& j, const std::string& path, T* out) {
-              if constexpr (std::is_same_v<T, bool>) {
-                if (!j.is_boolean()) fail(path, "expected true or false", j);
-                *out = j.get<bool>();
-              } else if constexpr (std::is_floating_point_v<T>) {
-                read_float(j, path, out);
-              } else if constexpr (std::is_integral_v<T>) {
-                read_integer(j, path, out);
-              } else if constexpr (std::is_same_v<T, std::string>) {
-                if (!j.is_string()) fail(path, "expected a string", j);
-                *out = j.get<std::string>();
-              } else if constexpr (IsVector<T>::value) {
-                if (!j.is_array()) fail(path, "expected an array", j);
-                out->assign(j.size(), typename T::value_type{});
-                for (std::size_t i = 0; i < j.size(); ++i) {
-                  read_value(j[i], path + "[" + std::to_string(i) + "]", &(*out)[i]);
-                }
-              } else {
-                if (!j.is_object()) {
-                  if (path.empty()) {
-                    throw JsonFieldError(std::string("the message must be a JSON object, got ") +
-                                         j.type_name());
-                  }
-                  fail(path, "expected an object", j);
-                }
-                FromJson visitor(j, path);
-                Fields<T>::visit(*out, visitor);
-                visitor.reject_unknown();
-              }
-            }
-
-          }  // namespace
-
-          json parse_json_text(const std::string& text) {
-            try {
-              return json::parse(text);
-            } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e400
-              throw JsonFieldError(e.what());
-            }
-          }
-
-          ordered_json to_json(const sensor_msgs::msg::LaserScan& msg, NonFinite non_finite) {
-            return write_value(msg, non_finite);
-          }
-          ordered_json to_json(const pasillo::msg::YawCommand& msg, NonFinite non_finite) {
-            return write_value(msg, non_finite);
-          }
-          ordered_json to_json(const pasillo::msg::NavTelemetry& msg, NonFinite non_finite) {
-            return write_value(msg, non_finite);
-          }
-          ordered_json to_json(const pasillo::msg::NavigatorSelect& msg, NonFinite non_finite) {
-            return write_value(msg, non_finite);
-          }
-          ordered_json to_json(const pasillo::msg::LaserCommand& msg, NonFinite non_finite) {
-            return write_value(msg, non_finite);
-          }
-          ordered_json to_json(const pasillo::msg::LaserState& msg, NonFinite non_finite) {
-            return write_value(msg, non_finite);
-          }
-
-          ordered_json to_json(const pasillo::msg::FirmwareTelemetry& msg, NonFinite non_finite) {
-            return write_value(msg, non_finite);
-          }
-          ordered_json to_json(const pasillo::msg::LinkStatus& msg, NonFinite non_finite) {
-            return write_value(msg, non_finite);
-          }
-          ordered_json to_json(const pasillo::msg::SimState& msg, NonFinite non_finite) {
-            return write_value(msg, non_finite);
-          }
-          ordered_json to_json(const pasillo::msg::SimWorld& msg, NonFinite non_finite) {
-            return write_value(msg, non_finite);
-          }
-          ordered_json to_json(const diagnostic_msgs::msg::DiagnosticArray& msg,
-                               NonFinite non_finite) {
-            return write_value(msg, non_finite);
-          }
-
-          ordered_json to_json(const pasillo::msg::ParamRequest& msg, NonFinite non_finite) {
-            return write_value(msg, non_finite);
-          }
-          ordered_json to_json(const pasillo::msg::ParamReply& msg, NonFinite non_finite) {
-            return write_value(msg, non_finite);
-          }
-          ordered_json to_json(const pasillo::msg::ParamEvent& msg, NonFinite non_finite) {
-            return write_value(msg, non_finite);
-          }
-
-          void from_json(const json& value, sensor_msgs::msg::LaserScan* msg) {
-            read_value(value, "", msg);
-          }
-          void from_json(const json& value, pasillo::msg::YawCommand* msg) {
-            read_value(value, "", msg);
-          }
-          void from_json(const json& value, pasillo::msg::NavTelemetry* msg) {
-            read_value(value, "", msg);
-          }
-          void from_json(const json& value, pasillo::msg::NavigatorSelect* msg) {
-            read_value(value, "", msg);
-          }
-          void from_json(const json& value, pasillo::msg::LaserCommand* msg) {
-            read_value(value, "", msg);
-          }
-          void from_json(const json& value, pasillo::msg::LaserState* msg) {
-            read_value(value, "", msg);
-          }
-          void from_json(const json& value, pasillo::msg::FirmwareTelemetry* msg) {
-            read_value(value, "", msg);
-          }
-          void from_json(const json& value, pasillo::msg::LinkStatus* msg) {
-            read_value(value, "", msg);
-          }
-          void from_json(const json& value, pasillo::msg::SimState* msg) {
-            read_value(value, "", msg);
-          }
-          void from_json(const json& value, pasillo::msg::SimWorld* msg) {
-            read_value(value, "", msg);
-          }
-          void from_json(const json& value, diagnostic_msgs::msg::DiagnosticArray* msg) {
-            void from_json(const json& value, pasillo::msg::ParamRequest* msg) {
-              read_value(value, "", msg);
-            }
-            void from_json(const json& value, pasillo::msg::ParamReply* msg) {
-              read_value(value, "", msg);
-            }
-            void from_json(const json& value, pasillo::msg::ParamEvent* msg) {
-              read_value(value, "", msg);
-            }
-
-          }  // namespace cli
-        }    // namespace pasillo
+}  // namespace cli
+}  // namespace pasillo

@@ -69,7 +69,7 @@ TEST_F(ParamServerTest, ListsAndGetsTheRunningValues) {
   ASSERT_TRUE(list);
   EXPECT_TRUE(list->accepted());
   EXPECT_EQ(list->node(), "nav_a");
-  EXPECT_EQ(list->params().size(), 30u);  // every leaf of kNavigatorParams
+  EXPECT_EQ(list->params().size(), 37u);  // every leaf of kNavigatorParams
   EXPECT_EQ(list->params()[0].key(), "method");
   EXPECT_TRUE(list->params()[0].read_only());
   const auto get = client_->get("nav_a", {"nd.security_distance_m", "safety_radius_m"}, 10.0);
