@@ -10,6 +10,11 @@ set(PASILLO_IDL_FILES
   builtin_interfaces/msg/Time.idl
   std_msgs/msg/Header.idl
   sensor_msgs/msg/LaserScan.idl
+  geometry_msgs/msg/Vector3.idl
+  geometry_msgs/msg/Quaternion.idl
+  geometry_msgs/msg/Transform.idl
+  geometry_msgs/msg/TransformStamped.idl
+  tf2_msgs/msg/TFMessage.idl
   pasillo/msg/Point2.idl
   pasillo/msg/YawCommand.idl
   pasillo/msg/NavGap.idl
@@ -61,11 +66,12 @@ foreach(rel ${PASILLO_IDL_FILES})
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${rel})
   file(MAKE_DIRECTORY ${out_dir} ${scratch})
   # fastddsgen also writes every included type beside the requested one, so it
-  # runs in a scratch folder of its own and only this type's files are kept.
+  # runs in a scratch folder of its own and only this type's files are kept. -cs:
+  # identifiers are case sensitive, as in ROS (TransformStamped's `Transform transform`).
   add_custom_command(
     OUTPUT ${outputs}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${scratch} ${out_dir}
-    COMMAND ${PASILLO_FASTDDSGEN} -replace -typeros2 -I ${CMAKE_CURRENT_SOURCE_DIR}
+    COMMAND ${PASILLO_FASTDDSGEN} -replace -cs -typeros2 -I ${CMAKE_CURRENT_SOURCE_DIR}
             -t ${scratch} -d ${scratch} ${CMAKE_CURRENT_SOURCE_DIR}/${rel}
     COMMAND ${CMAKE_COMMAND} -E copy ${scratch}/${name}.h ${scratch}/${name}.cxx
             ${scratch}/${name}PubSubTypes.h ${scratch}/${name}PubSubTypes.cxx ${out_dir}
@@ -103,3 +109,22 @@ add_custom_command(
   VERBATIM)
 add_library(pasillo_msg_definitions STATIC ${PASILLO_MSG_CPP})
 target_include_directories(pasillo_msg_definitions PUBLIC ${PROJECT_SOURCE_DIR})
+
+# The ROS 2 interface package of pasillo's own types (scripts/ros2_package.py, docs/ROS2.md):
+# build/idl/ros2/pasillo/{package.xml,CMakeLists.txt,msg/*.msg}, installed to
+# share/pasillo/ros2/pasillo for colcon on a ROS 2 machine.
+set(PASILLO_ROS2_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/ros2/pasillo)
+set(PASILLO_ROS2_PACKAGE_STAMP ${CMAKE_CURRENT_BINARY_DIR}/ros2/pasillo.stamp)
+add_custom_command(
+  OUTPUT ${PASILLO_ROS2_PACKAGE_STAMP}
+  COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/ros2_package.py
+          --idl-root ${CMAKE_CURRENT_SOURCE_DIR} --out ${PASILLO_ROS2_PACKAGE_DIR}
+          --version ${PROJECT_VERSION} ${PASILLO_IDL_FILES}
+  COMMAND ${CMAKE_COMMAND} -E touch ${PASILLO_ROS2_PACKAGE_STAMP}
+  DEPENDS ${PROJECT_SOURCE_DIR}/scripts/ros2_package.py ${PROJECT_SOURCE_DIR}/scripts/idl_to_msg.py
+          ${PASILLO_IDL_PATHS}
+  COMMENT "ros2_package: the ROS 2 package of pasillo's types from idl/"
+  VERBATIM)
+add_custom_target(pasillo_ros2_package ALL DEPENDS ${PASILLO_ROS2_PACKAGE_STAMP})
+set(PASILLO_ROS2_PACKAGE_DIR ${PASILLO_ROS2_PACKAGE_DIR} PARENT_SCOPE)
+install(DIRECTORY ${PASILLO_ROS2_PACKAGE_DIR} DESTINATION share/pasillo/ros2)

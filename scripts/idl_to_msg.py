@@ -3,7 +3,8 @@
 
 Reads the IDL subset of idl/ (modules, @annotations, structs of fields,
 `module <Type>_Constants { const T NAME = V; }`, sequence<T>, sequence<T, N>,
-string<N>, arrays `T name[N]`, // comments) and writes:
+string<N>, arrays `T name[N]`, `@default (value=V)` on the line before a field (the
+.msg default), // comments) and writes:
 
   --msg-dir DIR   DIR/<pkg>/msg/<Type>.msg, one per struct (a ROS package's msg/);
   --cpp FILE      a C++ source defining pasillo::dds::msg_definitions(): per ROS type
@@ -67,6 +68,13 @@ def msg_type(idl_type, struct):
     raise IdlError(f"type '{idl_type}' has no .msg form")
 
 
+def msg_default(value):
+    """The .msg spelling of an IDL default: 0.0 -> 0, 1.0 -> 1 (as ROS's own .msg files)."""
+    if re.fullmatch(r"-?\d+\.0+", value):
+        return value.split(".")[0]
+    return value
+
+
 def field_line(code, struct):
     """`T name;` / `sequence<T[, N]> name;` / `T name[N];` -> '.msg type name'."""
     m = re.fullmatch(r"sequence\s*<\s*(.+?)\s*(?:,\s*(\d+)\s*)?>\s+(\w+)\s*;", code)
@@ -90,7 +98,7 @@ def parse(path, rel):
     modules = []    # open module names
     current = None  # Struct being read
     constants_of = None
-    pending_comment = ""
+    default = None  # the value of an `@default (value=V)` line, for the next field
     with open(path, encoding="utf-8") as f:
         for number, raw in enumerate(f, 1):
             where = f"{rel}:{number}"
@@ -99,6 +107,10 @@ def parse(path, rel):
                 if not code:
                     if current is not None and comment and current.lines:
                         current.lines.append(f"# {comment}")
+                    continue
+                m = re.fullmatch(r"@default\s*\(\s*value\s*=\s*(.+?)\s*\)", code)
+                if m and current is not None:
+                    default = msg_default(m.group(1))
                     continue
                 if code.startswith("#") or code.startswith("@"):
                     continue
@@ -131,6 +143,9 @@ def parse(path, rel):
                     continue
                 if current is not None:
                     line = field_line(code, current)
+                    if default is not None:
+                        line += f" {default}"
+                        default = None
                     current.lines.append(line + (f"  # {comment}" if comment else ""))
                     continue
                 raise IdlError(f"cannot read '{code}'")

@@ -34,6 +34,7 @@ LaserNode::LaserNode(const LaserOptions& options, const core::scip::SessionConfi
   node_ = std::make_unique<dds::Node>(node_options);
   scan_writer_ = node_->make_writer<dds::ScanTopic>();
   state_writer_ = node_->make_writer<dds::LaserStateTopic>();
+  tf_static_writer_ = node_->make_writer<dds::TfStaticTopic>();
   command_reader_ = node_->make_reader<dds::LaserCmdTopic>(
       [this](const pasillo::msg::LaserCommand& msg, const eprosima::fastdds::dds::SampleInfo&) {
         on_command(msg);
@@ -43,6 +44,7 @@ LaserNode::LaserNode(const LaserOptions& options, const core::scip::SessionConfi
     commands_.push_back(cmd::START);
   }
   publish_state("");
+  publish_mount();
   log_->info("started device={} baud={} autostart={} domain={}", options_.device,
              session_config_.baud, session_config_.autostart, node_->domain_id());
   thread_ = std::thread([this] { run(); });
@@ -159,6 +161,19 @@ void LaserNode::publish_scan(const ScanSample& sample) {
   scan_msg_.time_increment(sample.geometry.time_increment_s);
   scan_msg_.scan_time(sample.geometry.scan_time_s);
   if (scan_writer_->write(scan_msg_)) ++published_;
+}
+
+void LaserNode::publish_mount() {
+  // Once: transient local keeps it for readers that join later (rviz2, Foxglove, a recorder).
+  const config::LaserMount& m = options_.mount;
+  tf2_msgs::msg::TFMessage msg;
+  msg.transforms().push_back(
+      dds::to_transform_stamped(options_.parent_frame_id, options_.frame_id, {m.x_m, m.y_m, m.z_m},
+                                {m.roll_rad, m.pitch_rad, m.yaw_rad}, dds::now_time()));
+  if (!tf_static_writer_->write(msg)) log_->warn("tf_static_write_failed");
+  log_->info("tf_static parent={} child={} xyz=({}, {}, {}) rpy=({}, {}, {})",
+             options_.parent_frame_id, options_.frame_id, m.x_m, m.y_m, m.z_m, m.roll_rad,
+             m.pitch_rad, m.yaw_rad);
 }
 
 // Period of the rt/laser_state samples between state changes.

@@ -1,7 +1,7 @@
 // LaserNode: the URG-04LX driver process' node. A driver thread drives a
 // ScipSession through INIT, START and STOP, publishes rt/scan and
-// rt/laser_state, obeys rt/laser_cmd, and reconnects with back-off after a
-// device loss or repeated bad frames. The state it reports (uninitialised ->
+// rt/laser_state (and the mount once on rt/tf_static), obeys rt/laser_cmd, and reconnects with
+// back-off after a device loss or repeated bad frames. The state it reports (uninitialised ->
 // stopped -> sending) is core::scip::Session's: the node keeps no state
 // machine of its own; without a session (device closed) it is uninitialised.
 #ifndef PASILLO_COMPONENTS_LASER_LASER_NODE_HPP
@@ -19,6 +19,7 @@
 #include <string>
 #include <thread>
 
+#include "components/common/config/config.hpp"
 #include "components/common/dds/node.hpp"
 #include "components/laser/scip_session.hpp"
 #include "components/laser/serial_link.hpp"
@@ -26,16 +27,19 @@
 #include "pasillo/msg/LaserCommandPubSubTypes.h"
 #include "pasillo/msg/LaserStatePubSubTypes.h"
 #include "sensor_msgs/msg/LaserScanPubSubTypes.h"
+#include "tf2_msgs/msg/TFMessagePubSubTypes.h"
 
 namespace pasillo {
 namespace laser {
 
 /// Driver settings beyond the SCIP session's.
 struct LaserOptions {
-  std::string device;              ///< serial device (or the emulator's pty link)
-  std::string frame_id = "laser";  ///< LaserScan.header.frame_id
-  double backoff_min_s = 0.2;      ///< first reconnect delay [s]
-  double backoff_max_s = 5.0;      ///< longest reconnect delay [s]
+  std::string device;                         ///< serial device (or the emulator's pty link)
+  std::string frame_id = "laser";             ///< LaserScan.header.frame_id
+  std::string parent_frame_id = "base_link";  ///< rt/tf_static: the mount's parent frame
+  config::LaserMount mount;                   ///< rt/tf_static: parent -> frame_id
+  double backoff_min_s = 0.2;                 ///< first reconnect delay [s]
+  double backoff_max_s = 5.0;                 ///< longest reconnect delay [s]
 };
 
 /// What the driver has done [counts].
@@ -67,6 +71,7 @@ class LaserNode {
   void drop_session();
   void report(const std::string& error);
   void publish_state(const std::string& error);
+  void publish_mount();
   void publish_scan(const ScanSample& sample);
   void on_command(const pasillo::msg::LaserCommand& msg);
   bool wait_or_stop(double seconds);
@@ -93,6 +98,7 @@ class LaserNode {
   std::unique_ptr<dds::Node> node_;
   dds::Writer<sensor_msgs::msg::LaserScanPubSubType>* scan_writer_ = nullptr;
   dds::Writer<pasillo::msg::LaserStatePubSubType>* state_writer_ = nullptr;
+  dds::Writer<tf2_msgs::msg::TFMessagePubSubType>* tf_static_writer_ = nullptr;
   dds::Reader<pasillo::msg::LaserCommandPubSubType>* command_reader_ = nullptr;
   std::thread thread_;
 };

@@ -1,5 +1,6 @@
 // pasillo-laser: the Hokuyo URG-04LX driver. SCIP 2.0 over a serial device,
-// rt/scan (sensor_msgs/LaserScan) and rt/laser_state out, rt/laser_cmd in,
+// rt/scan (sensor_msgs/LaserScan), rt/laser_state and, once, the mount on rt/tf_static
+// (tf2_msgs/TFMessage, from the config file's mount:) out, rt/laser_cmd in,
 // until SIGINT/SIGTERM. Exit status: 0 after a signal, 2 for a bad option or
 // profile, 1 otherwise.
 #include <algorithm>
@@ -54,6 +55,8 @@ int main(int argc, char** argv) {
       if (app.count("--cluster") != 0) session.cluster = cli.cluster;
       if (app.count("--three-char") != 0) session.three_char = cli.three_char;
       if (app.count("--frame-id") == 0) options.frame_id = file.frame_id;
+      options.parent_frame_id = file.parent_frame_id;
+      options.mount = file.mount;
     } catch (const pasillo::config::ConfigError& e) {
       return usage_error(e.what(), false);
     }
@@ -69,7 +72,8 @@ int main(int argc, char** argv) {
   session.autostart = !wait_for_commands;
   // The options end where the file's keys do: one check, the laser table's
   // ("session.start_step" -> --start-step, "frame_id" -> --frame-id).
-  pasillo::config::LaserSettings settings{session, options.frame_id};
+  pasillo::config::LaserSettings settings{session, options.frame_id, options.parent_frame_id,
+                                          options.mount};
   const pasillo::core::ConfigCheck check =
       pasillo::core::params_check(pasillo::config::kLaserSettingsParams, &settings);
   if (!check.is_ok()) {

@@ -15,3 +15,11 @@ session:
   max_consecutive_errors: 5   # [frames] rejected frames in a row while sending: session lost
   autostart: false            # the owner sends init and start at boot
 frame_id: laser               # LaserScan.header.frame_id
+mount:                        # where the laser sits on the vehicle: rt/tf_static parent -> frame_id
+  parent_frame_id: base_link  # the vehicle's frame (REP-105)
+  x_m: 0.0                    # [m] laser origin forward of base_link's
+  y_m: 0.0                    # [m] left
+  z_m: 0.0                    # [m] up
+  roll_rad: 0.0               # [rad] about x
+  pitch_rad: 0.0              # [rad] about y (after the roll)
+  yaw_rad: 0.0                # [rad] about z (after roll and pitch): where the scan's x points

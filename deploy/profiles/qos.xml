@@ -8,6 +8,7 @@
        select      : rt/nav_select               reliable, transient local, keep last 1
        command     : rt/laser_cmd                reliable, volatile, keep last 10
        state       : rt/laser_state              reliable, transient local, keep last 1
+                     rt/tf_static (as ROS 2's static transform broadcaster)
      Data sharing is off everywhere: no /dev/shm files. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>

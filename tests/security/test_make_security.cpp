@@ -209,6 +209,9 @@ TEST(MakeSecurity, IssuesEveryIdentityOfTheTableWithSignedPermissionsThatFollowI
   EXPECT_EQ(who_may(out, "publish", "rt/link_status"), (Names{"gateway"}));
   EXPECT_EQ(who_may(out, "publish", "rt/sim_state"), (Names{"sim"}));
   EXPECT_EQ(who_may(out, "publish", "rt/sim_world"), (Names{"sim"}));
+  // The laser's mount for ROS 2 tools: the laser writes it, the viewer and observer read it.
+  EXPECT_EQ(who_may(out, "publish", "rt/tf_static"), (Names{"laser"}));
+  EXPECT_EQ(who_may(out, "subscribe", "rt/tf_static"), readers_of_all);
   // Fast DDS statistics (FASTDDS_STATISTICS): everyone may publish them (Fast DDS 2.9 crashes
   // when they are denied), only the observer read them; the observer publishes nothing else.
   const std::string statistics = "_fastdds_statistics_history2history_latency";

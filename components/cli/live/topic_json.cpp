@@ -293,6 +293,54 @@ struct Fields<pasillo::msg::SimWorld> {
   }
 };
 
+template <>
+struct Fields<geometry_msgs::msg::Vector3> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("x", m.x());
+    v("y", m.y());
+    v("z", m.z());
+  }
+};
+
+template <>
+struct Fields<geometry_msgs::msg::Quaternion> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("x", m.x());
+    v("y", m.y());
+    v("z", m.z());
+    v("w", m.w());
+  }
+};
+
+template <>
+struct Fields<geometry_msgs::msg::Transform> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("translation", m.translation());
+    v("rotation", m.rotation());
+  }
+};
+
+template <>
+struct Fields<geometry_msgs::msg::TransformStamped> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("header", m.header());
+    v("child_frame_id", m.child_frame_id());
+    v("transform", m.transform());
+  }
+};
+
+template <>
+struct Fields<tf2_msgs::msg::TFMessage> {
+  template <class M, class V>
+  static void visit(M& m, V& v) {
+    v("transforms", m.transforms());
+  }
+};
+
 template <class T>
 struct IsVector : std::false_type {};
 template <class E>
@@ -518,6 +566,9 @@ ordered_json to_json(const pasillo::msg::SimState& msg, NonFinite non_finite) {
 ordered_json to_json(const pasillo::msg::SimWorld& msg, NonFinite non_finite) {
   return write_value(msg, non_finite);
 }
+ordered_json to_json(const tf2_msgs::msg::TFMessage& msg, NonFinite non_finite) {
+  return write_value(msg, non_finite);
+}
 
 void from_json(const json& value, sensor_msgs::msg::LaserScan* msg) {
   read_value(value, "", msg);
@@ -547,6 +598,9 @@ void from_json(const json& value, pasillo::msg::SimState* msg) {
   read_value(value, "", msg);
 }
 void from_json(const json& value, pasillo::msg::SimWorld* msg) {
+  read_value(value, "", msg);
+}
+void from_json(const json& value, tf2_msgs::msg::TFMessage* msg) {
   read_value(value, "", msg);
 }
 

@@ -20,6 +20,7 @@
 #include "pasillo/msg/SimWorld.h"
 #include "pasillo/msg/YawCommand.h"
 #include "sensor_msgs/msg/LaserScan.h"
+#include "tf2_msgs/msg/TFMessage.h"
 
 namespace pasillo {
 namespace cli {
@@ -62,6 +63,8 @@ nlohmann::ordered_json to_json(const pasillo::msg::LinkStatus& msg, NonFinite no
 nlohmann::ordered_json to_json(const pasillo::msg::SimState& msg, NonFinite non_finite);
 /// pasillo/msg/SimWorld as a JSON object.
 nlohmann::ordered_json to_json(const pasillo::msg::SimWorld& msg, NonFinite non_finite);
+/// tf2_msgs/msg/TFMessage as a JSON object.
+nlohmann::ordered_json to_json(const tf2_msgs::msg::TFMessage& msg, NonFinite non_finite);
 
 /// Sets the fields of msg present in json (others keep their values); throws
 /// JsonFieldError on an unknown field, a wrong type or an out-of-range number.
@@ -84,6 +87,8 @@ void from_json(const nlohmann::json& json, pasillo::msg::LinkStatus* msg);
 void from_json(const nlohmann::json& json, pasillo::msg::SimState* msg);
 /// As above, for pasillo/msg/SimWorld.
 void from_json(const nlohmann::json& json, pasillo::msg::SimWorld* msg);
+/// As above, for tf2_msgs/msg/TFMessage.
+void from_json(const nlohmann::json& json, tf2_msgs::msg::TFMessage* msg);
 
 }  // namespace cli
 }  // namespace pasillo

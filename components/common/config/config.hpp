@@ -21,13 +21,29 @@ namespace config {
 inline constexpr const core::ParamChoice (&kSerialBaudChoices)[core::scip::kUrgRateCount] =
     core::scip::kUrgRateChoices;
 
-/// Laser driver settings (deploy/config/laser.yaml): the SCIP session (described once, by
-/// core::scip::kSessionParams) and the frame id. Ranges and docs: kLaserSettingsParams.
-struct LaserSettings {
-  core::scip::SessionConfig session;  ///< scan request, rates, timeouts
-  std::string frame_id = "laser";     ///< LaserScan frame id, not empty
+/// Where the laser sits on the vehicle, published on rt/tf_static as the transform from
+/// the parent frame (base_link) to the scan's frame: REP-103 axes of the parent; the
+/// rotation is roll about x, then pitch about y, then yaw about z (tf2's setRPY).
+struct LaserMount {
+  double x_m = 0.0;        ///< [m] forward of the parent's origin
+  double y_m = 0.0;        ///< [m] left
+  double z_m = 0.0;        ///< [m] up
+  double roll_rad = 0.0;   ///< [rad] about x
+  double pitch_rad = 0.0;  ///< [rad] about y
+  double yaw_rad = 0.0;    ///< [rad] about z, CCW positive
 };
-/// The description of LaserSettings, as laser.yaml lays it out (session.*, frame_id).
+
+/// Laser driver settings (deploy/config/laser.yaml): the SCIP session (described once, by
+/// core::scip::kSessionParams), the frame id and the mount. Ranges and docs:
+/// kLaserSettingsParams.
+struct LaserSettings {
+  core::scip::SessionConfig session;          ///< scan request, rates, timeouts
+  std::string frame_id = "laser";             ///< LaserScan frame id, not empty
+  std::string parent_frame_id = "base_link";  ///< rt/tf_static parent, not empty nor frame_id
+  LaserMount mount;                           ///< the laser in the parent frame
+};
+/// The description of LaserSettings, as laser.yaml lays it out (session.*, frame_id,
+/// mount.*).
 extern const core::ParamTable kLaserSettingsParams;
 /// filter.yaml: `median:` holding MedianFilterConfig.
 extern const core::ParamTable kFilterFileParams;

@@ -91,6 +91,32 @@ builtin_interfaces::msg::Time now_time() {
   return to_time(std::chrono::system_clock::now());
 }
 
+geometry_msgs::msg::Quaternion to_quaternion(const RollPitchYaw& rpy) {
+  const double cr = std::cos(rpy.roll_rad / 2.0), sr = std::sin(rpy.roll_rad / 2.0);
+  const double cp = std::cos(rpy.pitch_rad / 2.0), sp = std::sin(rpy.pitch_rad / 2.0);
+  const double cy = std::cos(rpy.yaw_rad / 2.0), sy = std::sin(rpy.yaw_rad / 2.0);
+  geometry_msgs::msg::Quaternion q;
+  q.x(sr * cp * cy - cr * sp * sy);
+  q.y(cr * sp * cy + sr * cp * sy);
+  q.z(cr * cp * sy - sr * sp * cy);
+  q.w(cr * cp * cy + sr * sp * sy);
+  return q;
+}
+
+geometry_msgs::msg::TransformStamped to_transform_stamped(
+    const std::string& parent, const std::string& child, const Translation& translation,
+    const RollPitchYaw& rotation, const builtin_interfaces::msg::Time& stamp) {
+  geometry_msgs::msg::TransformStamped t;
+  t.header().stamp(stamp);
+  t.header().frame_id(parent);
+  t.child_frame_id(child);
+  t.transform().translation().x(translation.x_m);
+  t.transform().translation().y(translation.y_m);
+  t.transform().translation().z(translation.z_m);
+  t.transform().rotation(to_quaternion(rotation));
+  return t;
+}
+
 builtin_interfaces::msg::Time time_from_seconds(double seconds) {
   double whole = std::floor(seconds);
   long nsec = std::lround((seconds - whole) * 1e9);

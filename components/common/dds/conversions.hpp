@@ -1,7 +1,7 @@
 // The one place that converts between the IDL topic types and the core types:
 // LaserScan <-> core::ScanView (REP-117 values kept as they are), NavResult ->
-// YawCommand / NavTelemetry, the laser state code, and time stamps: clock time or seconds <->
-// builtin_interfaces Time.
+// YawCommand / NavTelemetry, the laser state code, a mount as a TransformStamped, and time stamps:
+// clock time or seconds <-> builtin_interfaces Time.
 #ifndef PASILLO_COMPONENTS_COMMON_DDS_CONVERSIONS_HPP
 #define PASILLO_COMPONENTS_COMMON_DDS_CONVERSIONS_HPP
 
@@ -14,6 +14,7 @@
 #include "core/link/messages.hpp"
 #include "core/nav/navigator.hpp"
 #include "core/nav/potential_field.hpp"
+#include "geometry_msgs/msg/TransformStamped.h"
 #include "pasillo/msg/LaserState.h"
 #include "pasillo/msg/NavTelemetry.h"
 #include "pasillo/msg/YawCommand.h"
@@ -70,6 +71,27 @@ builtin_interfaces::msg::Time time_from_seconds(double seconds);
 double to_seconds(const builtin_interfaces::msg::Time& t);
 /// A ROS 2 Time as the core's scan-interval stamp: whole milliseconds (core::stamp_ms) [ms].
 int64_t to_stamp_ms(const builtin_interfaces::msg::Time& t);
+
+/// A translation [m], REP-103 axes.
+struct Translation {
+  double x_m;  ///< [m] forward
+  double y_m;  ///< [m] left
+  double z_m;  ///< [m] up
+};
+/// A rotation as roll, pitch, yaw [rad].
+struct RollPitchYaw {
+  double roll_rad;   ///< [rad] about x
+  double pitch_rad;  ///< [rad] about y
+  double yaw_rad;    ///< [rad] about z
+};
+/// The rotation roll about x, then pitch about y, then yaw about z (fixed axes, tf2's
+/// Quaternion::setRPY) as a unit quaternion.
+geometry_msgs::msg::Quaternion to_quaternion(const RollPitchYaw& rpy);
+/// The transform from frame parent to frame child (the child's origin and axes in the
+/// parent), as tf2 stores it.
+geometry_msgs::msg::TransformStamped to_transform_stamped(
+    const std::string& parent, const std::string& child, const Translation& translation,
+    const RollPitchYaw& rotation, const builtin_interfaces::msg::Time& stamp);
 
 /// The yaw command of one navigator step; rate limit [rad/s] from config.yaw.
 pasillo::msg::YawCommand to_yaw_command(const core::NavResult& result,

@@ -21,6 +21,7 @@
 #include "pasillo/msg/SimWorldPubSubTypes.h"
 #include "pasillo/msg/YawCommandPubSubTypes.h"
 #include "sensor_msgs/msg/LaserScanPubSubTypes.h"
+#include "tf2_msgs/msg/TFMessagePubSubTypes.h"
 
 namespace pasillo {
 namespace dds {
@@ -121,6 +122,17 @@ struct SimWorldTopic : TopicOf<pasillo::msg::SimWorldPubSubType> {
   static constexpr const char* readers = "pasillo-viewer";  ///< who reads it
 };
 
+/// rt/tf_static: the laser's mount (base_link -> laser), once at start; transient local, as
+/// ROS 2's static transform broadcaster (reliable, keep last 1), so rviz2 places the scans.
+struct TfStaticTopic : TopicOf<tf2_msgs::msg::TFMessagePubSubType> {
+  static constexpr const char* name = "rt/tf_static";                 ///< DDS topic name
+  static constexpr const char* type_name = "tf2_msgs/msg/TFMessage";  ///< ROS type name
+  static constexpr const char* qos = "state";              ///< data_writer/data_reader profile
+  static constexpr const char* writers = "pasillo-laser";  ///< who writes it
+  static constexpr const char* readers =
+      "ROS 2 tools (rviz2, Foxglove), pasillo record";  ///< readers
+};
+
 /// A list of topic descriptors.
 template <class... Topics>
 struct TopicList {};
@@ -128,7 +140,7 @@ struct TopicList {};
 /// Every topic, in the order of the table in docs/COMPONENTS.md.
 using AllTopics = TopicList<ScanTopic, ScanFilteredTopic, YawCmdTopic, NavTelemetryTopic,
                             NavSelectTopic, LaserCmdTopic, LaserStateTopic, FirmwareTelemetryTopic,
-                            LinkStatusTopic, SimStateTopic, SimWorldTopic>;
+                            LinkStatusTopic, SimStateTopic, SimWorldTopic, TfStaticTopic>;
 
 /// One row of the table, for look-ups by name at run time.
 struct TopicInfo {

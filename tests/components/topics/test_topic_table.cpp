@@ -53,7 +53,7 @@ TEST(TopicTable, NamesAreUniqueAndFound) {
     EXPECT_EQ(std::string(t.name).rfind("rt/", 0), 0u) << t.name << ": ROS 2 topics start rt/";
   }
   EXPECT_EQ(dds::find_topic("rt/no_such_topic"), nullptr);
-  EXPECT_EQ(dds::kTopics.size(), 11u);
+  EXPECT_EQ(dds::kTopics.size(), 12u);
 }
 
 TEST(TopicTable, EveryProfileIsInQosXml) {
