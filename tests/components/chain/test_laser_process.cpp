@@ -1,6 +1,7 @@
 // The real pasillo-laser process: rt/scan values equal the log's through DDS,
-// a hang-up of the sensor followed by a new pty ends in a reconnect, and bad
-// options of the DDS components exit 2 with one line.
+// a hang-up of the sensor followed by a new pty ends in a reconnect, the mount
+// reaches a late reader of rt/tf_static, and bad options of the DDS components
+// exit 2 with one line.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "components/common/dds/node.hpp"
+#include "components/common/dds/topics.hpp"
 #include "pasillo/msg/LaserStatePubSubTypes.h"
 #include "sensor_msgs/msg/LaserScanPubSubTypes.h"
 #include "tests/kit/child_process.hpp"
@@ -222,6 +224,61 @@ TEST_F(LaserProcess, PortThatIsNeverASerialPortIsSaidOnceAndCounted) {
     EXPECT_EQ(err.find("init_failed"), std::string::npos) << err;
   }
   std::remove(regular.c_str());
+}
+
+// rt/tf_static (transient local, as ROS 2's static transform broadcaster): a reader that
+// joins after the laser is streaming still gets the one transform, parent -> the scan's
+// frame, with the mount of the config file and the quaternion of its yaw.
+TEST_F(LaserProcess, MountReachesALateTfStaticReader) {
+  const std::string config = ::testing::TempDir() + "laser-mount-" + std::to_string(getpid());
+  std::ofstream(config) << "frame_id: laser_front\n"
+                           "mount:\n"
+                           "  parent_frame_id: base_link\n"
+                           "  x_m: 0.12\n"
+                           "  y_m: -0.03\n"
+                           "  z_m: 0.08\n"
+                           "  yaw_rad: 0.5\n";
+  auto emu = emulator();
+  kit::ChildProcess laser({PASILLO_LASER, "--port", link_, "--config", config}, env_);
+  ASSERT_TRUE(kit::wait_until([&] { return scan_count() >= 5; }, 20.0)) << laser.stderr_text();
+  std::mutex mutex;
+  std::vector<tf2_msgs::msg::TFMessage> received;
+  dds::NodeOptions options;  // a participant of its own that joins now
+  options.name = "laser-test-late";
+  options.profiles_dir = kProfiles;
+  options.domain_id = domain_;
+  dds::Node late(options);
+  late.make_reader<dds::TfStaticTopic>(
+      [&](const tf2_msgs::msg::TFMessage& m, const eprosima::fastdds::dds::SampleInfo&) {
+        std::lock_guard<std::mutex> lock(mutex);
+        received.push_back(m);
+      });
+  ASSERT_TRUE(kit::wait_until(
+      [&] {
+        std::lock_guard<std::mutex> lock(mutex);
+        return !received.empty();
+      },
+      10.0))
+      << "no rt/tf_static sample for a late transient-local reader";
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    ASSERT_EQ(received.size(), 1u);  // published once
+    ASSERT_EQ(received[0].transforms().size(), 1u);
+    const geometry_msgs::msg::TransformStamped& t = received[0].transforms()[0];
+    EXPECT_EQ(t.header().frame_id(), "base_link");
+    EXPECT_EQ(t.child_frame_id(), "laser_front");
+    EXPECT_GT(t.header().stamp().sec(), 1600000000);  // a wall-clock stamp
+    EXPECT_DOUBLE_EQ(t.transform().translation().x(), 0.12);
+    EXPECT_DOUBLE_EQ(t.transform().translation().y(), -0.03);
+    EXPECT_DOUBLE_EQ(t.transform().translation().z(), 0.08);
+    EXPECT_NEAR(t.transform().rotation().x(), 0.0, 1e-12);
+    EXPECT_NEAR(t.transform().rotation().y(), 0.0, 1e-12);
+    EXPECT_NEAR(t.transform().rotation().z(), std::sin(0.25), 1e-12);
+    EXPECT_NEAR(t.transform().rotation().w(), std::cos(0.25), 1e-12);
+  }
+  EXPECT_EQ(laser.terminate(), 0) << laser.stderr_text();
+  EXPECT_EQ(emu->terminate(), 0);
+  std::remove(config.c_str());
 }
 
 TEST(ComponentOptions, BadInputExitsTwoWithOneLine) {

@@ -199,5 +199,33 @@ TEST(Config, LaserSettings) {
   EXPECT_NE(laser_error("frame_id: ''\n").find("frame_id"), std::string::npos);
 }
 
+// The mount (rt/tf_static): defaults base_link and zeros, read from mount:, ranges and
+// the parent-is-not-the-child rule named by key.
+TEST(Config, LaserMount) {
+  const config::LaserSettings defaults;
+  EXPECT_EQ(defaults.parent_frame_id, "base_link");
+  EXPECT_EQ(defaults.mount.x_m, 0.0);
+  EXPECT_EQ(defaults.mount.yaw_rad, 0.0);
+  TempYaml file(
+      "frame_id: laser_front\nmount:\n  parent_frame_id: body\n  x_m: 0.12\n  y_m: -0.03\n"
+      "  z_m: 0.08\n  roll_rad: 0.01\n  pitch_rad: -0.02\n  yaw_rad: 3.1\n");
+  const config::LaserSettings s = config::load_laser_config(file.path());
+  EXPECT_EQ(s.frame_id, "laser_front");
+  EXPECT_EQ(s.parent_frame_id, "body");
+  EXPECT_EQ(s.mount.x_m, 0.12);
+  EXPECT_EQ(s.mount.y_m, -0.03);
+  EXPECT_EQ(s.mount.z_m, 0.08);
+  EXPECT_EQ(s.mount.roll_rad, 0.01);
+  EXPECT_EQ(s.mount.pitch_rad, -0.02);
+  EXPECT_EQ(s.mount.yaw_rad, 3.1);
+  EXPECT_NE(laser_error("mount:\n  x_m: 11\n").find("key 'mount.x_m'"), std::string::npos);
+  EXPECT_NE(laser_error("mount:\n  yaw_rad: 4\n").find("key 'mount.yaw_rad'"), std::string::npos);
+  EXPECT_NE(laser_error("mount:\n  parent_frame_id: ''\n").find("mount.parent_frame_id"),
+            std::string::npos);
+  const std::string same = laser_error("mount:\n  parent_frame_id: laser\n");
+  EXPECT_NE(same.find("must differ from mount.parent_frame_id"), std::string::npos) << same;
+  EXPECT_NE(laser_error("mount:\n  bogus: 1\n").find("mount.bogus"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace pasillo

@@ -251,5 +251,51 @@ TEST(Conversions, NavResultToYawCommandAndTelemetry) {
   EXPECT_EQ(with_grid.grid().values(), std::vector<float>(values, values + 6));
 }
 
+// The quaternion of roll, pitch, yaw rotates a vector as Rz(yaw) Ry(pitch) Rx(roll) does
+// (tf2's setRPY); it has unit norm, and the transform carries frames and translation.
+TEST(Conversions, MountAsTransformStamped) {
+  const dds::RollPitchYaw rpy{0.3, -0.2, 0.5};
+  const geometry_msgs::msg::Quaternion q = dds::to_quaternion(rpy);
+  EXPECT_NEAR(q.x() * q.x() + q.y() * q.y() + q.z() * q.z() + q.w() * q.w(), 1.0, 1e-12);
+  const double v[3] = {1.0, 2.0, 3.0};
+  // q v q*, expanded: v + 2 w (u x v) + 2 u x (u x v), u = (x, y, z).
+  const double u[3] = {q.x(), q.y(), q.z()};
+  auto cross = [](const double* a, const double* b, double* out) {
+    out[0] = a[1] * b[2] - a[2] * b[1];
+    out[1] = a[2] * b[0] - a[0] * b[2];
+    out[2] = a[0] * b[1] - a[1] * b[0];
+  };
+  double uv[3], uuv[3];
+  cross(u, v, uv);
+  cross(u, uv, uuv);
+  double by_q[3];
+  for (int i = 0; i < 3; ++i) by_q[i] = v[i] + 2.0 * q.w() * uv[i] + 2.0 * uuv[i];
+  // Rx(roll), then Ry(pitch), then Rz(yaw).
+  const double cr = std::cos(rpy.roll_rad), sr = std::sin(rpy.roll_rad);
+  const double cp = std::cos(rpy.pitch_rad), sp = std::sin(rpy.pitch_rad);
+  const double cy = std::cos(rpy.yaw_rad), sy = std::sin(rpy.yaw_rad);
+  const double a[3] = {v[0], cr * v[1] - sr * v[2], sr * v[1] + cr * v[2]};
+  const double b[3] = {cp * a[0] + sp * a[2], a[1], -sp * a[0] + cp * a[2]};
+  const double c[3] = {cy * b[0] - sy * b[1], sy * b[0] + cy * b[1], b[2]};
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(by_q[i], c[i], 1e-12) << i;
+  // Yaw only: (0, 0, sin(yaw/2), cos(yaw/2)).
+  const geometry_msgs::msg::Quaternion yaw = dds::to_quaternion({0.0, 0.0, 0.5});
+  EXPECT_DOUBLE_EQ(yaw.z(), std::sin(0.25));
+  EXPECT_DOUBLE_EQ(yaw.w(), std::cos(0.25));
+  EXPECT_EQ(yaw.x(), 0.0);
+  EXPECT_EQ(yaw.y(), 0.0);
+
+  const geometry_msgs::msg::TransformStamped t = dds::to_transform_stamped(
+      "base_link", "laser", {0.1, -0.2, 0.3}, rpy, dds::time_from_seconds(12.5));
+  EXPECT_EQ(t.header().frame_id(), "base_link");
+  EXPECT_EQ(t.child_frame_id(), "laser");
+  EXPECT_EQ(t.header().stamp().sec(), 12);
+  EXPECT_EQ(t.header().stamp().nanosec(), 500000000u);
+  EXPECT_EQ(t.transform().translation().x(), 0.1);
+  EXPECT_EQ(t.transform().translation().y(), -0.2);
+  EXPECT_EQ(t.transform().translation().z(), 0.3);
+  EXPECT_EQ(t.transform().rotation().w(), q.w());
+}
+
 }  // namespace
 }  // namespace pasillo
