@@ -126,5 +126,6 @@ add_custom_command(
   COMMENT "ros2_package: the ROS 2 package of pasillo's types from idl/"
   VERBATIM)
 add_custom_target(pasillo_ros2_package ALL DEPENDS ${PASILLO_ROS2_PACKAGE_STAMP})
-set(PASILLO_ROS2_PACKAGE_DIR ${PASILLO_ROS2_PACKAGE_DIR} PARENT_SCOPE)
+set(PASILLO_ROS2_PACKAGE_DIR ${PASILLO_ROS2_PACKAGE_DIR} PARENT_SCOPE)  # for tests/tools
+set(PASILLO_IDL_FILES ${PASILLO_IDL_FILES} PARENT_SCOPE)
 install(DIRECTORY ${PASILLO_ROS2_PACKAGE_DIR} DESTINATION share/pasillo/ros2)

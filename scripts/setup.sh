@@ -15,6 +15,8 @@ packages=(
   clang-format valgrind ccache
   # the permissions-table mutation fuzzer (tests/security/fuzz_table.py)
   python3
+  # ROS's own .msg and IDL parsers, to check the generated ROS 2 package (tests/tools/check_ros2_package.py)
+  python3-rosidl
   # DDS components: Fast DDS 2.9, its IDL generator and tools, config, logs, ptys
   libfastrtps-dev fastddsgen fastdds-tools libyaml-cpp-dev libspdlog-dev socat
   # viewer: OpenCV; a virtual display, screenshots (xwd) and key presses for its window test

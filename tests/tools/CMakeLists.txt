@@ -24,3 +24,12 @@ target_compile_definitions(test_bad_input PRIVATE
   PASILLO_URG_EMULATOR="$<TARGET_FILE:pasillo-urg-emulator>"
   PASILLO_XBEE_EMULATOR="$<TARGET_FILE:pasillo-xbee-emulator>")
 add_dependencies(test_bad_input ${bad_input_programs})
+
+# The ROS 2 package of pasillo's types (idl/ -> build/idl/ros2/pasillo) against the IDL,
+# read by ROS's own parsers (python3-rosidl): fields, bounds, constants, naming rules,
+# package.xml and CMakeLists.txt (docs/ROS2.md).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME ros2_package COMMAND Python3::Interpreter
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_ros2_package.py --idl-root ${PROJECT_SOURCE_DIR}/idl
+  --package-dir ${PASILLO_ROS2_PACKAGE_DIR} --msg-dir ${CMAKE_BINARY_DIR}/idl/msg
+  ${PASILLO_IDL_FILES})
