@@ -125,6 +125,7 @@ struct Fields<pasillo::msg::NavTelemetry> {
     v("compute_us", m.compute_us());
     v("grid", m.grid());
     v("sequence_number", m.sequence_number());
+    v("obstacles", m.obstacles());
   }
 };
 

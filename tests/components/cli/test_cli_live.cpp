@@ -168,7 +168,7 @@ const RoundTrip kRoundTrips[] = {
          "yaw_rad":0.15,"compute_us":321,
          "grid":{"rows":2,"cols":2,"x_min_m":-1.0,"y_min_m":-1.0,"cell_m":0.5,
                  "values":[0.0,0.25,0.5,1.0]},
-         "sequence_number":4294967295})",
+         "sequence_number":4294967295,"obstacles":[{"x_m":0.5,"y_m":-0.25}]})",
      true},
     {"rt/nav_select", R"({"target":"nav-a","method":1,"active":true,"strength":-1})", false},
     {"rt/laser_cmd", R"({"stamp":{"sec":3,"nanosec":4},"command":3})", false},
@@ -200,6 +200,11 @@ const RoundTrip kRoundTrips[] = {
          "yaw_owner_source":"nav-a","yaw_owner_strength":-1,"deadline_alarm":true,
          "deadline_alarms":4,"deadline_missed_dds":5,"last_command_age_ms":250.5})",
      true},
+    {"rt/tf_static",
+     R"({"transforms":[{"header":{"stamp":{"sec":9,"nanosec":10},"frame_id":"base_link"},
+         "child_frame_id":"laser","transform":{"translation":{"x":0.12,"y":-0.03,"z":0.08},
+         "rotation":{"x":0.0,"y":0.0,"z":0.247403959254523,"w":0.968912421710645}}}]})",
+     false},
 };
 
 // gtest prints a parameter by its topic.
