@@ -2,7 +2,7 @@
 // log on a pty, pasillo-laser and pasillo-filter, recorded by `pasillo record
 // --all`: every scan the laser counted in its last rt/laser_state and every
 // scan a second subscriber (this test) received is in the file, one filtered
-// scan per scan. Then the recorded rt/scan alone is
+// scan per scan, and the laser's mount (rt/tf_static) once. Then the recorded rt/scan alone is
 // played to a fresh pasillo-filter: its output, recorded again, is the live
 // filter's output scan for scan.
 #include <sys/wait.h>
@@ -12,6 +12,7 @@
 
 #include "pasillo/msg/LaserStatePubSubTypes.h"
 #include "tests/components/record/recording_test.hpp"
+#include "tf2_msgs/msg/TFMessagePubSubTypes.h"
 
 namespace pasillo {
 namespace {
@@ -99,6 +100,19 @@ TEST_F(RecordChain, EveryScanRecordedAndTheFilterRunsAgainOnThePlayback) {
   EXPECT_GE(scans.size(), last_state.frames_good()) << rec.stdout_text();
   EXPECT_EQ(scans.size(), witnessed) << rec.stdout_text();
   EXPECT_EQ(filtered.size(), scans.size()) << rec.stdout_text();
+  // The laser's mount, for Foxglove and ros2 bag play: once, transient local, with its schema.
+  const auto tf_static = on_topic(reader, "/tf_static");
+  ASSERT_EQ(tf_static.size(), 1u) << rec.stderr_text();
+  const auto mount = decode<tf2_msgs::msg::TFMessagePubSubType>(tf_static[0]);
+  ASSERT_EQ(mount.transforms().size(), 1u);
+  EXPECT_EQ(mount.transforms()[0].header().frame_id(), "base_link");
+  EXPECT_EQ(mount.transforms()[0].child_frame_id(), "laser");
+  const mcap::Channel* tf_channel = channel(reader, "/tf_static");
+  ASSERT_NE(tf_channel, nullptr);
+  const mcap::Schema& tf_schema = reader.schemas().at(tf_channel->schema_id);
+  EXPECT_EQ(tf_schema.name, "tf2_msgs/msg/TFMessage");
+  const std::string tf_text(tf_schema.data.begin(), tf_schema.data.end());
+  EXPECT_NE(tf_text.find("MSG: geometry_msgs/Quaternion"), std::string::npos) << tf_text;
 
   // The recorded rt/scan alone into a fresh filter, its output recorded again.
   kit::ChildProcess& filter2 = start({PASILLO_FILTER});
