@@ -61,6 +61,22 @@ TEST(MsgDefinitions, RosBuiltinTypesHaveRos2sFields) {
                     {"float32", "range_max"},
                     {"float32[]", "ranges"},
                     {"float32[]", "intensities"}}));
+  // ros2/common_interfaces geometry_msgs and ros2/geometry2 tf2_msgs (rt/tf_static).
+  EXPECT_EQ(msg_fields(own_text("geometry_msgs/msg/Vector3")),
+            (Fields{{"float64", "x"}, {"float64", "y"}, {"float64", "z"}}));
+  EXPECT_EQ(msg_fields(own_text("geometry_msgs/msg/Quaternion")),
+            (Fields{{"float64", "x"}, {"float64", "y"}, {"float64", "z"}, {"float64", "w"}}));
+  EXPECT_NE(own_text("geometry_msgs/msg/Quaternion").find("float64 w 1"), std::string::npos)
+      << "ROS's default: the identity";
+  EXPECT_EQ(
+      msg_fields(own_text("geometry_msgs/msg/Transform")),
+      (Fields{{"geometry_msgs/Vector3", "translation"}, {"geometry_msgs/Quaternion", "rotation"}}));
+  EXPECT_EQ(msg_fields(own_text("geometry_msgs/msg/TransformStamped")),
+            (Fields{{"std_msgs/Header", "header"},
+                    {"string", "child_frame_id"},
+                    {"geometry_msgs/Transform", "transform"}}));
+  EXPECT_EQ(msg_fields(own_text("tf2_msgs/msg/TFMessage")),
+            (Fields{{"geometry_msgs/TransformStamped[]", "transforms"}}));
 }
 
 TEST(MsgDefinitions, LaserScanCarriesItsDependenciesAsRosbag2Does) {
