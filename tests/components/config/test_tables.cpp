@@ -105,7 +105,13 @@ TEST(ParamTables, LaserSettingsTableIsSound) {
   std::set<std::string> session;
   for (const Leaf& l : leaves(core::scip::kSessionParams)) session.insert("session." + l.path);
   session.insert("frame_id");
-  EXPECT_EQ(paths, session);
+  // Beside it, the host's own keys: the mount published on rt/tf_static.
+  std::set<std::string> host = session;
+  for (const char* key : {"mount.parent_frame_id", "mount.x_m", "mount.y_m", "mount.z_m",
+                          "mount.roll_rad", "mount.pitch_rad", "mount.yaw_rad"}) {
+    host.insert(key);
+  }
+  EXPECT_EQ(paths, host);
   std::set<std::string> firmware_laser;
   for (const Leaf& l : leaves(firmware::kFirmwareParams)) {
     if (l.path.rfind("laser.", 0) == 0) firmware_laser.insert("session." + l.path.substr(6));
