@@ -6,7 +6,8 @@ for the structs of module PACKAGE (default pasillo): a folder colcon builds on a
 machine so that `ros2 topic echo` decodes every pasillo topic. The package keeps the IDL
 module's name because ROS 2 derives the DDS type name from it
 (pasillo::msg::dds_::YawCommand_); the other modules of idl/ (sensor_msgs, std_msgs,
-builtin_interfaces, geometry_msgs, tf2_msgs) are ROS's own packages and become depends.
+builtin_interfaces, diagnostic_msgs, geometry_msgs, tf2_msgs) are ROS's own packages and
+become depends when a pasillo type uses them.
 
 Usage: ros2_package.py --idl-root idl --out DIR [--package pasillo] [--version V] FILE.idl...
 """

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "components/common/one_line.hpp"
+#include "diagnostic_msgs/msg/DiagnosticArray.h"
 #include "pasillo/msg/FirmwareTelemetry.h"
 #include "pasillo/msg/LaserCommand.h"
 #include "pasillo/msg/LaserState.h"
@@ -63,6 +64,9 @@ nlohmann::ordered_json to_json(const pasillo::msg::LinkStatus& msg, NonFinite no
 nlohmann::ordered_json to_json(const pasillo::msg::SimState& msg, NonFinite non_finite);
 /// pasillo/msg/SimWorld as a JSON object.
 nlohmann::ordered_json to_json(const pasillo::msg::SimWorld& msg, NonFinite non_finite);
+/// diagnostic_msgs/msg/DiagnosticArray as a JSON object.
+nlohmann::ordered_json to_json(const diagnostic_msgs::msg::DiagnosticArray& msg,
+                               NonFinite non_finite);
 /// tf2_msgs/msg/TFMessage as a JSON object.
 nlohmann::ordered_json to_json(const tf2_msgs::msg::TFMessage& msg, NonFinite non_finite);
 
@@ -87,6 +91,8 @@ void from_json(const nlohmann::json& json, pasillo::msg::LinkStatus* msg);
 void from_json(const nlohmann::json& json, pasillo::msg::SimState* msg);
 /// As above, for pasillo/msg/SimWorld.
 void from_json(const nlohmann::json& json, pasillo::msg::SimWorld* msg);
+/// As above, for diagnostic_msgs/msg/DiagnosticArray.
+void from_json(const nlohmann::json& json, diagnostic_msgs::msg::DiagnosticArray* msg);
 /// As above, for tf2_msgs/msg/TFMessage.
 void from_json(const nlohmann::json& json, tf2_msgs::msg::TFMessage* msg);
 
