@@ -149,10 +149,10 @@ template <class... Topics>
 struct TopicList {};
 
 /// Every topic, in the order of the table in docs/COMPONENTS.md.
-using AllTopics = TopicList<ScanTopic, ScanFilteredTopic, YawCmdTopic, NavTelemetryTopic,
-                            NavSelectTopic, LaserCmdTopic, LaserStateTopic, FirmwareTelemetryTopic,
-                            LinkStatusTopic, SimStateTopic, SimWorldTopic, DiagnosticsTopic,
-                            TfStaticTopic>;
+using AllTopics =
+    TopicList<ScanTopic, ScanFilteredTopic, YawCmdTopic, NavTelemetryTopic, NavSelectTopic,
+              LaserCmdTopic, LaserStateTopic, FirmwareTelemetryTopic, LinkStatusTopic,
+              SimStateTopic, SimWorldTopic, DiagnosticsTopic, TfStaticTopic>;
 
 /// One row of the table, for look-ups by name at run time.
 struct TopicInfo {
