@@ -8,6 +8,7 @@
        select      : rt/nav_select               reliable, transient local, keep last 1
        command     : rt/laser_cmd                reliable, volatile, keep last 10
        state       : rt/laser_state              reliable, transient local, keep last 1
+                     rt/tf_static (as ROS 2's static transform broadcaster)
        diagnostics : rt/diagnostics              reliable, volatile, keep last 10 (ROS 2's default)
        events      : rt/param_events             reliable, transient local, keep last 10 (a late
                                                  recorder or viewer gets each node's last changes)

@@ -217,6 +217,9 @@ TEST(MakeSecurity, IssuesEveryIdentityOfTheTableWithSignedPermissionsThatFollowI
   EXPECT_EQ(who_may(out, "publish", "rt/param_reply"), components);
   EXPECT_EQ(who_may(out, "publish", "rt/param_events"), components);
   EXPECT_EQ(who_may(out, "subscribe", "rt/param_events"), readers_of_all);
+  // The laser's mount for ROS 2 tools: the laser writes it, the viewer and observer read it.
+  EXPECT_EQ(who_may(out, "publish", "rt/tf_static"), (Names{"laser"}));
+  EXPECT_EQ(who_may(out, "subscribe", "rt/tf_static"), readers_of_all);
   // Fast DDS statistics (FASTDDS_STATISTICS): everyone may publish them (Fast DDS 2.9 crashes
   // when they are denied), only the observer read them; the observer publishes nothing else.
   const std::string statistics = "_fastdds_statistics_history2history_latency";

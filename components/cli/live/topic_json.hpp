@@ -24,6 +24,7 @@
 #include "pasillo/msg/SimWorld.h"
 #include "pasillo/msg/YawCommand.h"
 #include "sensor_msgs/msg/LaserScan.h"
+#include "tf2_msgs/msg/TFMessage.h"
 
 namespace pasillo {
 namespace cli {
@@ -69,6 +70,8 @@ nlohmann::ordered_json to_json(const pasillo::msg::SimWorld& msg, NonFinite non_
 /// diagnostic_msgs/msg/DiagnosticArray as a JSON object.
 nlohmann::ordered_json to_json(const diagnostic_msgs::msg::DiagnosticArray& msg,
                                NonFinite non_finite);
+/// tf2_msgs/msg/TFMessage as a JSON object.
+nlohmann::ordered_json to_json(const tf2_msgs::msg::TFMessage& msg, NonFinite non_finite);
 /// pasillo/msg/ParamRequest as a JSON object.
 nlohmann::ordered_json to_json(const pasillo::msg::ParamRequest& msg, NonFinite non_finite);
 /// pasillo/msg/ParamReply as a JSON object.
@@ -99,6 +102,8 @@ void from_json(const nlohmann::json& json, pasillo::msg::SimState* msg);
 void from_json(const nlohmann::json& json, pasillo::msg::SimWorld* msg);
 /// As above, for diagnostic_msgs/msg/DiagnosticArray.
 void from_json(const nlohmann::json& json, diagnostic_msgs::msg::DiagnosticArray* msg);
+/// As above, for tf2_msgs/msg/TFMessage.
+void from_json(const nlohmann::json& json, tf2_msgs::msg::TFMessage* msg);
 /// As above, for pasillo/msg/ParamRequest.
 void from_json(const nlohmann::json& json, pasillo::msg::ParamRequest* msg);
 /// As above, for pasillo/msg/ParamReply.

@@ -168,7 +168,7 @@ const RoundTrip kRoundTrips[] = {
          "yaw_rad":0.15,"compute_us":321,
          "grid":{"rows":2,"cols":2,"x_min_m":-1.0,"y_min_m":-1.0,"cell_m":0.5,
                  "values":[0.0,0.25,0.5,1.0]},
-         "sequence_number":4294967295})",
+         "sequence_number":4294967295,"obstacles":[{"x_m":0.5,"y_m":-0.25}]})",
      true},
     {"rt/nav_select", R"({"target":"nav-a","method":1,"active":true,"strength":-1})", false},
     {"rt/laser_cmd", R"({"stamp":{"sec":3,"nanosec":4},"command":3})", false},
@@ -222,6 +222,11 @@ const RoundTrip kRoundTrips[] = {
      R"({"stamp":{"sec":1700000000,"nanosec":1},"node":"filter","who":"pasillo-param-42",
          "request_id":3,"changes":[{"key":"median.half_window","old_value":"2",
                                     "new_value":"3"}]})",
+     false},
+    {"rt/tf_static",
+     R"({"transforms":[{"header":{"stamp":{"sec":9,"nanosec":10},"frame_id":"base_link"},
+         "child_frame_id":"laser","transform":{"translation":{"x":0.12,"y":-0.03,"z":0.08},
+         "rotation":{"x":0.0,"y":0.0,"z":0.247403959254523,"w":0.968912421710645}}}]})",
      false},
 };
 
