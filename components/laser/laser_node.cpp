@@ -58,12 +58,18 @@ void LaserNode::start_param_server() {
   params::ParamServerOptions served;
   served.node = "laser";
   served.table = &config::kLaserSettingsParams;
-  served.read_only = {{"session.", "the SCIP session is set up at init (restart with --config)"}};
+  served.read_only = {{"session.", "the SCIP session is set up at init (restart with --config)"},
+                      {"frame_id", "every scan and the mount carry it (restart with --config)"},
+                      {"parent_frame_id", "rt/tf_static is published once at start (restart)"},
+                      {"mount.", "rt/tf_static is published once at start (restart)"}};
   params::ParamHooks<config::LaserSettings> hooks;
   hooks.apply = [](const config::LaserSettings&) {};  // never called: every key is read only
   try {
     params_ = std::make_unique<params::ParamServer>(
-        *node_, served, config::LaserSettings{session_config_, options_.frame_id}, hooks, log_);
+        *node_, served,
+        config::LaserSettings{session_config_, options_.frame_id, options_.parent_frame_id,
+                              options_.mount},
+        hooks, log_);
   } catch (const dds::DdsError& e) {  // e.g. permissions issued before rt/param_*
     log_->warn("params_unavailable error={}", e.what());
   }

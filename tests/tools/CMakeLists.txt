@@ -28,8 +28,9 @@ add_dependencies(test_bad_input ${bad_input_programs})
 # The ROS 2 package of pasillo's types (idl/ -> build/idl/ros2/pasillo) against the IDL,
 # read by ROS's own parsers (python3-rosidl): fields, bounds, constants, naming rules,
 # package.xml and CMakeLists.txt (docs/ROS2.md).
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
-add_test(NAME ros2_package COMMAND Python3::Interpreter
+# Debian's python3, which sees python3-rosidl (a pyenv python earlier on PATH does not).
+find_program(PASILLO_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME ros2_package COMMAND ${PASILLO_DEBIAN_PYTHON3}
   ${CMAKE_CURRENT_SOURCE_DIR}/check_ros2_package.py --idl-root ${PROJECT_SOURCE_DIR}/idl
   --package-dir ${PASILLO_ROS2_PACKAGE_DIR} --msg-dir ${CMAKE_BINARY_DIR}/idl/msg
   ${PASILLO_IDL_FILES})
