@@ -11,6 +11,7 @@
 #   chaos/    chaos flights: real processes under a seeded fault schedule, no DDS
 #   bag/      bag info/export/check/recover: MCAP recordings (export decodes with the IDL types)
 #   record/   record: DDS topics into MCAP files (raw CDR); play/ publishes them again
+#   doctor/   doctor: what is wrong with a running system (discovery, diagnostics, /dev/shm)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 add_subdirectory(offline)
@@ -23,11 +24,12 @@ add_subdirectory(chaos)
 add_subdirectory(bag)
 add_subdirectory(record)
 add_subdirectory(play)
+add_subdirectory(doctor)
 
 add_executable(pasillo main.cpp)
 target_link_libraries(pasillo PRIVATE pasillo_cli_offline pasillo_cli_recording pasillo_cli_rta pasillo_cli_sim
                                       pasillo_cli_live pasillo_cli_launch pasillo_cli_config pasillo_cli_chaos
                                       pasillo_cli_bag
-                                      pasillo_cli_record pasillo_cli_play
+                                      pasillo_cli_record pasillo_cli_play pasillo_cli_doctor
                                       CLI11::CLI11)
 pasillo_target_warnings(pasillo)

@@ -9,6 +9,7 @@
 #include "components/cli/chaos/chaos_command.hpp"
 #include "components/cli/commands.hpp"
 #include "components/cli/config/config_command.hpp"
+#include "components/cli/doctor/doctor_command.hpp"
 #include "components/cli/launch/launch_command.hpp"
 #include "components/cli/play/play_command.hpp"
 #include "components/cli/record/record_command.hpp"
@@ -248,6 +249,9 @@ int main(int argc, char** argv) {
   RecordOptions record;
   CLI::App* record_cmd = add_record_command(app, &record);
   add_dds_options(record_cmd, &record.dds);
+  DoctorOptions doctor;
+  CLI::App* doctor_cmd = add_doctor_command(app, &doctor);
+  add_dds_options(doctor_cmd, &doctor.dds);
   PlayOptions play;
   CLI::App* play_cmd = add_play_command(app, &play);
   add_dds_options(play_cmd, &play.dds);
@@ -280,5 +284,6 @@ int main(int argc, char** argv) {
   if (*bag_cmd) return run_bag(bag);
   if (*record_cmd) return run_record(record);
   if (*play_cmd) return run_play(play);
+  if (*doctor_cmd) return run_doctor(doctor);
   return kExitBadInput;
 }

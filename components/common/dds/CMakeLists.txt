@@ -9,6 +9,7 @@ add_library(pasillo_dds STATIC
   node.cpp
   topics.cpp
   participant_environment.cpp
+  participant_identity.cpp
   conversions.cpp
   shutdown_signal.cpp
   logging.cpp)

@@ -2,6 +2,7 @@
 #include "components/common/dds/node.hpp"
 
 #include "components/common/dds/participant_environment.hpp"
+#include "components/common/dds/participant_identity.hpp"
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
@@ -91,11 +92,15 @@ Node::Node(const NodeOptions& options) {
   if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw DdsError("no participant profile '" + profile + "' in " + dir + "/" + profile + ".xml");
   }
-  apply_environment(qos, profile, resolve_identity(options.identity, options.name, env), env);
+  const std::string identity = resolve_identity(options.identity, options.name, env);
+  apply_environment(qos, profile, identity, env);
   if (!options.name.empty()) qos.name(options.name);
   for (const auto& property : qos.properties().properties()) {
     if (property.name() == "dds.sec.auth.plugin" && !property.value().empty()) secure_ = true;
   }
+  // Who this participant is, for `pasillo doctor` (docs/DOCTOR.md).
+  announce_identity(qos,
+                    local_identity("", options.name, profile, secure_ ? identity : std::string()));
   // The participant listener gets discovery and the other statuses, but never the
   // data statuses: a participant listener that takes DATA_ON_READERS or
   // DATA_AVAILABLE would keep the readers' own on_data_available from firing.

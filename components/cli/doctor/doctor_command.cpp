@@ -1,0 +1,105 @@
+// `pasillo doctor`: the listen window, then the checks and the report (see the header).
+#include "components/cli/doctor/doctor_command.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "components/cli/doctor/diagnostics_watch.hpp"
+#include "components/cli/doctor/discovery_graph.hpp"
+#include "components/cli/doctor/doctor_checks.hpp"
+#include "components/cli/doctor/doctor_report.hpp"
+#include "components/cli/doctor/shm_leftovers.hpp"
+#include "components/cli/live/live_dds.hpp"
+#include "components/common/cli_checks.hpp"
+#include "components/common/dds/node.hpp"
+#include "components/common/dds/participant_environment.hpp"
+#include "components/common/dds/shutdown_signal.hpp"
+
+namespace pasillo {
+namespace cli {
+
+CLI::App* add_doctor_command(CLI::App& app, DoctorOptions* options) {
+  CLI::App* cmd = app.add_subcommand(
+      "doctor", "listen to the running system and report what is wrong (docs/DOCTOR.md)");
+  cmd->add_option("--duration", options->duration_s, "listen time [s] (default 3)")
+      ->check(pasillo::cli_checks::positive());
+  cmd->add_option("--format", options->format, "human (default) or json")
+      ->check(CLI::IsMember({"human", "json"}));
+  cmd->add_option("--shm-dir", options->shm_dir,
+                  "folder of Fast DDS's shared-memory files (default /dev/shm)");
+  cmd->add_flag("--clean", options->clean,
+                "remove the Fast DDS shared-memory files that no live process uses");
+  cmd->add_option("--stale-s", options->stale_s,
+                  "diagnostics silent this long at the end of the window are stale [s]")
+      ->check(pasillo::cli_checks::positive());
+  cmd->add_option("--clock-warn-ms", options->clock_warn_ms,
+                  "host clock offset that is a warning [ms] (default 50)")
+      ->check(pasillo::cli_checks::positive());
+  cmd->add_option("--clock-error-ms", options->clock_error_ms,
+                  "host clock offset that is an error [ms] (default 500)")
+      ->check(pasillo::cli_checks::positive());
+  return cmd;
+}
+
+int run_doctor(const DoctorOptions& options) {
+  return run_guarded([&] {
+    dds::ShutdownSignal shutdown;
+    route_fastdds_log_to_stderr();
+    doctor::Observation seen;
+    doctor::DiscoveryGraph graph;
+    dds::NodeOptions node_opts = node_options(options.dds, "pasillo-doctor");
+    node_opts.listener = &graph;  // attached at creation: no discovery event is missed
+    dds::Node node(node_opts);
+    graph.ignore(doctor::prefix_text(node.participant()->guid().guidPrefix));
+    doctor::DiagnosticsWatch watch(node);
+    shutdown.wait_for(std::chrono::milliseconds(static_cast<int64_t>(options.duration_s * 1000.0)));
+
+    seen.window_s = watch.elapsed_s();
+    seen.doctor_secure = node.secure();
+    seen.doctor_profile = dds::resolve_profile(options.dds.profile, dds::process_environment());
+    seen.participants = graph.participants();
+    seen.endpoints = graph.endpoints();
+    seen.unauthorized = graph.unauthorized();
+    seen.statuses = watch.statuses();
+    seen.diagnostics = watch.sources();
+    seen.shm_dir = options.shm_dir;
+    seen.shm = doctor::scan_shm(options.shm_dir);
+
+    doctor::Thresholds limits;
+    limits.stale_s = options.stale_s;
+    limits.clock_warn_s = options.clock_warn_ms / 1000.0;
+    limits.clock_error_s = options.clock_error_ms / 1000.0;
+    doctor::Report report;
+    report.duration_s = seen.window_s;
+    report.domain_id = node.domain_id();
+    report.profile = seen.doctor_profile;
+    report.participants = seen.participants;
+    report.endpoints = seen.endpoints;
+    if (options.clean) {
+      // Removed files are reported as such, not as leftovers.
+      const std::vector<std::string> failed =
+          doctor::remove_files(options.shm_dir, seen.shm.unused);
+      for (const std::string& name : seen.shm.unused) {
+        const bool removed = std::find(failed.begin(), failed.end(), name) == failed.end();
+        report.findings.push_back({removed ? doctor::Severity::kInfo : doctor::Severity::kWarning,
+                                   removed ? "shm_removed" : "shm_leftover",
+                                   options.shm_dir + "/" + name,
+                                   options.shm_dir + "/" + name +
+                                       (removed ? ": removed (--clean)" : ": cannot remove it")});
+      }
+      seen.shm.unused.clear();
+    }
+    std::vector<doctor::Finding> found = doctor::run_checks(seen, limits);
+    report.findings.insert(report.findings.begin(), found.begin(), found.end());
+    const std::string text =
+        options.format == "json" ? doctor::json_text(report) : doctor::human_text(report);
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    std::fflush(stdout);
+    return doctor::exit_status(report);
+  });
+}
+
+}  // namespace cli
+}  // namespace pasillo
