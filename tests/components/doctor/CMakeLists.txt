@@ -1,0 +1,21 @@
+# `pasillo doctor`: the request/offered rules (unit), and the real command against
+# test participants on a fresh loopback domain, one fault per test (docs/DOCTOR.md).
+find_package(nlohmann_json 3 REQUIRED)
+pasillo_add_test(test_doctor_qos SOURCES test_doctor_qos.cpp LIBS pasillo_cli_doctor)
+
+pasillo_add_test(test_doctor SOURCES test_doctor.cpp
+  LIBS pasillo_testkit_dds nlohmann_json::nlohmann_json)
+target_compile_definitions(test_doctor PRIVATE PASILLO_CLI="$<TARGET_FILE:pasillo>")
+add_dependencies(test_doctor pasillo)
+
+# A secure participant seen by a plain doctor (the security tests' material).
+find_program(PASILLO_OPENSSL openssl)
+find_program(PASILLO_FLOCK flock)
+if(PASILLO_OPENSSL AND PASILLO_FLOCK)
+  pasillo_add_test(test_doctor_secure SOURCES test_doctor_secure.cpp
+    LIBS pasillo_testkit_dds nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_doctor_secure PRIVATE PASILLO_CLI="$<TARGET_FILE:pasillo>"
+    PASILLO_SECURITY_TEST_DIR="${PROJECT_SOURCE_DIR}/tests/security"
+    PASILLO_SECURITY_MATERIAL="${CMAKE_CURRENT_BINARY_DIR}/material")
+  add_dependencies(test_doctor_secure pasillo)
+endif()
