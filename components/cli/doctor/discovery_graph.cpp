@@ -78,7 +78,7 @@ DiscoveryGraph::DiscoveryGraph() : start_(std::chrono::steady_clock::now()) {}
 
 void DiscoveryGraph::ignore(const std::string& own_prefix) {
   std::lock_guard<std::mutex> lock(mutex_);
-  own_prefix_ = own_prefix;
+  own_prefixes_.insert(own_prefix);
   participants_.erase(
       std::remove_if(participants_.begin(), participants_.end(),
                      [&](const ParticipantRecord& p) { return p.guid_prefix == own_prefix; }),
@@ -89,7 +89,7 @@ void DiscoveryGraph::on_participant_discovery(fdds::DomainParticipant* /*partici
                                               rtps::ParticipantDiscoveryInfo&& info) {
   const std::string prefix = prefix_text(info.info.m_guid.guidPrefix);
   std::lock_guard<std::mutex> lock(mutex_);
-  if (prefix == own_prefix_) return;
+  if (own_prefixes_.count(prefix) != 0) return;
   auto it = std::find_if(participants_.begin(), participants_.end(),
                          [&](const ParticipantRecord& p) { return p.guid_prefix == prefix; });
   if (info.status == rtps::ParticipantDiscoveryInfo::REMOVED_PARTICIPANT ||
@@ -121,8 +121,9 @@ void DiscoveryGraph::on_participant_discovery(fdds::DomainParticipant* /*partici
 void DiscoveryGraph::onParticipantAuthentication(fdds::DomainParticipant* /*participant*/,
                                                  rtps::ParticipantAuthenticationInfo&& info) {
   if (info.status != rtps::ParticipantAuthenticationInfo::UNAUTHORIZED_PARTICIPANT) return;
+  const std::string prefix = prefix_text(info.guid.guidPrefix);
   std::lock_guard<std::mutex> lock(mutex_);
-  unauthorized_.insert(prefix_text(info.guid.guidPrefix));
+  if (own_prefixes_.count(prefix) == 0) unauthorized_.insert(prefix);
 }
 
 void DiscoveryGraph::on_publisher_discovery(fdds::DomainParticipant* /*participant*/,
@@ -141,7 +142,7 @@ void DiscoveryGraph::on_subscriber_discovery(fdds::DomainParticipant* /*particip
 
 void DiscoveryGraph::upsert_endpoint(EndpointRecord record) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (record.participant == own_prefix_) return;
+  if (own_prefixes_.count(record.participant) != 0) return;
   endpoints_[record.guid] = std::move(record);
 }
 
@@ -169,7 +170,11 @@ std::vector<EndpointRecord> DiscoveryGraph::endpoints() const {
 
 std::set<std::string> DiscoveryGraph::unauthorized() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return unauthorized_;
+  std::set<std::string> out;
+  for (const std::string& prefix : unauthorized_) {
+    if (own_prefixes_.count(prefix) == 0) out.insert(prefix);
+  }
+  return out;
 }
 
 }  // namespace doctor

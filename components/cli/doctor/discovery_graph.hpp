@@ -26,7 +26,7 @@ std::string prefix_text(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix);
 class DiscoveryGraph : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
   DiscoveryGraph();
-  /// Ignores the participant with this prefix (doctor's own).
+  /// Ignores the participant with this prefix (doctor's own ones).
   void ignore(const std::string& own_prefix);
 
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
@@ -50,7 +50,7 @@ class DiscoveryGraph : public eprosima::fastdds::dds::DomainParticipantListener 
 
   mutable std::mutex mutex_;
   std::chrono::steady_clock::time_point start_;
-  std::string own_prefix_;
+  std::set<std::string> own_prefixes_;
   std::vector<ParticipantRecord> participants_;
   std::map<std::string, EndpointRecord> endpoints_;  // by GUID
   std::set<std::string> unauthorized_;

@@ -49,6 +49,13 @@ std::string host_of(const Observation& seen, const std::string& prefix) {
   return "participant " + prefix;
 }
 
+// " as identity navigator (certificate CN=...)", or what of it is known.
+std::string identity_text(const ParticipantRecord& p) {
+  std::string out = p.identity.identity.empty() ? "" : " as identity " + p.identity.identity;
+  if (!p.certificate_subject.empty()) out += " (certificate " + p.certificate_subject + ")";
+  return out;
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
@@ -185,26 +192,42 @@ void check_clocks(const Observation& seen, const Thresholds& limits, std::vector
 
 void check_security(const Observation& seen, const Thresholds& limits, std::vector<Finding>& out) {
   for (const std::string& prefix : seen.unauthorized) {
-    out.push_back({Severity::kError, "security_mismatch", owner(seen, prefix),
-                   owner(seen, prefix) +
-                       ": authentication failed (certificate of another CA, revoked, or no "
-                       "DDS Security on its side)"});
+    const ParticipantRecord* p = find_participant(seen, prefix);
+    std::string what = ": authentication failed";
+    if (p != nullptr && !p->secure) {
+      what =
+          ": runs without DDS Security; its authentication failed, so no secure participant "
+          "can match it";
+    } else if (p != nullptr) {
+      what = " runs DDS Security" + identity_text(*p) +
+             " but its authentication failed (a certificate of another CA, or a revoked one)";
+    }
+    out.push_back({Severity::kError, "security_mismatch", p != nullptr ? p->name : prefix,
+                   owner(seen, prefix) + what});
   }
   for (const ParticipantRecord& p : seen.participants) {
     if (p.state != "alive" || seen.unauthorized.count(p.guid_prefix) != 0) continue;
-    const std::string id = p.identity.identity.empty() ? "" : " identity " + p.identity.identity;
+    const std::string id = identity_text(p);
+    if (p.only_in_clear && seen.window_s - p.first_seen_s >= limits.unmatched_s) {
+      out.push_back(
+          {Severity::kError, "security_mismatch", p.name,
+           describe(p) + (p.secure ? " runs DDS Security" + id +
+                                         " but never authenticated with this doctor (a "
+                                         "certificate of another CA, or a revoked one)"
+                                   : " runs without DDS Security: secure participants cannot "
+                                     "match it")});
+      continue;
+    }
+    if (p.only_in_clear) continue;
     if (p.secure != seen.doctor_secure) {
       out.push_back(
           {Severity::kError, "security_mismatch", p.name,
            describe(p) +
-               (p.secure
-                    ? " runs DDS Security" + id +
-                          (p.certificate_subject.empty() ? ""
-                                                         : " (" + p.certificate_subject + ")") +
-                          " but this doctor runs the plain profile '" + seen.doctor_profile +
-                          "': they cannot match (run doctor with --profile secure)"
-                    : " runs without DDS Security but this doctor runs '" + seen.doctor_profile +
-                          "': they cannot match")});
+               (p.secure ? " runs DDS Security" + id + " but this doctor runs the plain profile '" +
+                               seen.doctor_profile +
+                               "': they cannot match (run doctor with --profile secure)"
+                         : " runs without DDS Security but this doctor runs '" +
+                               seen.doctor_profile + "': they cannot match")});
       continue;
     }
     if (p.writers + p.readers == 0 && seen.window_s - p.first_seen_s >= limits.unmatched_s) {

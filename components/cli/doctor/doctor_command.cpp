@@ -40,6 +40,9 @@ CLI::App* add_doctor_command(CLI::App& app, DoctorOptions* options) {
   cmd->add_option("--clock-error-ms", options->clock_error_ms,
                   "host clock offset that is an error [ms] (default 500)")
       ->check(pasillo::cli_checks::positive());
+  cmd->add_option("--plain-profile", options->plain_profile,
+                  "with a secure --profile: the plain profile of the second listener that sees "
+                  "participants which never authenticate (default loopback)");
   return cmd;
 }
 
@@ -53,6 +56,21 @@ int run_doctor(const DoctorOptions& options) {
     node_opts.listener = &graph;  // attached at creation: no discovery event is missed
     dds::Node node(node_opts);
     graph.ignore(doctor::prefix_text(node.participant()->guid().guidPrefix));
+    // A secure doctor also listens in the clear: participants that never authenticate with
+    // it (plain ones, other CAs, revoked) are seen only there.
+    doctor::DiscoveryGraph clear_graph;
+    std::unique_ptr<dds::Node> clear_node;
+    if (node.secure()) {
+      dds::NodeOptions clear_opts = node_opts;
+      clear_opts.profile = options.plain_profile;
+      clear_opts.listener = &clear_graph;
+      clear_node = std::make_unique<dds::Node>(clear_opts);
+      const std::string clear_prefix =
+          doctor::prefix_text(clear_node->participant()->guid().guidPrefix);
+      graph.ignore(clear_prefix);
+      clear_graph.ignore(clear_prefix);
+      clear_graph.ignore(doctor::prefix_text(node.participant()->guid().guidPrefix));
+    }
     doctor::DiagnosticsWatch watch(node);
     shutdown.wait_for(std::chrono::milliseconds(static_cast<int64_t>(options.duration_s * 1000.0)));
 
@@ -62,6 +80,14 @@ int run_doctor(const DoctorOptions& options) {
     seen.participants = graph.participants();
     seen.endpoints = graph.endpoints();
     seen.unauthorized = graph.unauthorized();
+    for (doctor::ParticipantRecord& p : clear_graph.participants()) {
+      const bool known = std::any_of(
+          seen.participants.begin(), seen.participants.end(),
+          [&](const doctor::ParticipantRecord& q) { return q.guid_prefix == p.guid_prefix; });
+      if (known) continue;
+      p.only_in_clear = true;
+      seen.participants.push_back(p);
+    }
     seen.statuses = watch.statuses();
     seen.diagnostics = watch.sources();
     seen.shm_dir = options.shm_dir;

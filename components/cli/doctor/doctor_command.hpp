@@ -25,6 +25,7 @@ struct DoctorOptions {
   double stale_s = 2.5;              ///< [s] diagnostics silent this long at the end are stale
   double clock_warn_ms = 50.0;       ///< [ms] a host clock offset that is a warning
   double clock_error_ms = 500.0;     ///< [ms] a host clock offset that is an error
+  std::string plain_profile = "loopback";  ///< a secure doctor's second, plain listener
 };
 
 /// Adds `doctor` to app; returns the subcommand (its DDS options are the caller's to add).

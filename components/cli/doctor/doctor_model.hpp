@@ -22,6 +22,8 @@ struct ParticipantRecord {
   bool secure = false;                ///< announced a DDS Security identity token
   std::string certificate_subject;    ///< its certificate's subject (secure only)
   std::string state = "alive";        ///< alive | left | dropped (lease expired)
+  bool only_in_clear = false;         ///< seen only by the plain listener of a secure doctor (never
+                                      ///< authenticated by its secure participant)
   double first_seen_s = 0.0;          ///< [s] since the start of the listen window
   std::size_t writers = 0;            ///< writers seen
   std::size_t readers = 0;            ///< readers seen

@@ -128,6 +128,7 @@ std::string json_text(const Report& report) {
                                     {"secure", p.secure},
                                     {"certificate_subject", p.certificate_subject},
                                     {"state", p.state},
+                                    {"only_in_clear", p.only_in_clear},
                                     {"writers", p.writers},
                                     {"readers", p.readers}});
   }

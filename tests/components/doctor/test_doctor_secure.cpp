@@ -1,7 +1,8 @@
 // A security mismatch named by `pasillo doctor`: a participant on the secure profile
 // (identity `navigator`, the security tests' genuine material) seen by a doctor on the
 // plain loopback profile, which cannot match it; doctor on the secure profile with the
-// same material sees its endpoints instead.
+// same material sees its endpoints instead, and names a plain participant and one of
+// another CA (the rogue material) as participants it cannot match.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -45,6 +46,33 @@ TEST(DoctorSecure, APlainDoctorNamesTheSecureParticipantItCannotMatch) {
   bool writer = false;
   for (const auto& e : secure.json["endpoints"]) writer |= e["topic"] == "rt/nav_telemetry";
   EXPECT_TRUE(writer) << secure.text();
+  EXPECT_TRUE(shm.new_files().empty());
+}
+
+TEST(DoctorSecure, ASecureDoctorNamesAPlainAndARogueParticipant) {
+  kit::ShmGuard shm;
+  const sectest::Material material = sectest::material();
+  const int domain = kit::fresh_domain_id();
+  sectest::TestParticipant genuine(domain, "operator", material.genuine);
+  genuine.sample<dds::NavTelemetryTopic::PubSubType>("rt/nav_telemetry", "telemetry");
+  sectest::TestParticipant rogue(domain, "navigator", material.rogue);  // another CA
+  sectest::TestParticipant plain(domain, "plain", "");
+  plain.writer<dds::NavTelemetryTopic::PubSubType>("rt/nav_telemetry", "telemetry");
+
+  DoctorRun run = DoctorChild({"--duration", "4", "--identity", "observer", "--shm-dir",
+                               "/nonexistent-doctor-shm"},
+                              sectest::secure_env(domain, material.genuine))
+                      .finish();
+  EXPECT_EQ(run.status, 2) << run.text();
+  const auto of_rogue = run.finding("security_mismatch", "test-navigator");
+  ASSERT_FALSE(of_rogue.is_null()) << run.text();
+  EXPECT_NE(of_rogue["message"].get<std::string>().find("runs DDS Security"), std::string::npos)
+      << of_rogue;
+  const auto of_plain = run.finding("security_mismatch", "test-plain");
+  ASSERT_FALSE(of_plain.is_null()) << run.text();
+  EXPECT_NE(of_plain["message"].get<std::string>().find("without DDS Security"), std::string::npos)
+      << of_plain;
+  EXPECT_TRUE(run.finding("security_mismatch", "test-operator").is_null()) << run.text();
   EXPECT_TRUE(shm.new_files().empty());
 }
 
