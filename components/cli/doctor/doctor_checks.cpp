@@ -247,9 +247,10 @@ void check_shm(const Observation& seen, std::vector<Finding>& out) {
                           "--clean removes it)"});
   }
   if (seen.shm.unreadable > 0) {
-    out.push_back({Severity::kInfo, "shm_unchecked", seen.shm_dir,
-                   std::to_string(seen.shm.unreadable) +
-                       " processes' maps could not be read (run as root to check every one)"});
+    out.push_back(
+        {Severity::kInfo, "shm_unchecked", seen.shm_dir,
+         std::to_string(seen.shm.unreadable) +
+             " processes' maps could not be read: a file only they use would show as a leftover"});
   }
 }
 
