@@ -19,3 +19,12 @@ if(PASILLO_OPENSSL AND PASILLO_FLOCK)
     PASILLO_SECURITY_MATERIAL="${CMAKE_CURRENT_BINARY_DIR}/material")
   add_dependencies(test_doctor_secure pasillo)
 endif()
+
+# The real chain up to the filter, as doctor lists it.
+pasillo_add_test(test_doctor_chain SOURCES test_doctor_chain.cpp
+  LIBS pasillo_testkit_dds nlohmann_json::nlohmann_json)
+target_compile_definitions(test_doctor_chain PRIVATE PASILLO_CLI="$<TARGET_FILE:pasillo>"
+  PASILLO_URG_EMULATOR="$<TARGET_FILE:pasillo-urg-emulator>"
+  PASILLO_LASER="$<TARGET_FILE:pasillo-laser>"
+  PASILLO_FILTER="$<TARGET_FILE:pasillo-filter>")
+add_dependencies(test_doctor_chain pasillo pasillo-urg-emulator pasillo-laser pasillo-filter)

@@ -261,8 +261,9 @@ void make_file(const std::string& path, int* keep) {
 }
 
 TEST_F(Doctor, NamesSharedMemoryLeftoversAndNotTheFilesInUse) {
-  // Names only this test makes, removed at the end; doctor here only reports.
-  const std::string tag = "fastrtps_doctortest_" + std::to_string(getpid());
+  // Names only this test makes, removed at the end; doctor here only reports. Data-sharing
+  // names: kit::ShmGuard of a test running beside this one removes new fastrtps_* files.
+  const std::string tag = "fast_datasharing_doctortest_" + std::to_string(getpid());
   const std::string dead = "/dev/shm/" + tag;
   const std::string dead_sem = "/dev/shm/sem." + tag + "_mutex";
   const std::string live = "/dev/shm/" + tag + "_live";
