@@ -54,13 +54,14 @@ int run_doctor(const DoctorOptions& options) {
     doctor::DiscoveryGraph graph;
     dds::NodeOptions node_opts = node_options(options.dds, "pasillo-doctor");
     node_opts.listener = &graph;  // attached at creation: no discovery event is missed
-    dds::Node node(node_opts);
-    graph.ignore(doctor::prefix_text(node.participant()->guid().guidPrefix));
+    auto node = std::make_unique<dds::Node>(node_opts);
+    const std::string own_prefix = doctor::prefix_text(node->participant()->guid().guidPrefix);
+    graph.ignore(own_prefix);
     // A secure doctor also listens in the clear: participants that never authenticate with
     // it (plain ones, other CAs, revoked) are seen only there.
     doctor::DiscoveryGraph clear_graph;
     std::unique_ptr<dds::Node> clear_node;
-    if (node.secure()) {
+    if (node->secure()) {
       dds::NodeOptions clear_opts = node_opts;
       clear_opts.profile = options.plain_profile;
       clear_opts.listener = &clear_graph;
@@ -69,13 +70,13 @@ int run_doctor(const DoctorOptions& options) {
           doctor::prefix_text(clear_node->participant()->guid().guidPrefix);
       graph.ignore(clear_prefix);
       clear_graph.ignore(clear_prefix);
-      clear_graph.ignore(doctor::prefix_text(node.participant()->guid().guidPrefix));
+      clear_graph.ignore(own_prefix);
     }
-    doctor::DiagnosticsWatch watch(node);
+    doctor::DiagnosticsWatch watch(*node);
     shutdown.wait_for(std::chrono::milliseconds(static_cast<int64_t>(options.duration_s * 1000.0)));
 
     seen.window_s = watch.elapsed_s();
-    seen.doctor_secure = node.secure();
+    seen.doctor_secure = node->secure();
     seen.doctor_profile = dds::resolve_profile(options.dds.profile, dds::process_environment());
     seen.participants = graph.participants();
     seen.endpoints = graph.endpoints();
@@ -99,7 +100,10 @@ int run_doctor(const DoctorOptions& options) {
     limits.clock_error_s = options.clock_error_ms / 1000.0;
     doctor::Report report;
     report.duration_s = seen.window_s;
-    report.domain_id = node.domain_id();
+    report.domain_id = node->domain_id();
+    // The participants go first: their readers call into watch and the graphs.
+    clear_node.reset();
+    node.reset();
     report.profile = seen.doctor_profile;
     report.participants = seen.participants;
     report.endpoints = seen.endpoints;
