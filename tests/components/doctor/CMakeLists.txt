@@ -1,7 +1,8 @@
-# `pasillo doctor`: the request/offered rules (unit), and the real command against
+# `pasillo doctor`: the request/offered rules and the checks (units), and the real command against
 # test participants on a fresh loopback domain, one fault per test (docs/DOCTOR.md).
 find_package(nlohmann_json 3 REQUIRED)
 pasillo_add_test(test_doctor_qos SOURCES test_doctor_qos.cpp LIBS pasillo_cli_doctor)
+pasillo_add_test(test_doctor_checks SOURCES test_doctor_checks.cpp LIBS pasillo_cli_doctor)
 
 pasillo_add_test(test_doctor SOURCES test_doctor.cpp
   LIBS pasillo_testkit_dds nlohmann_json::nlohmann_json)
