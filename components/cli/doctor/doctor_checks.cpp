@@ -151,7 +151,8 @@ void check_stale(const Observation& seen, const Thresholds& limits, std::vector<
     out.push_back({Severity::kError, "stale", p != nullptr ? p->name : entry.first,
                    who + ": its rt/diagnostics stopped " + format("%.1f", silent_s) +
                        " s before the end of the window (" + std::to_string(entry.second.arrays) +
-                       " arrays, then none)"});
+                       " arrays, then none" +
+                       (p != nullptr && p->state == "left" ? "; it left the domain)" : ")")});
   }
   for (const ParticipantRecord& p : seen.participants) {
     if (p.state == "dropped") {

@@ -122,7 +122,11 @@ int run_doctor(const DoctorOptions& options) {
       seen.shm.unused.clear();
     }
     std::vector<doctor::Finding> found = doctor::run_checks(seen, limits);
-    report.findings.insert(report.findings.begin(), found.begin(), found.end());
+    report.findings.insert(report.findings.end(), found.begin(), found.end());
+    std::stable_sort(report.findings.begin(), report.findings.end(),
+                     [](const doctor::Finding& a, const doctor::Finding& b) {
+                       return static_cast<int>(a.severity) > static_cast<int>(b.severity);
+                     });
     const std::string text =
         options.format == "json" ? doctor::json_text(report) : doctor::human_text(report);
     std::fwrite(text.data(), 1, text.size(), stdout);
