@@ -209,6 +209,11 @@ TEST(MakeSecurity, IssuesEveryIdentityOfTheTableWithSignedPermissionsThatFollowI
   EXPECT_EQ(who_may(out, "publish", "rt/link_status"), (Names{"gateway"}));
   EXPECT_EQ(who_may(out, "publish", "rt/sim_state"), (Names{"sim"}));
   EXPECT_EQ(who_may(out, "publish", "rt/sim_world"), (Names{"sim"}));
+  // rt/diagnostics: every identity but the read-only observer reports its health.
+  Names all_but_observer(kIdentities.begin(), kIdentities.end());
+  all_but_observer.erase("observer");
+  EXPECT_EQ(who_may(out, "publish", "rt/diagnostics"), all_but_observer);
+  EXPECT_EQ(who_may(out, "subscribe", "rt/diagnostics"), readers_of_all);
   // Fast DDS statistics (FASTDDS_STATISTICS): everyone may publish them (Fast DDS 2.9 crashes
   // when they are denied), only the observer read them; the observer publishes nothing else.
   const std::string statistics = "_fastdds_statistics_history2history_latency";
