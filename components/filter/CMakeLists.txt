@@ -1,7 +1,7 @@
 # pasillo-filter: the median filter process (rt/scan -> rt/scan_filtered).
 find_package(CLI11 CONFIG REQUIRED)
 add_library(pasillo_filter_node STATIC filter_node.cpp)
-target_link_libraries(pasillo_filter_node PUBLIC pasillo::dds)
+target_link_libraries(pasillo_filter_node PUBLIC pasillo::dds pasillo::diagnostics)
 pasillo_target_warnings(pasillo_filter_node)
 
 add_executable(pasillo-filter main.cpp)

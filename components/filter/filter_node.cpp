@@ -1,6 +1,8 @@
 // FilterNode: one median filter call per received scan (see filter_node.hpp).
 #include "components/filter/filter_node.hpp"
 
+#include <chrono>
+
 #include "components/common/dds/conversions.hpp"
 #include "components/common/dds/topics.hpp"
 
@@ -8,21 +10,29 @@ namespace pasillo {
 namespace filter {
 
 FilterNode::FilterNode(const core::MedianFilterConfig& config, const dds::NodeOptions& options,
-                       std::shared_ptr<spdlog::logger> logger)
+                       std::shared_ptr<spdlog::logger> logger,
+                       const diagnostics::ScanConsumerDiagnosticsConfig& diagnostics)
     : config_(config), log_(std::move(logger)) {
   ranges_.resize(core::kMaxScanReadings);
   node_ = std::make_unique<dds::Node>(options);
+  diagnostics_ = std::make_unique<diagnostics::ScanConsumerDiagnostics>(
+      *node_, diagnostics::node_name_of(options), diagnostics, [this] {
+        return diagnostics::ScanConsumerDiagnostics::Counts{
+            received_.load(), reader_ != nullptr ? reader_->lost() : 0, invalid_.load()};
+      });
   writer_ = node_->make_writer<dds::ScanFilteredTopic>();
   reader_ = node_->make_reader<dds::ScanTopic>(
       [this](const sensor_msgs::msg::LaserScan& msg, const eprosima::fastdds::dds::SampleInfo&) {
         on_scan(msg);
       });
+  diagnostics_->start();
   log_->info("started domain={} half_window={} in={} out={}", node_->domain_id(),
              config_.half_window, dds::ScanTopic::name, dds::ScanFilteredTopic::name);
 }
 
 FilterNode::~FilterNode() {
   const uint64_t lost = reader_ != nullptr ? reader_->lost() : 0;
+  diagnostics_.reset();
   node_.reset();
   log_->info("stopped received={} published={} invalid={} write_failed={} lost={}",
              received_.load(), published_.load(), invalid_.load(), write_failed_.load(), lost);
@@ -44,7 +54,9 @@ void FilterNode::reject(const char* reason, const sensor_msgs::msg::LaserScan& m
 
 void FilterNode::on_scan(const sensor_msgs::msg::LaserScan& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
+  const auto start = std::chrono::steady_clock::now();
   ++received_;
+  diagnostics_->on_scan();
   core::ScanView view{};
   const dds::ScanCheck check = dds::to_scan_view(msg, &view);
   if (check != dds::ScanCheck::kOk) {
@@ -63,6 +75,10 @@ void FilterNode::on_scan(const sensor_msgs::msg::LaserScan& msg) {
   dds::to_laser_scan(filtered, &out_);
   // Same angles as the input, bit for bit (to_laser_scan recomputes angle_max).
   out_.angle_max(msg.angle_max());
+  diagnostics_->record_compute(static_cast<uint32_t>(
+      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() -
+                                                            start)
+          .count()));
   if (writer_->write(out_)) {
     ++published_;
   } else {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "components/common/dds/node.hpp"
+#include "components/common/diagnostics/scan_consumer_diagnostics.hpp"
 #include "core/filter/median_filter.hpp"
 #include "sensor_msgs/msg/LaserScanPubSubTypes.h"
 
@@ -32,7 +33,8 @@ class FilterNode {
  public:
   /// Creates the participant and the topics; throws dds::DdsError. config must be valid.
   FilterNode(const core::MedianFilterConfig& config, const dds::NodeOptions& options,
-             std::shared_ptr<spdlog::logger> logger);
+             std::shared_ptr<spdlog::logger> logger,
+             const diagnostics::ScanConsumerDiagnosticsConfig& diagnostics = {});
   /// Deletes the DDS entities (readers first), then logs the counters.
   ~FilterNode();
   FilterNode(const FilterNode&) = delete;
@@ -57,6 +59,7 @@ class FilterNode {
   std::unique_ptr<dds::Node> node_;
   dds::Writer<sensor_msgs::msg::LaserScanPubSubType>* writer_ = nullptr;
   dds::Reader<sensor_msgs::msg::LaserScanPubSubType>* reader_ = nullptr;
+  std::unique_ptr<diagnostics::ScanConsumerDiagnostics> diagnostics_;  // rt/diagnostics
 };
 
 }  // namespace filter

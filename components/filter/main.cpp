@@ -21,14 +21,15 @@ int main(int argc, char** argv) {
   dds::add_dds_options(app, options);
   if (auto status = dds::parse_options(app, argc, argv, kName)) return *status;
 
-  pasillo::core::MedianFilterConfig config;
+  pasillo::config::FilterSettings config;
   try {
-    if (!config_path.empty()) config = pasillo::config::load_filter_config(config_path);
+    if (!config_path.empty()) config = pasillo::config::load_filter_settings(config_path);
   } catch (const pasillo::config::ConfigError& e) {
     return dds::usage_error(kName, e.what(), false);
   }
   auto log = dds::make_logger("filter");
   return dds::run_until_signal(kName, log, [&] {
-    return std::make_unique<pasillo::filter::FilterNode>(config, options, log);
+    return std::make_unique<pasillo::filter::FilterNode>(config.median, options, log,
+                                                         config.diagnostics);
   });
 }

@@ -6,8 +6,8 @@ target_include_directories(pasillo_laser_session PUBLIC ${PROJECT_SOURCE_DIR})
 pasillo_target_warnings(pasillo_laser_session)
 
 find_package(CLI11 CONFIG REQUIRED)
-add_library(pasillo_laser_node STATIC laser_node.cpp)
-target_link_libraries(pasillo_laser_node PUBLIC pasillo_laser_session pasillo::dds)
+add_library(pasillo_laser_node STATIC laser_node.cpp laser_diagnostics.cpp)
+target_link_libraries(pasillo_laser_node PUBLIC pasillo_laser_session pasillo::dds pasillo::diagnostics)
 pasillo_target_warnings(pasillo_laser_node)
 
 add_executable(pasillo-laser main.cpp)

@@ -38,6 +38,12 @@ LaserNode::LaserNode(const LaserOptions& options, const core::scip::SessionConfi
       [this](const pasillo::msg::LaserCommand& msg, const eprosima::fastdds::dds::SampleInfo&) {
         on_command(msg);
       });
+  diagnostics_ = std::make_unique<LaserDiagnostics>(
+      *node_, diagnostics::node_name_of(node_options), options_.device, options_.diagnostics,
+      [this] {
+        return LaserHealthCounters{published_.load(), rejected_.load(), reconnects_.load(),
+                                   open_failures_.load(), state_.load()};
+      });
   if (session_config_.autostart) {
     commands_.push_back(cmd::INIT);
     commands_.push_back(cmd::START);
@@ -55,6 +61,7 @@ LaserNode::~LaserNode() {
   }
   wake_.notify_all();
   if (thread_.joinable()) thread_.join();
+  diagnostics_.reset();
   node_.reset();
   log_->info("stopped published={} rejected={} reconnects={} open_failures={}", published_.load(),
              rejected_.load(), reconnects_.load(), open_failures_.load());
@@ -113,6 +120,7 @@ void LaserNode::report(const std::string& error) {
   }
   state_ = state;
   last_error_ = error;
+  if (!error.empty()) diagnostics_->on_error(error);
   publish_state(error);
 }
 
@@ -143,6 +151,7 @@ bool LaserNode::initialise(std::string* error) {
       "AFRT {} ARES {}",
       session_->stats().baud, id.product, id.firmware, id.serial, session_->angle_model().amin,
       session_->angle_model().amax, session_->angle_model().afrt, session_->angle_model().ares);
+  diagnostics_->on_connected(id, session_->stats().baud, session_config_, session_->angle_model());
   return true;
 }
 
@@ -159,6 +168,7 @@ void LaserNode::publish_scan(const ScanSample& sample) {
   scan_msg_.time_increment(sample.geometry.time_increment_s);
   scan_msg_.scan_time(sample.geometry.scan_time_s);
   if (scan_writer_->write(scan_msg_)) ++published_;
+  diagnostics_->on_scan(sample.stamp_s - static_cast<double>(sample.sensor_time_ms) / 1000.0);
 }
 
 // Period of the rt/laser_state samples between state changes.

@@ -20,6 +20,8 @@
 #include <thread>
 
 #include "components/common/dds/node.hpp"
+#include "components/common/diagnostics/diagnostics_params.hpp"
+#include "components/laser/laser_diagnostics.hpp"
 #include "components/laser/scip_session.hpp"
 #include "components/laser/serial_link.hpp"
 #include "core/link/messages.hpp"
@@ -36,6 +38,7 @@ struct LaserOptions {
   std::string frame_id = "laser";  ///< LaserScan.header.frame_id
   double backoff_min_s = 0.2;      ///< first reconnect delay [s]
   double backoff_max_s = 5.0;      ///< longest reconnect delay [s]
+  diagnostics::LaserDiagnosticsConfig diagnostics;  ///< rt/diagnostics thresholds
 };
 
 /// What the driver has done [counts].
@@ -94,6 +97,7 @@ class LaserNode {
   dds::Writer<sensor_msgs::msg::LaserScanPubSubType>* scan_writer_ = nullptr;
   dds::Writer<pasillo::msg::LaserStatePubSubType>* state_writer_ = nullptr;
   dds::Reader<pasillo::msg::LaserCommandPubSubType>* command_reader_ = nullptr;
+  std::unique_ptr<LaserDiagnostics> diagnostics_;  // rt/diagnostics (before node_ goes)
   std::thread thread_;
 };
 

@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
       if (app.count("--cluster") != 0) session.cluster = cli.cluster;
       if (app.count("--three-char") != 0) session.three_char = cli.three_char;
       if (app.count("--frame-id") == 0) options.frame_id = file.frame_id;
+      options.diagnostics = file.diagnostics;
     } catch (const pasillo::config::ConfigError& e) {
       return usage_error(e.what(), false);
     }
@@ -69,7 +70,7 @@ int main(int argc, char** argv) {
   session.autostart = !wait_for_commands;
   // The options end where the file's keys do: one check, the laser table's
   // ("session.start_step" -> --start-step, "frame_id" -> --frame-id).
-  pasillo::config::LaserSettings settings{session, options.frame_id};
+  pasillo::config::LaserSettings settings{session, options.frame_id, options.diagnostics};
   const pasillo::core::ConfigCheck check =
       pasillo::core::params_check(pasillo::config::kLaserSettingsParams, &settings);
   if (!check.is_ok()) {

@@ -7,7 +7,8 @@ pasillo_target_warnings(pasillo_nav_selection)
 
 find_package(CLI11 CONFIG REQUIRED)
 add_library(pasillo_navigator_node STATIC navigator_node.cpp)
-target_link_libraries(pasillo_navigator_node PUBLIC pasillo::dds pasillo_nav_selection)
+target_link_libraries(pasillo_navigator_node PUBLIC pasillo::dds pasillo_nav_selection
+  pasillo::diagnostics)
 pasillo_target_warnings(pasillo_navigator_node)
 
 add_executable(pasillo-navigator main.cpp)

@@ -51,6 +51,7 @@ NavigatorNode::NavigatorNode(const core::NavigatorConfig& config, const Navigato
       [this](const sensor_msgs::msg::LaserScan& msg, const eprosima::fastdds::dds::SampleInfo&) {
         on_scan(msg);
       });
+  add_diagnostics(options);
   if (identity_.hold.hold_s > 0.0 || node_->secure()) {
     worker_thread_ = std::thread([this] { worker_loop(); });
   }
@@ -66,6 +67,7 @@ NavigatorNode::~NavigatorNode() {
   }
   stop_cv_.notify_all();
   if (worker_thread_.joinable()) worker_thread_.join();
+  diagnostics_.reset();
   node_.reset();
   log_->info("stopped id={} scans={} commands={} held={} invalid={} selections={}", identity_.id,
              scans_.load(), commands_.load(), held_.load(), invalid_.load(), selections_.load());
@@ -129,6 +131,44 @@ void NavigatorNode::replace_yaw_writer(int32_t strength) {
   }
 }
 
+// The node name of the statuses: the identity, with the navigator's id unless the identity
+// already ends with it ("navigator_ground"), so that two navigators never share a name.
+void NavigatorNode::add_diagnostics(const dds::NodeOptions& options) {
+  std::string name = diagnostics::node_name_of(options);
+  const std::string suffix = "_" + identity_.id;
+  if (name.size() < suffix.size() ||
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) {
+    name += suffix;
+  }
+  diagnostics_ = std::make_unique<diagnostics::ScanConsumerDiagnostics>(
+      *node_, name, identity_.diagnostics, [this] {
+        return diagnostics::ScanConsumerDiagnostics::Counts{
+            scans_.load(), scan_reader_ != nullptr ? scan_reader_->lost() : 0, invalid_.load()};
+      });
+  diagnostics_->publisher().add("situation", [this](diagnostics::StatusBuilder& b) {
+    const auto situation = static_cast<core::Situation>(situation_.load());
+    const Role r = role();
+    b.summary(situation == core::Situation::kNoValidData ? diagnostics::Level::kWarn
+                                                         : diagnostics::Level::kOk,
+              core::situation_name(situation));
+    b.add("situation", std::string(core::situation_name(situation)));
+    b.add("method", std::string(core::method_name(r.method)));
+  });
+  diagnostics_->publisher().add("yaw_cmd", [this](diagnostics::StatusBuilder& b) {
+    const Role r = role();
+    const bool selected = r.writes_yaw && r.strength >= identity_.active_strength;
+    b.summary(diagnostics::Level::kOk, !r.writes_yaw ? "telemetry only"
+                                       : selected    ? "selected: owns rt/yaw_cmd while alive"
+                                                     : "hot standby");
+    b.add_bool("writes_yaw", r.writes_yaw);
+    b.add_bool("selected", selected);
+    b.add("strength", static_cast<uint64_t>(r.strength < 0 ? 0 : r.strength));
+    b.add("commands", commands_.load());
+    b.add("held", held_.load());
+  });
+  diagnostics_->start();
+}
+
 Role NavigatorNode::role() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return policy_.role();
@@ -169,6 +209,7 @@ void NavigatorNode::on_scan(const sensor_msgs::msg::LaserScan& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto start = std::chrono::steady_clock::now();
   ++scans_;
+  diagnostics_->on_scan();
   core::ScanView view{};
   const dds::ScanCheck check = dds::to_scan_view(msg, &view);
   // The scan interval from the sensor stamp, rounded to the sensor's milliseconds.
@@ -194,6 +235,8 @@ void NavigatorNode::on_scan(const sensor_msgs::msg::LaserScan& msg) {
   const auto stop = std::chrono::steady_clock::now();
   const auto compute_us = static_cast<uint32_t>(
       std::chrono::duration_cast<std::chrono::microseconds>(stop - start).count());
+  diagnostics_->record_compute(compute_us);
+  situation_ = static_cast<uint8_t>(result_->situation);
   // The potential grid (for viewers) only when asked, on potential-field steps.
   const core::PotentialGridSpec spec;
   bool with_grid = identity_.grid_every > 0 && sequence % identity_.grid_every == 0 &&

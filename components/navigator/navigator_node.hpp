@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "components/common/dds/node.hpp"
+#include "components/common/diagnostics/scan_consumer_diagnostics.hpp"
 #include "components/navigator/command_hold.hpp"
 #include "components/navigator/selection.hpp"
 #include "core/nav/scan_pipeline.hpp"
@@ -37,6 +38,7 @@ struct NavigatorIdentity {
   int32_t active_strength = 1000;  ///< ownership strength once selected [-]
   uint32_t grid_every = 0;         ///< attach a potential grid every N scans, 0 = never [scans]
   HoldConfig hold;                 ///< copies of the last command for a lossy link
+  diagnostics::ScanConsumerDiagnosticsConfig diagnostics;  ///< rt/diagnostics thresholds
 };
 
 /// Counters since start [samples].
@@ -101,6 +103,9 @@ class NavigatorNode {
   dds::Writer<pasillo::msg::NavTelemetryPubSubType>* telemetry_writer_ = nullptr;
   dds::Reader<sensor_msgs::msg::LaserScanPubSubType>* scan_reader_ = nullptr;
   dds::Reader<pasillo::msg::NavigatorSelectPubSubType>* select_reader_ = nullptr;
+  std::atomic<uint8_t> situation_{static_cast<uint8_t>(core::Situation::kNoValidData)};
+  std::unique_ptr<diagnostics::ScanConsumerDiagnostics> diagnostics_;  // rt/diagnostics
+  void add_diagnostics(const dds::NodeOptions& options);
 };
 
 }  // namespace navigator

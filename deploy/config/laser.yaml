@@ -15,3 +15,7 @@ session:
   max_consecutive_errors: 5   # [frames] rejected frames in a row while sending: session lost
   autostart: false            # the owner sends init and start at boot
 frame_id: laser               # LaserScan.header.frame_id
+diagnostics:                  # rt/diagnostics thresholds (docs/DIAGNOSTICS.md)
+  rate_tolerance: 0.1         # scan rate error allowed beyond the expected range (line and motor)
+  window_s: 5                 # [s] window of the scan rate and the bad frames
+  bad_frames_warn: 1          # [frames] rejected frames in the window that warn, 0 = off

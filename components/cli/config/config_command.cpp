@@ -32,7 +32,7 @@ struct Component {
 
 const std::vector<Component>& components() {
   static const config::LaserSettings laser;
-  static const core::MedianFilterConfig filter;
+  static const config::FilterSettings filter;
   static const core::NavigatorConfig navigator;
   static const gateway::GatewayConfig gateway_config;
   static const firmware::FirmwareConfig firmware_config;

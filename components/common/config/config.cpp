@@ -20,20 +20,33 @@ const core::ParamEntry kLaserEntries[] = {
     core::param_group("session", offsetof(LaserSettings, session), core::scip::kSessionParams,
                       "the SCIP session: scan request, rates, timeouts (as the firmware's laser:)"),
     core::param_text("frame_id", "LaserScan.header.frame_id (default laser), not empty"),
+    core::param_group("diagnostics", offsetof(LaserSettings, diagnostics),
+                      diagnostics::kLaserDiagnosticsParams,
+                      "rt/diagnostics thresholds (docs/DIAGNOSTICS.md)"),
 };
 
 const core::ParamEntry kFilterFileEntries[] = {
-    core::param_group("median", 0u, core::kMedianFilterParams, "median filter"),
+    core::param_group("median", offsetof(FilterSettings, median), core::kMedianFilterParams,
+                      "median filter"),
+    core::param_group("diagnostics", offsetof(FilterSettings, diagnostics),
+                      diagnostics::kScanConsumerDiagnosticsParams,
+                      "rt/diagnostics thresholds (docs/DIAGNOSTICS.md)"),
 };
 
 }  // namespace
 
 const core::ParamTable kLaserSettingsParams = {
     "LaserSettings", kLaserEntries, sizeof kLaserEntries / sizeof kLaserEntries[0], laser_rules};
-const core::ParamTable kFilterFileParams = {"filter.yaml", kFilterFileEntries, 1u, nullptr};
+const core::ParamTable kFilterFileParams = {
+    "filter.yaml", kFilterFileEntries, sizeof kFilterFileEntries / sizeof kFilterFileEntries[0],
+    nullptr};
 
 core::MedianFilterConfig load_filter_config(const std::string& path) {
-  return load_params(path, kFilterFileParams, core::MedianFilterConfig{});
+  return load_filter_settings(path).median;
+}
+
+FilterSettings load_filter_settings(const std::string& path) {
+  return load_params(path, kFilterFileParams, FilterSettings{});
 }
 
 LaserSettings load_laser_config(const std::string& path) {

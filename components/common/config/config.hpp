@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 
+#include "components/common/diagnostics/diagnostics_params.hpp"
 #include "components/common/yaml_section.hpp"
 #include "core/common/params.hpp"
 #include "core/filter/median_filter.hpp"
@@ -26,14 +27,22 @@ inline constexpr const core::ParamChoice (&kSerialBaudChoices)[core::scip::kUrgR
 struct LaserSettings {
   core::scip::SessionConfig session;  ///< scan request, rates, timeouts
   std::string frame_id = "laser";     ///< LaserScan frame id, not empty
+  diagnostics::LaserDiagnosticsConfig diagnostics;  ///< rt/diagnostics thresholds
 };
 /// The description of LaserSettings, as laser.yaml lays it out (session.*, frame_id).
 extern const core::ParamTable kLaserSettingsParams;
-/// filter.yaml: `median:` holding MedianFilterConfig.
+/// Filter settings (deploy/config/filter.yaml): the median filter and the diagnostics.
+struct FilterSettings {
+  core::MedianFilterConfig median;                         ///< median:
+  diagnostics::ScanConsumerDiagnosticsConfig diagnostics;  ///< diagnostics: thresholds
+};
+/// filter.yaml: `median:` holding MedianFilterConfig, `diagnostics:` its thresholds.
 extern const core::ParamTable kFilterFileParams;
 
 /// Filter settings: `median: {half_window: K}` (missing keys keep their defaults).
 core::MedianFilterConfig load_filter_config(const std::string& path);
+/// The whole filter file (median and diagnostics); throws ConfigError.
+FilterSettings load_filter_settings(const std::string& path);
 /// Reads a laser settings file; throws ConfigError naming file, line and key.
 LaserSettings load_laser_config(const std::string& path);
 /// Navigator settings: kNavigatorParams' keys (method, safety_radius_m, axis, potential,

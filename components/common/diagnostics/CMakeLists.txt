@@ -11,10 +11,12 @@ add_library(pasillo_diagnostics STATIC
   status_builder.cpp
   frequency_status.cpp
   latency_window.cpp
+  counter_window.cpp
   updater.cpp
   diagnostics_publisher.cpp
   diagnostics_table.cpp
-  diagnostics_monitor.cpp)
+  diagnostics_monitor.cpp
+  scan_consumer_diagnostics.cpp)
 add_library(pasillo::diagnostics ALIAS pasillo_diagnostics)
 target_link_libraries(pasillo_diagnostics PUBLIC pasillo::dds pasillo_diagnostics_params)
 pasillo_target_warnings(pasillo_diagnostics)

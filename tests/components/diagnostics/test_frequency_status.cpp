@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "components/common/diagnostics/counter_window.hpp"
 #include "components/common/diagnostics/frequency_status.hpp"
 #include "components/common/diagnostics/latency_window.hpp"
 
@@ -98,6 +99,18 @@ TEST(LatencyWindow, NearestRankPercentilesOfTheLatestSamples) {
   EXPECT_EQ(p.samples, LatencyWindow::kCapacity);
   EXPECT_EQ(p.p99_us, 7u);
   EXPECT_EQ(p.max_us, 7u);
+}
+
+TEST(CounterWindow, GrowthOverTheWindowOnly) {
+  CounterWindow w(5.0);
+  EXPECT_EQ(w.update(0.0, 10), 0u);
+  EXPECT_EQ(w.update(1.0, 12), 2u);
+  EXPECT_EQ(w.update(4.0, 13), 3u);
+  // At 7 s the value of 0 s has left; the one of 1 s starts the window.
+  EXPECT_EQ(w.update(7.0, 13), 1u);
+  EXPECT_EQ(w.update(12.0, 13), 0u);
+  EXPECT_EQ(w.update(13.0, 2), 0u);  // a counter that restarted
+  EXPECT_EQ(w.update(14.0, 5), 3u);
 }
 
 }  // namespace
