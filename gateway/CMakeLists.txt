@@ -9,14 +9,15 @@ add_library(pasillo_gateway_link STATIC
   link_session.cpp
   signing_state_file.cpp)
 target_link_libraries(pasillo_gateway_link PUBLIC pasillo::core pasillo_serial pasillo_link_key_file
-  pasillo_config)
+  pasillo_config pasillo_diagnostics_params)
 target_include_directories(pasillo_gateway_link PUBLIC ${PROJECT_SOURCE_DIR})
 pasillo_target_warnings(pasillo_gateway_link)
 pasillo_forbid_dependency(pasillo_gateway_link fastrtps fastcdr pasillo_idl pasillo_dds)
 
 find_package(CLI11 CONFIG REQUIRED)
-add_library(pasillo_gateway_node STATIC gateway_node.cpp)
-target_link_libraries(pasillo_gateway_node PUBLIC pasillo_gateway_link pasillo_link_conversions pasillo::dds)
+add_library(pasillo_gateway_node STATIC gateway_node.cpp gateway_diagnostics.cpp)
+target_link_libraries(pasillo_gateway_node PUBLIC pasillo_gateway_link pasillo_link_conversions pasillo::dds
+  pasillo::diagnostics)
 pasillo_target_warnings(pasillo_gateway_node)
 
 add_executable(pasillo-gateway main.cpp)

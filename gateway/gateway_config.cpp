@@ -98,6 +98,9 @@ const ParamEntry kGatewayEntries[] = {
     core::param_group("reconnect", 0u, kReconnectParams, "reconnect back-off"),
     core::param_group("signing", offsetof(GatewayConfig, signing), kGatewaySigningParams,
                       "link signing (docs/LINK.md): core::link::kSigningParams + state_file"),
+    core::param_group("diagnostics", offsetof(GatewayConfig, diagnostics),
+                      diagnostics::kGatewayDiagnosticsParams,
+                      "rt/diagnostics thresholds (docs/DIAGNOSTICS.md)"),
 };
 
 }  // namespace

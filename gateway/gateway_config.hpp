@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <string>
 
+#include "components/common/diagnostics/diagnostics_params.hpp"
 #include "core/common/params.hpp"
 #include "core/common/status.hpp"
 #include "core/link/message_signing.hpp"
@@ -46,6 +47,7 @@ struct GatewayConfig {
   core::link::SigningConfig signing;
   std::string signing_key_file;    ///< where signing.key came from (signing.key_file / --link-key)
   std::string signing_state_file;  ///< optional: timestamps reserved ahead, kept across restarts
+  diagnostics::GatewayDiagnosticsConfig diagnostics;  ///< rt/diagnostics thresholds
 
   /// ok, or the first key ("serial.baud", "timing.deadline_ms", ...) out of its range:
   /// kGatewayParams' check.

@@ -75,6 +75,7 @@ GatewayNode::GatewayNode(const GatewayConfig& config, const dds::NodeOptions& op
     dds::to_firmware_telemetry(t, sequence, dds::now_time(), c.telemetry_received, c.sequence_gaps,
                                &telemetry_msg_);
     telemetry_writer_->write(telemetry_msg_);
+    if (diagnostics_) diagnostics_->on_telemetry(telemetry_msg_);
   };
   handlers.on_nav_obstacles = [this](const link::NavObstacles& o, uint16_t /*sequence*/) {
     obstacles_ = o;
@@ -106,7 +107,10 @@ GatewayNode::GatewayNode(const GatewayConfig& config, const dds::NodeOptions& op
   try {
     node_ = std::make_unique<dds::Node>(node_options);
     make_entities();
+    diagnostics_ = std::make_unique<GatewayDiagnostics>(*node_, diagnostics::node_name_of(options),
+                                                        config_.device, config_.diagnostics);
   } catch (...) {
+    diagnostics_.reset();
     node_.reset();
     ::close(wake_fd_);
     throw;
@@ -151,6 +155,7 @@ GatewayNode::~GatewayNode() {
   stop_ = true;
   wake();
   if (thread_.joinable()) thread_.join();
+  diagnostics_.reset();
   node_.reset();
   if (wake_fd_ >= 0) ::close(wake_fd_);
   const LinkCounters& c = session_->counters();
@@ -368,6 +373,7 @@ void GatewayNode::publish_status(uint32_t now_ms) {
   }
   dds::to_link_status(*session_, node, now_ms, dds::now_time(), &status_msg_);
   status_writer_->write(status_msg_);
+  if (diagnostics_) diagnostics_->on_link_status(status_msg_);
 }
 
 void GatewayNode::run() {

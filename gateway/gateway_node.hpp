@@ -24,6 +24,7 @@
 #include "components/common/serial/serial_port.hpp"
 #include "gateway/command_order.hpp"
 #include "gateway/gateway_config.hpp"
+#include "gateway/gateway_diagnostics.hpp"
 #include "gateway/link_session.hpp"
 #include "gateway/signing_state_file.hpp"
 #include "pasillo/msg/FirmwareTelemetryPubSubTypes.h"
@@ -135,6 +136,7 @@ class GatewayNode {
   dds::Writer<pasillo::msg::FirmwareTelemetryPubSubType>* telemetry_writer_ = nullptr;
   dds::Writer<pasillo::msg::NavTelemetryPubSubType>* nav_writer_ = nullptr;
   dds::Writer<pasillo::msg::LinkStatusPubSubType>* status_writer_ = nullptr;
+  std::unique_ptr<GatewayDiagnostics> diagnostics_;  // rt/diagnostics (before node_ goes)
   std::thread thread_;
 };
 

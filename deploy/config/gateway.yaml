@@ -25,3 +25,9 @@ signing:                      # link signing (docs/LINK.md "Signing"); off: the 
   link_id: 0                  # link id this end signs with (gateway 0, firmware 1)
   peer_link_id: 1             # the other end's link id, the only one accepted
   # state_file: /var/lib/pasillo/link-signing.state  # timestamps reserved ahead across restarts (--signing-state)
+diagnostics:                  # rt/diagnostics thresholds (docs/DIAGNOSTICS.md)
+  rtt_warn_ms: 150            # [ms] mean heartbeat round trip in the window: WARN
+  rtt_error_ms: 300           # [ms] mean heartbeat round trip in the window: ERROR
+  loss_warn: 0.05             # link loss in the window (worst of heartbeats unanswered, XBee attempts failed, telemetry gaps): WARN
+  loss_error: 0.25            # link loss in the window: ERROR
+  window_s: 10                # [s] window of the loss and the round trip
