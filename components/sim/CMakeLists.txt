@@ -12,7 +12,7 @@ pasillo_target_warnings(pasillo_sim_coupling)
 
 add_library(pasillo_sim_flight STATIC sim_messages.cpp sim_flight.cpp)
 target_link_libraries(pasillo_sim_flight PUBLIC pasillo_sim_coupling pasillo::dds pasillo_config
-  pasillo_firmware_host_port pasillo_serial)
+  pasillo_firmware_host_port pasillo_serial pasillo::diagnostics)
 pasillo_target_warnings(pasillo_sim_flight)
 
 add_executable(pasillo-sim main.cpp)

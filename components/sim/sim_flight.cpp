@@ -65,6 +65,40 @@ SimFlight::~SimFlight() {
   if (trajectory_ != nullptr) std::fclose(trajectory_);
 }
 
+// "sim: real-time factor": flight time over wall time in a 5 s window, against
+// diagnostics::SimDiagnosticsConfig's defaults.
+void SimFlight::add_diagnostics() {
+  diagnostics_ = std::make_unique<diagnostics::DiagnosticsPublisher>(
+      *node_, diagnostics::node_name_of(node_options_), diagnostics::host_name());
+  diagnostics_->add("real-time factor", [this](diagnostics::StatusBuilder& b) {
+    const diagnostics::SimDiagnosticsConfig limits;
+    const double now =
+        std::chrono::duration<double>(SteadyClock::now().time_since_epoch()).count();
+    const uint64_t steps = steps_window_.update(now, steps_flown_.load());
+    const double span = steps_window_.span_s();
+    const double factor = span > 0.0 ? static_cast<double>(steps) * options_.step_s / span : 0.0;
+    char text[96];
+    std::snprintf(text, sizeof text, "real-time factor %.3f", factor);
+    if (!flying_.load()) {
+      b.summary(diagnostics::Level::kOk, "waiting for the first set-point");
+    } else if (span < 2.0) {
+      b.summary(diagnostics::Level::kOk, "measuring");
+    } else if (std::fabs(factor - 1.0) >= limits.rtf_error) {
+      b.summary(diagnostics::Level::kError, text);
+    } else if (std::fabs(factor - 1.0) >= limits.rtf_warn) {
+      b.summary(diagnostics::Level::kWarn, text);
+    } else {
+      b.summary(diagnostics::Level::kOk, text);
+    }
+    b.add("real_time_factor", factor, 3);
+    b.add("steps", steps_flown_.load());
+    b.add("step_s", options_.step_s, 4);
+    b.add("rtf_warn", static_cast<double>(limits.rtf_warn), 2);
+    b.add("rtf_error", static_cast<double>(limits.rtf_error), 2);
+  });
+  diagnostics_->start();
+}
+
 void SimFlight::open() {
   std::string error;
   if (!options_.trajectory_path.empty()) {
@@ -83,6 +117,7 @@ void SimFlight::open() {
   node_ = std::make_unique<dds::Node>(node_options_);
   state_writer_ = node_->make_writer<dds::SimStateTopic>();
   world_writer_ = node_->make_writer<dds::SimWorldTopic>();
+  add_diagnostics();
   world_writer_->write(
       make_world_message(scenario_, options_.label, sim::footprint_radius_m(firmware_config_.nav)));
   node_->make_reader<dds::NavTelemetryTopic>(
@@ -354,6 +389,7 @@ FlightReport SimFlight::run(int stop_fd) {
       if ((app_->status().flags & core::link::kTelemetryFailsafe) == 0 &&
           (options_.standalone || navigator_seen_.load())) {
         flying = true;
+        flying_ = true;
         run_start = now;
         next_step = now + step;
         report.wait_s = seconds(now - wall_start);
@@ -377,6 +413,7 @@ FlightReport SimFlight::run(int stop_fd) {
           driven.step(options_.step_s);
         }
         ++report.steps;
+        ++steps_flown_;
         const sim::Pose p = vehicle_.state().pose;
         pose_->set(p);
         judge_.observe(sim::Vec2{p.x, p.y}, static_cast<double>(report.steps) * options_.step_s);

@@ -20,6 +20,9 @@
 #include <thread>
 
 #include "components/common/dds/node.hpp"
+#include "components/common/diagnostics/counter_window.hpp"
+#include "components/common/diagnostics/diagnostics_params.hpp"
+#include "components/common/diagnostics/diagnostics_publisher.hpp"
 #include "components/common/serial/pseudo_terminal.hpp"
 #include "components/common/serial/serial_port.hpp"
 #include "components/sim/chaos_control.hpp"
@@ -166,6 +169,13 @@ class SimFlight {
   std::unique_ptr<dds::Node> node_;
   dds::Writer<pasillo::msg::SimStatePubSubType>* state_writer_ = nullptr;
   dds::Writer<pasillo::msg::SimWorldPubSubType>* world_writer_ = nullptr;
+  // rt/diagnostics "sim: real-time factor": steps flown, read by the publisher's thread
+  // (declared after node_: it goes first).
+  std::atomic<uint64_t> steps_flown_{0};
+  std::atomic<bool> flying_{false};
+  diagnostics::CounterWindow steps_window_{5.0};
+  std::unique_ptr<diagnostics::DiagnosticsPublisher> diagnostics_;
+  void add_diagnostics();
   pasillo::msg::SimState state_msg_;
   std::mutex nav_mutex_;
   std::atomic<bool> navigator_seen_{false};  // a rt/nav_telemetry sample arrived
