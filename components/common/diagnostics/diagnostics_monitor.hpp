@@ -15,7 +15,8 @@ namespace diagnostics {
 /// The latest rt/diagnostics of every node.
 class DiagnosticsMonitor {
  public:
-  /// Makes the rt/diagnostics reader on `node` (throws dds::DdsError); stale_after_s [s]
+  /// Makes the rt/diagnostics reader on `node` (throws dds::DdsError); its callback uses this
+  /// monitor, so delete the node (its readers) first. stale_after_s [s]
   /// (3 s: three missed 1 Hz arrays, as the ROS aggregator's default timeout is 5 s).
   explicit DiagnosticsMonitor(dds::Node& node, double stale_after_s = 3.0);
   /// Every node's statuses now (level, message, values, age).

@@ -5,3 +5,18 @@ pasillo_add_test(test_diagnostics
     ${CMAKE_CURRENT_SOURCE_DIR}/test_frequency_status.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_updater_and_table.cpp
   LIBS pasillo::diagnostics)
+
+if(TARGET pasillo_testkit_dds AND TARGET pasillo-firmware-host)
+  pasillo_add_test(test_diagnostics_process
+    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_diagnostics_process.cpp
+    LIBS pasillo::diagnostics pasillo_testkit_dds)
+  target_compile_definitions(test_diagnostics_process PRIVATE
+    PASILLO_LASER="$<TARGET_FILE:pasillo-laser>"
+    PASILLO_URG_EMULATOR="$<TARGET_FILE:pasillo-urg-emulator>"
+    PASILLO_FILTER="$<TARGET_FILE:pasillo-filter>"
+    PASILLO_GATEWAY="$<TARGET_FILE:pasillo-gateway>"
+    PASILLO_XBEE_EMULATOR="$<TARGET_FILE:pasillo-xbee-emulator>"
+    PASILLO_FIRMWARE_HOST="$<TARGET_FILE:pasillo-firmware-host>")
+  add_dependencies(test_diagnostics_process pasillo-laser pasillo-urg-emulator pasillo-filter
+    pasillo-gateway pasillo-xbee-emulator pasillo-firmware-host)
+endif()
