@@ -21,8 +21,8 @@ add_library(pasillo_viewer_render STATIC
   field_estimate.cpp)
 target_include_directories(pasillo_viewer_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(pasillo_viewer_render SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(pasillo_viewer_render PUBLIC pasillo::dds pasillo_viewer_params opencv_core
-  opencv_imgproc)
+target_link_libraries(pasillo_viewer_render PUBLIC pasillo::dds pasillo::diagnostics
+  pasillo_viewer_params opencv_core opencv_imgproc)
 pasillo_target_warnings(pasillo_viewer_render)
 
 # The live loop (DDS) and the recording player (MCAP, no participant) share the

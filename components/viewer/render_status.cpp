@@ -42,6 +42,13 @@ class Lines {
     put_text(img_, value, x_ + 96, y_, c);
     y_ += 17;
   }
+  /// A row whose value is drawn in `value_colour`.
+  void coloured_row(const std::string& label, const std::string& value,
+                    const cv::Scalar& value_colour) {
+    put_text(img_, label, x_, y_, colour::kText);
+    put_text(img_, value, x_ + 96, y_, value_colour);
+    y_ += 17;
+  }
   int y() const { return y_; }
 
  private:
@@ -85,6 +92,44 @@ void draw_overlay_legend(cv::Mat& img, int x, int y) {
     cv::line(img, cv::Point(x, y - 4), cv::Point(x + 18, y - 4), item.c, 3, cv::LINE_8);
     put_text(img, item.text, x + 24, y, colour::kText, 0.4);
     y += 15;
+  }
+}
+
+cv::Scalar level_colour(diagnostics::Level level) {
+  switch (level) {
+    case diagnostics::Level::kOk: return cv::Scalar(90, 200, 90);
+    case diagnostics::Level::kWarn: return cv::Scalar(40, 200, 240);
+    case diagnostics::Level::kError: return cv::Scalar(60, 60, 240);
+    case diagnostics::Level::kStale: return cv::Scalar(150, 150, 150);
+  }
+  return colour::kText;
+}
+
+// One row per node of rt/diagnostics: its worst level and, when not OK, the first
+// status that is not, e.g. "WARN  scan rate: rate too low: 4.0 Hz".
+void draw_health(Lines& lines, const std::vector<diagnostics::NodeSnapshot>& health) {
+  constexpr std::size_t kMaxRows = 7;
+  lines.heading("health (rt/diagnostics)");
+  if (health.empty()) {
+    lines.row("nodes", "none heard", false);
+    return;
+  }
+  for (std::size_t i = 0; i < health.size() && i < kMaxRows; ++i) {
+    const diagnostics::NodeSnapshot& n = health[i];
+    std::string text = diagnostics::level_name(n.level);
+    for (const diagnostics::StatusSnapshot& s : n.statuses) {
+      if (s.level != diagnostics::Level::kOk) {
+        const std::size_t colon = s.name.find(": ");
+        text += "  " + (colon == std::string::npos ? s.name : s.name.substr(colon + 2)) + ": " +
+                s.message;
+        break;
+      }
+    }
+    if (text.size() > 44) text = text.substr(0, 41) + "...";
+    lines.coloured_row(n.node, text, level_colour(n.level));
+  }
+  if (health.size() > kMaxRows) {
+    lines.row("", "+" + std::to_string(health.size() - kMaxRows) + " more");
   }
 }
 
@@ -157,6 +202,7 @@ void draw_status_panel(cv::Mat roi, const ViewModel& m, const HeatRange& range) 
   } else {
     lines.row("link", "none (rt/link_status)", false);
   }
+  if (!m.playback) draw_health(lines, m.health);
   lines.heading(m.playback ? "viewer (recording)" : "viewer");
   lines.row("scans", format("%.1f Hz in, %.0f received", m.stats.scan_rate_hz,
                             static_cast<double>(m.stats.scans_received)));

@@ -11,6 +11,7 @@
 
 #include "pasillo/msg/FirmwareTelemetry.h"
 #include "pasillo/msg/LaserState.h"
+#include "components/common/diagnostics/diagnostics_table.hpp"
 #include "pasillo/msg/LinkStatus.h"
 #include "pasillo/msg/NavTelemetry.h"
 #include "pasillo/msg/SimState.h"
@@ -106,6 +107,9 @@ struct ViewModel {
   ViewStats stats;                   ///< the viewer's rates
   SampleAges ages;                   ///< how old the periodic samples are
   std::optional<Playback> playback;  ///< set when the frame is drawn from a recording
+  /// Every node's rt/diagnostics (DiagnosticsMonitor: worst level, STALE when silent);
+  /// empty when none was heard (or a recording is played).
+  std::vector<diagnostics::NodeSnapshot> health;
 };
 
 }  // namespace viewer

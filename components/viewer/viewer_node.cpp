@@ -40,6 +40,7 @@ ViewerNode::ViewerNode(const dds::NodeOptions& options, std::shared_ptr<spdlog::
   laser_writer_ = node_->make_writer<dds::LaserCmdTopic>();
   visit_viewed_topics(
       [this](auto topic, auto handler, bool wakes) { follow<decltype(topic)>(handler, wakes); });
+  monitor_ = std::make_unique<diagnostics::DiagnosticsMonitor>(*node_);
   log_->info("started domain={}", node_->domain_id());
 }
 
@@ -61,6 +62,7 @@ void ViewerNode::update(ViewModel* model) {
   std::lock_guard<std::mutex> lock(mutex_);
   fresh_ = false;
   samples_.fill(model, steady_now());
+  model->health = monitor_->snapshot();
 }
 
 ViewerCounters ViewerNode::counters() const {

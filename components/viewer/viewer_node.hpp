@@ -15,6 +15,7 @@
 
 #include "components/common/dds/node.hpp"
 #include "components/viewer/latest_samples.hpp"
+#include "components/common/diagnostics/diagnostics_monitor.hpp"
 #include "components/viewer/view_model.hpp"
 #include "pasillo/msg/FirmwareTelemetryPubSubTypes.h"
 #include "pasillo/msg/LaserCommandPubSubTypes.h"
@@ -65,6 +66,7 @@ class ViewerNode {
   std::condition_variable data_cv_;
   bool fresh_ = false;
   LatestSamples samples_;  // the handlers every DDS callback calls, under mutex_
+  std::unique_ptr<diagnostics::DiagnosticsMonitor> monitor_;  // rt/diagnostics (node_ goes first)
   std::unique_ptr<dds::Node> node_;
   dds::Writer<pasillo::msg::NavigatorSelectPubSubType>* select_writer_ = nullptr;
   dds::Writer<pasillo::msg::LaserCommandPubSubType>* laser_writer_ = nullptr;

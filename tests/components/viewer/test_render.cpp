@@ -483,6 +483,42 @@ TEST(Render, StaleTopicsAreMarked) {
   EXPECT_GT(cv::norm(stale_firmware(top), render_view(m, o)(panel)(top), cv::NORM_L1), 0.0);
 }
 
+// The health section reads rt/diagnostics (DiagnosticsMonitor's snapshot): a node's row
+// changes with its level, and a WARN row is drawn in the WARN colour (yellow).
+TEST(Render, StatusPanelShowsEveryNodesHealthFromDiagnostics) {
+  ViewModel m = corridor_model();
+  const RenderOptions o;
+  const cv::Rect panel(o.view_px, 0, o.panel_px, o.view_px);
+  const cv::Mat none = render_view(m, o)(panel).clone();
+  diagnostics::StatusSnapshot rate{"laser: scan rate", diagnostics::Level::kOk,
+                                   diagnostics::Level::kOk, "9.9 Hz", "H0", {}, 0.2};
+  m.health.push_back(diagnostics::NodeSnapshot{"laser", diagnostics::Level::kOk, 0.2, {rate}});
+  const cv::Mat ok = render_view(m, o)(panel).clone();
+  EXPECT_GT(cv::norm(none, ok, cv::NORM_L1), 0.0);
+  m.health[0].level = diagnostics::Level::kWarn;
+  m.health[0].statuses[0].level = diagnostics::Level::kWarn;
+  m.health[0].statuses[0].message = "rate too low: 4.0 Hz";
+  const cv::Mat warn = render_view(m, o)(panel).clone();
+  EXPECT_GT(cv::norm(ok, warn, cv::NORM_L1), 0.0);
+  auto count_colour = [](const cv::Mat& img, const cv::Vec3b& c) {
+    int n = 0;
+    for (int r = 0; r < img.rows; ++r) {
+      for (int col = 0; col < img.cols; ++col) {
+        const cv::Vec3b p = img.at<cv::Vec3b>(r, col);
+        if (std::abs(p[0] - c[0]) < 20 && std::abs(p[1] - c[1]) < 20 && std::abs(p[2] - c[2]) < 20)
+          ++n;
+      }
+    }
+    return n;
+  };
+  const cv::Vec3b yellow(40, 200, 240);
+  EXPECT_GT(count_colour(warn, yellow), count_colour(ok, yellow) + 20);
+  // A recording's frame has no live health to show.
+  m.playback = Playback{};
+  const cv::Mat played = render_view(m, o)(panel).clone();
+  EXPECT_EQ(count_colour(played, yellow), count_colour(none, yellow));
+}
+
 // A frame of a recording depends on the recording only: the wall-clock figures (frame
 // rate, render time) are not drawn, the playback is, and the keys are the playback keys.
 TEST(Render, PlaybackFramesShowThePlaybackNotTheWallClock) {
