@@ -13,8 +13,7 @@ namespace {
 using diagnostics::Level;
 
 double steady_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 double fraction(uint64_t part, uint64_t whole) {
   return whole > 0 ? std::min(1.0, static_cast<double>(part) / static_cast<double>(whole)) : 0.0;
@@ -23,7 +22,9 @@ double fraction(uint64_t part, uint64_t whole) {
 constexpr double kTelemetrySilentS = 3.0;
 }  // namespace
 
-double LinkLoss::worst() const { return std::max(heartbeats, std::max(attempts, telemetry)); }
+double LinkLoss::worst() const {
+  return std::max(heartbeats, std::max(attempts, telemetry));
+}
 
 GatewayDiagnostics::GatewayDiagnostics(dds::Node& node, const std::string& node_name,
                                        const std::string& device,
@@ -48,7 +49,9 @@ GatewayDiagnostics::GatewayDiagnostics(dds::Node& node, const std::string& node_
   publisher_->start();
 }
 
-GatewayDiagnostics::~GatewayDiagnostics() { publisher_->stop(); }
+GatewayDiagnostics::~GatewayDiagnostics() {
+  publisher_->stop();
+}
 
 void GatewayDiagnostics::on_link_status(const pasillo::msg::LinkStatus& status) {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -77,9 +80,9 @@ void GatewayDiagnostics::link_task(diagnostics::StatusBuilder& b) {
   const bool xbee = s.transport() == "xbee";
   // Totals rebuilt from the status: the round-trip sum from its mean, the XBee
   // attempts as first sends plus retries, failures as retries plus give-ups.
-  const uint64_t rtt_sum_us =
-      std::isfinite(s.rtt_mean_ms()) ? static_cast<uint64_t>(s.rtt_mean_ms() * 1e3 * s.rtt_samples())
-                                     : 0;
+  const uint64_t rtt_sum_us = std::isfinite(s.rtt_mean_ms())
+                                  ? static_cast<uint64_t>(s.rtt_mean_ms() * 1e3 * s.rtt_samples())
+                                  : 0;
   const uint64_t sends = static_cast<uint64_t>(s.setpoints_sent()) + s.heartbeats_sent() +
                          s.laser_commands_sent() + s.retries();
   const uint64_t hb = heartbeats_sent_.update(now, s.heartbeats_sent());

@@ -75,10 +75,10 @@ void FilterNode::on_scan(const sensor_msgs::msg::LaserScan& msg) {
   dds::to_laser_scan(filtered, &out_);
   // Same angles as the input, bit for bit (to_laser_scan recomputes angle_max).
   out_.angle_max(msg.angle_max());
-  diagnostics_->record_compute(static_cast<uint32_t>(
-      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() -
-                                                            start)
-          .count()));
+  diagnostics_->record_compute(
+      static_cast<uint32_t>(std::chrono::duration_cast<std::chrono::microseconds>(
+                                std::chrono::steady_clock::now() - start)
+                                .count()));
   if (writer_->write(out_)) {
     ++published_;
   } else {

@@ -12,12 +12,11 @@ namespace pasillo {
 namespace laser {
 
 namespace {
-using diagnostics::Level;
 using core::link::LaserStateCode;
+using diagnostics::Level;
 
 double steady_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 const char* state_text(LaserStateCode s) {
   switch (s) {
@@ -66,7 +65,9 @@ LaserDiagnostics::LaserDiagnostics(dds::Node& node, const std::string& node_name
   publisher_->start();
 }
 
-LaserDiagnostics::~LaserDiagnostics() { publisher_->stop(); }
+LaserDiagnostics::~LaserDiagnostics() {
+  publisher_->stop();
+}
 
 void LaserDiagnostics::on_connected(const core::scip::Identity& identity, uint32_t baud,
                                     const core::scip::SessionConfig& session,

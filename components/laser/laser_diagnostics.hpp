@@ -27,10 +27,10 @@ namespace laser {
 
 /// The driver's counters as the diagnostics read them.
 struct LaserHealthCounters {
-  uint64_t published;      ///< scans written [scans]
-  uint64_t rejected;       ///< frames rejected [frames]
-  uint64_t reconnects;     ///< reconnections [-]
-  uint64_t open_failures;  ///< failed opens [-]
+  uint64_t published;                ///< scans written [scans]
+  uint64_t rejected;                 ///< frames rejected [frames]
+  uint64_t reconnects;               ///< reconnections [-]
+  uint64_t open_failures;            ///< failed opens [-]
   core::link::LaserStateCode state;  ///< session state
 };
 

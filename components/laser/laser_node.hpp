@@ -34,10 +34,10 @@ namespace laser {
 
 /// Driver settings beyond the SCIP session's.
 struct LaserOptions {
-  std::string device;              ///< serial device (or the emulator's pty link)
-  std::string frame_id = "laser";  ///< LaserScan.header.frame_id
-  double backoff_min_s = 0.2;      ///< first reconnect delay [s]
-  double backoff_max_s = 5.0;      ///< longest reconnect delay [s]
+  std::string device;                               ///< serial device (or the emulator's pty link)
+  std::string frame_id = "laser";                   ///< LaserScan.header.frame_id
+  double backoff_min_s = 0.2;                       ///< first reconnect delay [s]
+  double backoff_max_s = 5.0;                       ///< longest reconnect delay [s]
   diagnostics::LaserDiagnosticsConfig diagnostics;  ///< rt/diagnostics thresholds
 };
 

@@ -72,8 +72,7 @@ void SimFlight::add_diagnostics() {
       *node_, diagnostics::node_name_of(node_options_), diagnostics::host_name());
   diagnostics_->add("real-time factor", [this](diagnostics::StatusBuilder& b) {
     const diagnostics::SimDiagnosticsConfig limits;
-    const double now =
-        std::chrono::duration<double>(SteadyClock::now().time_since_epoch()).count();
+    const double now = std::chrono::duration<double>(SteadyClock::now().time_since_epoch()).count();
     const uint64_t steps = steps_window_.update(now, steps_flown_.load());
     const double span = steps_window_.span_s();
     const double factor = span > 0.0 ? static_cast<double>(steps) * options_.step_s / span : 0.0;

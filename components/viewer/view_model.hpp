@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "components/common/diagnostics/diagnostics_table.hpp"
 #include "pasillo/msg/FirmwareTelemetry.h"
 #include "pasillo/msg/LaserState.h"
-#include "components/common/diagnostics/diagnostics_table.hpp"
 #include "pasillo/msg/LinkStatus.h"
 #include "pasillo/msg/NavTelemetry.h"
 #include "pasillo/msg/SimState.h"

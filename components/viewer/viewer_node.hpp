@@ -14,8 +14,8 @@
 #include <string>
 
 #include "components/common/dds/node.hpp"
-#include "components/viewer/latest_samples.hpp"
 #include "components/common/diagnostics/diagnostics_monitor.hpp"
+#include "components/viewer/latest_samples.hpp"
 #include "components/viewer/view_model.hpp"
 #include "pasillo/msg/FirmwareTelemetryPubSubTypes.h"
 #include "pasillo/msg/LaserCommandPubSubTypes.h"

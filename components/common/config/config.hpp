@@ -25,8 +25,8 @@ inline constexpr const core::ParamChoice (&kSerialBaudChoices)[core::scip::kUrgR
 /// Laser driver settings (deploy/config/laser.yaml): the SCIP session (described once, by
 /// core::scip::kSessionParams) and the frame id. Ranges and docs: kLaserSettingsParams.
 struct LaserSettings {
-  core::scip::SessionConfig session;  ///< scan request, rates, timeouts
-  std::string frame_id = "laser";     ///< LaserScan frame id, not empty
+  core::scip::SessionConfig session;                ///< scan request, rates, timeouts
+  std::string frame_id = "laser";                   ///< LaserScan frame id, not empty
   diagnostics::LaserDiagnosticsConfig diagnostics;  ///< rt/diagnostics thresholds
 };
 /// The description of LaserSettings, as laser.yaml lays it out (session.*, frame_id).

@@ -15,11 +15,12 @@ DiagnosticsMonitor::DiagnosticsMonitor(dds::Node& node, double stale_after_s)
              const eprosima::fastdds::dds::SampleInfo&) { table_.add(array, now_s()); });
 }
 
-std::vector<NodeSnapshot> DiagnosticsMonitor::snapshot() const { return table_.snapshot(now_s()); }
+std::vector<NodeSnapshot> DiagnosticsMonitor::snapshot() const {
+  return table_.snapshot(now_s());
+}
 
 double DiagnosticsMonitor::now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 }  // namespace diagnostics

@@ -14,7 +14,8 @@ using core::param;
 
 core::ConfigCheck consumer_rules(const void* object) {
   const auto& c = *static_cast<const ScanConsumerDiagnosticsConfig*>(object);
-  if (c.min_rate_hz > c.max_rate_hz) return core::ConfigCheck::fail("min_rate_hz", "above max_rate_hz");
+  if (c.min_rate_hz > c.max_rate_hz)
+    return core::ConfigCheck::fail("min_rate_hz", "above max_rate_hz");
   if (c.lost_warn > c.lost_error) return core::ConfigCheck::fail("lost_warn", "above lost_error");
   if (c.compute_p99_warn_us > c.compute_p99_error_us)
     return core::ConfigCheck::fail("compute_p99_warn_us", "above compute_p99_error_us");
@@ -22,7 +23,8 @@ core::ConfigCheck consumer_rules(const void* object) {
 }
 core::ConfigCheck gateway_rules(const void* object) {
   const auto& c = *static_cast<const GatewayDiagnosticsConfig*>(object);
-  if (c.rtt_warn_ms > c.rtt_error_ms) return core::ConfigCheck::fail("rtt_warn_ms", "above rtt_error_ms");
+  if (c.rtt_warn_ms > c.rtt_error_ms)
+    return core::ConfigCheck::fail("rtt_warn_ms", "above rtt_error_ms");
   if (c.loss_warn > c.loss_error) return core::ConfigCheck::fail("loss_warn", "above loss_error");
   return core::ConfigCheck::ok();
 }
@@ -45,8 +47,8 @@ const core::ParamEntry kConsumerEntries[] = {
           closed(0.0f, 100.0f), "input scan rate: lowest that is OK (before the tolerance)"),
     param(PASILLO_PARAM_SLOT(ScanConsumerDiagnosticsConfig, max_rate_hz), "Hz",
           closed(0.1f, 100.0f), "input scan rate: highest that is OK (before the tolerance)"),
-    param(PASILLO_PARAM_SLOT(ScanConsumerDiagnosticsConfig, rate_tolerance), "",
-          closed(0.0f, 1.0f), "input scan rate: allowed error beyond [min_rate_hz, max_rate_hz]"),
+    param(PASILLO_PARAM_SLOT(ScanConsumerDiagnosticsConfig, rate_tolerance), "", closed(0.0f, 1.0f),
+          "input scan rate: allowed error beyond [min_rate_hz, max_rate_hz]"),
     param(PASILLO_PARAM_SLOT(ScanConsumerDiagnosticsConfig, window_s), "s", closed(1.0f, 60.0f),
           "sliding window of the rate and the lost scans"),
     param(PASILLO_PARAM_SLOT(ScanConsumerDiagnosticsConfig, lost_warn), "", closed(0.0f, 1.0f),
@@ -89,8 +91,8 @@ const core::ParamTable kLaserDiagnosticsParams = {"LaserDiagnosticsConfig", kLas
                                                   count_of(kLaserEntries), nullptr};
 const core::ParamTable kScanConsumerDiagnosticsParams = {
     "ScanConsumerDiagnosticsConfig", kConsumerEntries, count_of(kConsumerEntries), consumer_rules};
-const core::ParamTable kGatewayDiagnosticsParams = {
-    "GatewayDiagnosticsConfig", kGatewayEntries, count_of(kGatewayEntries), gateway_rules};
+const core::ParamTable kGatewayDiagnosticsParams = {"GatewayDiagnosticsConfig", kGatewayEntries,
+                                                    count_of(kGatewayEntries), gateway_rules};
 const core::ParamTable kSimDiagnosticsParams = {"SimDiagnosticsConfig", kSimEntries,
                                                 count_of(kSimEntries), sim_rules};
 

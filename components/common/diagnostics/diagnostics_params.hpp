@@ -12,19 +12,19 @@ namespace diagnostics {
 
 /// pasillo-laser: the scan rate against the one the session's settings give.
 struct LaserDiagnosticsConfig {
-  float rate_tolerance = 0.1f;  ///< allowed rate error beyond the expected range [-], 0..1
-  float window_s = 5.0f;        ///< sliding window of the rate and bad-frame counts [s]
+  float rate_tolerance = 0.1f;    ///< allowed rate error beyond the expected range [-], 0..1
+  float window_s = 5.0f;          ///< sliding window of the rate and bad-frame counts [s]
   uint32_t bad_frames_warn = 1u;  ///< rejected frames in the window that warn, 0 = off [frames]
 };
 /// pasillo-filter and pasillo-navigator: their input scans and compute time.
 struct ScanConsumerDiagnosticsConfig {
-  float min_rate_hz = 7.0f;         ///< lowest scan rate that is OK, before the tolerance [Hz]
-  float max_rate_hz = 11.0f;        ///< highest scan rate that is OK, before the tolerance [Hz]
-  float rate_tolerance = 0.1f;      ///< allowed rate error beyond [min, max] [-]
-  float window_s = 5.0f;            ///< sliding window of the rates and losses [s]
-  float lost_warn = 0.05f;          ///< lost scans per received in the window: WARN [-]
-  float lost_error = 0.3f;          ///< lost scans per received in the window: ERROR [-]
-  uint32_t compute_p99_warn_us = 20000u;   ///< p99 compute time that warns [us]
+  float min_rate_hz = 7.0f;     ///< lowest scan rate that is OK, before the tolerance [Hz]
+  float max_rate_hz = 11.0f;    ///< highest scan rate that is OK, before the tolerance [Hz]
+  float rate_tolerance = 0.1f;  ///< allowed rate error beyond [min, max] [-]
+  float window_s = 5.0f;        ///< sliding window of the rates and losses [s]
+  float lost_warn = 0.05f;      ///< lost scans per received in the window: WARN [-]
+  float lost_error = 0.3f;      ///< lost scans per received in the window: ERROR [-]
+  uint32_t compute_p99_warn_us = 20000u;    ///< p99 compute time that warns [us]
   uint32_t compute_p99_error_us = 100000u;  ///< p99 compute time that is an error [us]
 };
 /// pasillo-gateway: the link and the firmware's telemetry it relays.

@@ -14,8 +14,7 @@ namespace diagnostics {
 
 namespace {
 double steady_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 }  // namespace
 
@@ -26,7 +25,9 @@ DiagnosticsPublisher::DiagnosticsPublisher(dds::Node& node, const std::string& n
   writer_ = node.make_writer<dds::DiagnosticsTopic>();
 }
 
-DiagnosticsPublisher::~DiagnosticsPublisher() { stop(); }
+DiagnosticsPublisher::~DiagnosticsPublisher() {
+  stop();
+}
 
 void DiagnosticsPublisher::add(const std::string& what, DiagnosticsUpdater::Task task) {
   updater_.add(what, std::move(task));

@@ -25,14 +25,14 @@ struct StatusSnapshot {
   std::string message;      ///< its message ("no update for N s" added when stale)
   std::string hardware_id;  ///< its hardware id
   std::vector<std::pair<std::string, std::string>> values;  ///< its key/values
-  double age_s;             ///< since it arrived [s]
+  double age_s;                                             ///< since it arrived [s]
 };
 
 /// One node: its statuses and their worst level.
 struct NodeSnapshot {
-  std::string node;                     ///< the status names' prefix ("laser")
-  Level level;                          ///< worst level of its statuses
-  double age_s;                         ///< since its newest status arrived [s]
+  std::string node;                      ///< the status names' prefix ("laser")
+  Level level;                           ///< worst level of its statuses
+  double age_s;                          ///< since its newest status arrived [s]
   std::vector<StatusSnapshot> statuses;  ///< by name
 };
 

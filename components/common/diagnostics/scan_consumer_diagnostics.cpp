@@ -9,8 +9,7 @@ namespace diagnostics {
 
 namespace {
 double steady_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 FrequencyExpectation expectation(const ScanConsumerDiagnosticsConfig& c) {
   FrequencyExpectation e;
@@ -36,7 +35,9 @@ ScanConsumerDiagnostics::ScanConsumerDiagnostics(dds::Node& node, const std::str
   publisher_->add("compute time", [this](StatusBuilder& b) { compute_task(b); });
 }
 
-ScanConsumerDiagnostics::~ScanConsumerDiagnostics() { publisher_->stop(); }
+ScanConsumerDiagnostics::~ScanConsumerDiagnostics() {
+  publisher_->stop();
+}
 
 void ScanConsumerDiagnostics::scans_task(StatusBuilder& b) {
   const double now = steady_s();
@@ -55,7 +56,8 @@ void ScanConsumerDiagnostics::scans_task(StatusBuilder& b) {
     b.merge(Level::kWarn, text);
   }
   if (invalid > 0) {
-    std::snprintf(text, sizeof text, "%llu scans rejected", static_cast<unsigned long long>(invalid));
+    std::snprintf(text, sizeof text, "%llu scans rejected",
+                  static_cast<unsigned long long>(invalid));
     b.merge(Level::kWarn, text);
   }
   b.add("received", c.received);

@@ -17,7 +17,9 @@ const char* level_name(Level level) {
   return "UNKNOWN";
 }
 
-Level worst(Level a, Level b) { return static_cast<uint8_t>(a) >= static_cast<uint8_t>(b) ? a : b; }
+Level worst(Level a, Level b) {
+  return static_cast<uint8_t>(a) >= static_cast<uint8_t>(b) ? a : b;
+}
 
 StatusBuilder::StatusBuilder(diagnostic_msgs::msg::DiagnosticStatus* status) : status_(status) {
   status_->level(static_cast<uint8_t>(Level::kOk));

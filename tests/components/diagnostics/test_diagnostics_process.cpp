@@ -226,7 +226,8 @@ TEST_F(DiagnosticsProcess, AKilledFilterReadsStaleWithinTheTimeout) {
     }
   }
   filter.wait_exit(5.0);
-  std::printf("[ figures  ] filter killed: STALE after %.2f s (%s)\n", after_s, describe(s).c_str());
+  std::printf("[ figures  ] filter killed: STALE after %.2f s (%s)\n", after_s,
+              describe(s).c_str());
 }
 
 }  // namespace

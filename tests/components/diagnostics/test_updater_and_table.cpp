@@ -26,7 +26,7 @@ TEST(DiagnosticsUpdater, NamesStatusesAsRosDoesAndPublishesOncePerPeriod) {
   EXPECT_EQ(a.status()[0].values()[0].value(), "9.8");
   int due = 0;
   for (int i = 1; i <= 30; ++i) due += u.update(i * 0.1, &a) ? 1 : 0;
-  EXPECT_EQ(due, 3);  // at 1, 2 and 3 s
+  EXPECT_EQ(due, 3);                             // at 1, 2 and 3 s
   EXPECT_EQ(a.status()[0].values().size(), 1u);  // values are refilled, not appended
 }
 

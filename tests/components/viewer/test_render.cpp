@@ -490,8 +490,13 @@ TEST(Render, StatusPanelShowsEveryNodesHealthFromDiagnostics) {
   const RenderOptions o;
   const cv::Rect panel(o.view_px, 0, o.panel_px, o.view_px);
   const cv::Mat none = render_view(m, o)(panel).clone();
-  diagnostics::StatusSnapshot rate{"laser: scan rate", diagnostics::Level::kOk,
-                                   diagnostics::Level::kOk, "9.9 Hz", "H0", {}, 0.2};
+  diagnostics::StatusSnapshot rate{"laser: scan rate",
+                                   diagnostics::Level::kOk,
+                                   diagnostics::Level::kOk,
+                                   "9.9 Hz",
+                                   "H0",
+                                   {},
+                                   0.2};
   m.health.push_back(diagnostics::NodeSnapshot{"laser", diagnostics::Level::kOk, 0.2, {rate}});
   const cv::Mat ok = render_view(m, o)(panel).clone();
   EXPECT_GT(cv::norm(none, ok, cv::NORM_L1), 0.0);
