@@ -41,10 +41,26 @@ ViewerNode::ViewerNode(const dds::NodeOptions& options, std::shared_ptr<spdlog::
   visit_viewed_topics(
       [this](auto topic, auto handler, bool wakes) { follow<decltype(topic)>(handler, wakes); });
   monitor_ = std::make_unique<diagnostics::DiagnosticsMonitor>(*node_);
+  // Its own health: the samples it has received (a ground station has no threshold).
+  diagnostics_ = std::make_unique<diagnostics::DiagnosticsPublisher>(
+      *node_, diagnostics::node_name_of(options), diagnostics::host_name());
+  diagnostics_->add("topics", [this](diagnostics::StatusBuilder& b) {
+    const ViewerCounters c = counters();
+    b.summary(diagnostics::Level::kOk, c.scans > 0 ? "receiving" : "no scan yet");
+    b.add("scans", c.scans);
+    b.add("telemetry", c.telemetry);
+    b.add("yaw", c.yaw);
+    b.add("laser_state", c.laser_state);
+    b.add("firmware", c.firmware);
+    b.add("link", c.link);
+    b.add("sim_state", c.sim_state);
+  });
+  diagnostics_->start();
   log_->info("started domain={}", node_->domain_id());
 }
 
 ViewerNode::~ViewerNode() {
+  diagnostics_.reset();
   node_.reset();
   const ViewerCounters c = counters();
   log_->info(

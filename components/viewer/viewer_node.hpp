@@ -15,6 +15,7 @@
 
 #include "components/common/dds/node.hpp"
 #include "components/common/diagnostics/diagnostics_monitor.hpp"
+#include "components/common/diagnostics/diagnostics_publisher.hpp"
 #include "components/viewer/latest_samples.hpp"
 #include "components/viewer/view_model.hpp"
 #include "pasillo/msg/FirmwareTelemetryPubSubTypes.h"
@@ -70,6 +71,7 @@ class ViewerNode {
   std::unique_ptr<dds::Node> node_;
   dds::Writer<pasillo::msg::NavigatorSelectPubSubType>* select_writer_ = nullptr;
   dds::Writer<pasillo::msg::LaserCommandPubSubType>* laser_writer_ = nullptr;
+  std::unique_ptr<diagnostics::DiagnosticsPublisher> diagnostics_;  // "viewer: topics"
 };
 
 }  // namespace viewer

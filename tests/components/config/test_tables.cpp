@@ -105,7 +105,12 @@ TEST(ParamTables, LaserSettingsTableIsSound) {
   std::set<std::string> session;
   for (const Leaf& l : leaves(core::scip::kSessionParams)) session.insert("session." + l.path);
   session.insert("frame_id");
-  EXPECT_EQ(paths, session);
+  // ... plus the rt/diagnostics thresholds (docs/DIAGNOSTICS.md), the host's alone.
+  std::set<std::string> with_diagnostics = session;
+  for (const Leaf& l : leaves(diagnostics::kLaserDiagnosticsParams)) {
+    with_diagnostics.insert("diagnostics." + l.path);
+  }
+  EXPECT_EQ(paths, with_diagnostics);
   std::set<std::string> firmware_laser;
   for (const Leaf& l : leaves(firmware::kFirmwareParams)) {
     if (l.path.rfind("laser.", 0) == 0) firmware_laser.insert("session." + l.path.substr(6));
