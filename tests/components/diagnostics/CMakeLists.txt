@@ -5,6 +5,9 @@ pasillo_add_test(test_diagnostics
     ${CMAKE_CURRENT_SOURCE_DIR}/test_frequency_status.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_updater_and_table.cpp
   LIBS pasillo::diagnostics)
+pasillo_add_test(test_laser_diagnostics
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_laser_expected_rate.cpp
+  LIBS pasillo_laser_node)
 
 if(TARGET pasillo_testkit_dds AND TARGET pasillo-firmware-host)
   pasillo_add_test(test_diagnostics_process
