@@ -10,12 +10,17 @@ uint64_t CounterWindow::update(double now_s, uint64_t value) {
     head_ = (head_ + 1) % kCapacity;
     --size_;
   }
-  if (size_ == kCapacity) {
-    head_ = (head_ + 1) % kCapacity;
-    --size_;
+  // At most kCapacity / 2 samples per window, so a long window still spans its length.
+  const bool keep = size_ == 0 || now_s - ring_[(head_ + size_ - 1) % kCapacity].t_s >=
+                                      window_s_ / (kCapacity / 2);
+  if (keep) {
+    if (size_ == kCapacity) {
+      head_ = (head_ + 1) % kCapacity;
+      --size_;
+    }
+    ring_[(head_ + size_) % kCapacity] = Sample{now_s, value};
+    ++size_;
   }
-  ring_[(head_ + size_) % kCapacity] = Sample{now_s, value};
-  ++size_;
   span_s_ = now_s - ring_[head_].t_s;
   return value - ring_[head_].value;
 }

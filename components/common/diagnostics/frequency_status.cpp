@@ -22,12 +22,17 @@ void FrequencyStatus::run(double now_s, StatusBuilder* status) {
     head_ = (head_ + 1) % kCapacity;
     --size_;
   }
-  if (size_ == kCapacity) {
-    head_ = (head_ + 1) % kCapacity;
-    --size_;
+  // At most kCapacity / 2 snapshots per window, so a long window still spans its length.
+  const bool keep = size_ == 0 || now_s - ring_[(head_ + size_ - 1) % kCapacity].t_s >=
+                                      expected_.window_s / (kCapacity / 2);
+  if (keep) {
+    if (size_ == kCapacity) {
+      head_ = (head_ + 1) % kCapacity;
+      --size_;
+    }
+    ring_[(head_ + size_) % kCapacity] = Snapshot{now_s, events};
+    ++size_;
   }
-  ring_[(head_ + size_) % kCapacity] = Snapshot{now_s, events};
-  ++size_;
   const Snapshot& oldest = ring_[head_];
   const double span_s = now_s - oldest.t_s;
   const uint64_t in_window = events - oldest.events;

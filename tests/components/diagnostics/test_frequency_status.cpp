@@ -101,6 +101,24 @@ TEST(LatencyWindow, NearestRankPercentilesOfTheLatestSamples) {
   EXPECT_EQ(p.max_us, 7u);
 }
 
+TEST(CounterWindow, ALongWindowSpansItsLengthAtTenChecksASecond) {
+  CounterWindow w(60.0);
+  uint64_t growth = 0;
+  for (int i = 0; i <= 1200; ++i) growth = w.update(i * 0.1, static_cast<uint64_t>(i));
+  EXPECT_NEAR(w.span_s(), 60.0, 0.6);
+  EXPECT_NEAR(static_cast<double>(growth), 600.0, 6.0);
+}
+
+TEST(FrequencyStatus, ALongWindowSpansItsLength) {
+  FrequencyExpectation e = laser_like();
+  e.window_s = 60.0;
+  FrequencyStatus f(e);
+  double t = 0;
+  const auto s = drive(&f, 0.0, 120.0, 9.0, &t);
+  EXPECT_EQ(s.level(), static_cast<uint8_t>(Level::kOk)) << s.message();
+  EXPECT_NEAR(std::stod(value_of(s, "window_s")), 60.0, 0.6);
+}
+
 TEST(CounterWindow, GrowthOverTheWindowOnly) {
   CounterWindow w(5.0);
   EXPECT_EQ(w.update(0.0, 10), 0u);
