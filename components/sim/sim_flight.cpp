@@ -73,8 +73,9 @@ void SimFlight::add_diagnostics() {
   diagnostics_->add("real-time factor", [this](diagnostics::StatusBuilder& b) {
     const diagnostics::SimDiagnosticsConfig limits;
     const double now = std::chrono::duration<double>(SteadyClock::now().time_since_epoch()).count();
-    const uint64_t steps = steps_window_.update(now, steps_flown_.load());
-    const double span = steps_window_.span_s();
+    // The window starts with the flight: the wait before it is no slowness.
+    const uint64_t steps = flying_.load() ? steps_window_.update(now, steps_flown_.load()) : 0;
+    const double span = flying_.load() ? steps_window_.span_s() : 0.0;
     const double factor = span > 0.0 ? static_cast<double>(steps) * options_.step_s / span : 0.0;
     char text[96];
     std::snprintf(text, sizeof text, "real-time factor %.3f", factor);

@@ -230,5 +230,28 @@ TEST_F(DiagnosticsProcess, AKilledFilterReadsStaleWithinTheTimeout) {
               describe(s).c_str());
 }
 
+// pasillo-sim flying the gap alone (the firmware navigates: no chain): "sim: real-time
+// factor" is measured once flying. The level is printed, not judged strictly (the machine
+// is shared); the factor must not be an ERROR's.
+TEST_F(DiagnosticsProcess, SimPublishesItsRealTimeFactorWhileFlying) {
+  start({PASILLO_SIM, "--scenario", kit::source_path("sim/scenarios/gap.yaml"), "--seed", "2",
+         "--laser-link", base_ + "-urg", "--link", base_ + "-link", "--standalone",
+         "--navigator-config", kit::source_path("deploy/config/navigator.yaml"), "--filter-config",
+         kit::source_path("deploy/config/filter.yaml"), "--wait-for-link-s", "20"});
+  std::optional<StatusSnapshot> s;
+  ASSERT_TRUE(kit::wait_until(
+      [&] {
+        s = status("sim: real-time factor");
+        return s && s->message.rfind("real-time factor", 0) == 0;
+      },
+      30.0))
+      << describe(s) << logs();
+  EXPECT_NE(s->level, Level::kError) << describe(s);
+  const double factor = std::stod(value(*s, "real_time_factor"));
+  EXPECT_GT(factor, 0.5) << describe(s);
+  EXPECT_LT(factor, 1.5) << describe(s);
+  std::printf("[ figures  ] sim standalone: %s\n", describe(s).c_str());
+}
+
 }  // namespace
 }  // namespace pasillo
