@@ -62,7 +62,12 @@ int main(int argc, char** argv) {
 
   pasillo::core::NavigatorConfig config;
   try {
-    if (!config_path.empty()) config = pasillo::config::load_navigator_config(config_path);
+    if (!config_path.empty()) {
+      const pasillo::config::NavigatorSettings file =
+          pasillo::config::load_navigator_settings(config_path);
+      config = file.nav;
+      identity.diagnostics = file.diagnostics;
+    }
   } catch (const pasillo::config::ConfigError& e) {
     return usage_error(e.what(), false);
   }

@@ -36,3 +36,12 @@ nd:
 yaw:
   max_yaw_rad: 1.0      # [rad] (0, pi]
   max_rate_rad_s: 3.0   # [rad/s] 0 = unlimited
+diagnostics:            # rt/diagnostics thresholds (docs/DIAGNOSTICS.md); the host's only (not in firmware.yaml's nav:)
+  min_rate_hz: 7        # [Hz] input scan rate: lowest that is OK (before the tolerance)
+  max_rate_hz: 11       # [Hz] highest that is OK
+  rate_tolerance: 0.1   # rate error allowed beyond [min, max]
+  window_s: 5           # [s] window of the rate and the lost scans
+  lost_warn: 0.05       # lost / received scans in the window: WARN
+  lost_error: 0.3       # lost / received scans in the window: ERROR
+  compute_p99_warn_us: 20000    # [us] p99 navigator compute time per scan: WARN
+  compute_p99_error_us: 100000  # [us] p99 navigator compute time per scan: ERROR

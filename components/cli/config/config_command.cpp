@@ -33,7 +33,7 @@ struct Component {
 const std::vector<Component>& components() {
   static const config::LaserSettings laser;
   static const config::FilterSettings filter;
-  static const core::NavigatorConfig navigator;
+  static const config::NavigatorSettings navigator;
   static const gateway::GatewayConfig gateway_config;
   static const firmware::FirmwareConfig firmware_config;
   static const sim::SimModelConfig sim_model;
@@ -45,7 +45,7 @@ const std::vector<Component>& components() {
        &config::kFilterFileParams, &filter},
       {"navigator", "deploy/config/navigator.yaml",
        "pasillo-navigator (also the viewer's, the simulator's and `pasillo nav offline`'s)",
-       &core::kNavigatorParams, &navigator},
+       &config::kNavigatorFileParams, &navigator},
       {"gateway", "deploy/config/gateway.yaml", "pasillo-gateway: the DDS <-> XBee link",
        &gateway::kGatewayParams, &gateway_config},
       {"firmware", "deploy/config/firmware.yaml",

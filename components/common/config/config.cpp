@@ -33,7 +33,19 @@ const core::ParamEntry kFilterFileEntries[] = {
                       "rt/diagnostics thresholds (docs/DIAGNOSTICS.md)"),
 };
 
+const core::ParamEntry kNavigatorFileEntries[] = {
+    core::param_include(offsetof(NavigatorSettings, nav), core::kNavigatorParams,
+                        "the navigator (the firmware's nav: section has the same keys)"),
+    core::param_group("diagnostics", offsetof(NavigatorSettings, diagnostics),
+                      diagnostics::kScanConsumerDiagnosticsParams,
+                      "rt/diagnostics thresholds (docs/DIAGNOSTICS.md)"),
+};
+
 }  // namespace
+
+const core::ParamTable kNavigatorFileParams = {
+    "navigator.yaml", kNavigatorFileEntries,
+    sizeof kNavigatorFileEntries / sizeof kNavigatorFileEntries[0], nullptr};
 
 const core::ParamTable kLaserSettingsParams = {
     "LaserSettings", kLaserEntries, sizeof kLaserEntries / sizeof kLaserEntries[0], laser_rules};
@@ -59,7 +71,11 @@ LaserSettings load_laser_config(const std::string& path) {
 }
 
 core::NavigatorConfig load_navigator_config(const std::string& path) {
-  return load_params(path, core::kNavigatorParams, core::NavigatorConfig{});
+  return load_navigator_settings(path).nav;
+}
+
+NavigatorSettings load_navigator_settings(const std::string& path) {
+  return load_params(path, kNavigatorFileParams, NavigatorSettings{});
 }
 
 }  // namespace config

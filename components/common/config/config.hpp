@@ -45,9 +45,20 @@ core::MedianFilterConfig load_filter_config(const std::string& path);
 FilterSettings load_filter_settings(const std::string& path);
 /// Reads a laser settings file; throws ConfigError naming file, line and key.
 LaserSettings load_laser_config(const std::string& path);
+/// Navigator file (deploy/config/navigator.yaml): core::kNavigatorParams' keys at the top
+/// level (the firmware's nav: section has the same) and the host's `diagnostics:`.
+struct NavigatorSettings {
+  core::NavigatorConfig nav;                               ///< method, axis, potential, nd, yaw
+  diagnostics::ScanConsumerDiagnosticsConfig diagnostics;  ///< diagnostics: thresholds
+};
+/// The description of NavigatorSettings, as navigator.yaml lays it out.
+extern const core::ParamTable kNavigatorFileParams;
+
 /// Navigator settings: kNavigatorParams' keys (method, safety_radius_m, axis, potential,
-/// nd, yaw).
+/// nd, yaw); a diagnostics: section is read and left out.
 core::NavigatorConfig load_navigator_config(const std::string& path);
+/// The whole navigator file (navigator and diagnostics); throws ConfigError.
+NavigatorSettings load_navigator_settings(const std::string& path);
 
 }  // namespace config
 }  // namespace pasillo

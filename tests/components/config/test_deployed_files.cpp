@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <iterator>
 #include <set>
 #include <string>
 
@@ -62,7 +63,7 @@ void expect_file_lists_the_table(const std::string& name, const core::ParamTable
 }
 
 TEST(DeployedFiles, ListExactlyTheDescribedKeys) {
-  expect_file_lists_the_table("navigator.yaml", core::kNavigatorParams);
+  expect_file_lists_the_table("navigator.yaml", config::kNavigatorFileParams);
   expect_file_lists_the_table("filter.yaml", config::kFilterFileParams);
   expect_file_lists_the_table("laser.yaml", config::kLaserSettingsParams);
   expect_file_lists_the_table("gateway.yaml", gateway::kGatewayParams);
@@ -97,6 +98,10 @@ TEST(DeployedFiles, ViewerFileHoldsTheDefaultsAndTheDeployedNavigator) {
 TEST(DeployedFiles, FirmwareNavIsTheNavigatorFileAndBothHoldTheDefaults) {
   std::set<std::string> nav_keys, firmware_nav_keys;
   yaml_keys(YAML::LoadFile(kDir + "navigator.yaml"), "", &nav_keys);
+  // ... but the host's rt/diagnostics thresholds (docs/DIAGNOSTICS.md).
+  for (auto it = nav_keys.begin(); it != nav_keys.end();) {
+    it = it->rfind("diagnostics.", 0) == 0 ? nav_keys.erase(it) : std::next(it);
+  }
   yaml_keys(YAML::LoadFile(kDir + "firmware.yaml")["nav"], "", &firmware_nav_keys);
   EXPECT_EQ(nav_keys, firmware_nav_keys);
 

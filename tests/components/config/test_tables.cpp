@@ -58,6 +58,7 @@ void expect_sound(const core::ParamTable& table) {
 TEST(ParamTables, EveryComponentTableIsSound) {
   expect_sound<core::NavigatorConfig>(core::kNavigatorParams);
   expect_sound<config::FilterSettings>(config::kFilterFileParams);
+  expect_sound<config::NavigatorSettings>(config::kNavigatorFileParams);
   expect_sound<firmware::FirmwareConfig>(firmware::kFirmwareParams);
   expect_sound<gateway::GatewayConfig>(gateway::kGatewayParams);
   expect_sound<sim::SimModelConfig>(sim::kSimModelParams);

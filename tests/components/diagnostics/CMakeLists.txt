@@ -20,7 +20,8 @@ if(TARGET pasillo_testkit_dds AND TARGET pasillo-firmware-host)
     PASILLO_GATEWAY="$<TARGET_FILE:pasillo-gateway>"
     PASILLO_XBEE_EMULATOR="$<TARGET_FILE:pasillo-xbee-emulator>"
     PASILLO_FIRMWARE_HOST="$<TARGET_FILE:pasillo-firmware-host>"
-    PASILLO_SIM="$<TARGET_FILE:pasillo-sim>")
+    PASILLO_SIM="$<TARGET_FILE:pasillo-sim>"
+    PASILLO_NAVIGATOR="$<TARGET_FILE:pasillo-navigator>")
   add_dependencies(test_diagnostics_process pasillo-laser pasillo-urg-emulator pasillo-filter
-    pasillo-gateway pasillo-xbee-emulator pasillo-firmware-host pasillo-sim)
+    pasillo-gateway pasillo-xbee-emulator pasillo-firmware-host pasillo-sim pasillo-navigator)
 endif()

@@ -230,6 +230,25 @@ TEST_F(DiagnosticsProcess, AKilledFilterReadsStaleWithinTheTimeout) {
               describe(s).c_str());
 }
 
+// A navigator's statuses carry its id in the node name and its file's thresholds.
+TEST_F(DiagnosticsProcess, NavigatorStatusesAreNamedAfterItsIdWithTheFilesThresholds) {
+  start({PASILLO_NAVIGATOR, "--id", "t1", "--config",
+         kit::source_path("deploy/config/navigator.yaml")});
+  std::optional<StatusSnapshot> compute, yaw;
+  ASSERT_TRUE(kit::wait_until(
+      [&] {
+        compute = status("navigator_t1: compute time");
+        yaw = status("navigator_t1: yaw_cmd");
+        return compute && yaw && status("navigator_t1: scans") && status("navigator_t1: situation");
+      },
+      20.0))
+      << logs();
+  EXPECT_EQ(value(*compute, "p99_warn_us"), "20000") << describe(compute);
+  EXPECT_EQ(value(*yaw, "writes_yaw"), "true") << describe(yaw);
+  EXPECT_EQ(value(*yaw, "selected"), "false") << describe(yaw);  // standby until selected
+  std::printf("[ figures  ] navigator t1: %s\n", describe(yaw).c_str());
+}
+
 // pasillo-sim flying the gap alone (the firmware navigates: no chain): "sim: real-time
 // factor" is measured once flying. The level is printed, not judged strictly (the machine
 // is shared); the factor must not be an ERROR's.
