@@ -1,7 +1,9 @@
 // FilterNode: one median filter call per received scan (see filter_node.hpp).
 #include "components/filter/filter_node.hpp"
 
+#include <chrono>
 #include "components/common/config/config.hpp"
+
 #include "components/common/dds/conversions.hpp"
 #include "components/common/dds/topics.hpp"
 
@@ -9,24 +11,34 @@ namespace pasillo {
 namespace filter {
 
 FilterNode::FilterNode(const core::MedianFilterConfig& config, const dds::NodeOptions& options,
-                       std::shared_ptr<spdlog::logger> logger, const std::string& config_file)
+                       std::shared_ptr<spdlog::logger> logger, const std::string& config_file,
+                       const diagnostics::ScanConsumerDiagnosticsConfig& diagnostics)
     : config_(config), log_(std::move(logger)) {
   ranges_.resize(core::kMaxScanReadings);
   node_ = std::make_unique<dds::Node>(options);
+  diagnostics_ = std::make_unique<diagnostics::ScanConsumerDiagnostics>(
+      *node_, diagnostics::node_name_of(options), diagnostics, [this] {
+        return diagnostics::ScanConsumerDiagnostics::Counts{
+            received_.load(), reader_ != nullptr ? reader_->lost() : 0, invalid_.load()};
+      });
   writer_ = node_->make_writer<dds::ScanFilteredTopic>();
   params::ParamServerOptions served;
   served.node = "filter";
   served.table = &config::kFilterFileParams;
   served.yaml_file = config_file;
-  params::ParamHooks<core::MedianFilterConfig> hooks;
-  hooks.validate = [](const core::MedianFilterConfig& c) { return c.validate(); };
-  hooks.apply = [this](const core::MedianFilterConfig& next) {
+  // The file's table (median.*, diagnostics.*) over the file's struct; the thresholds are
+  // read at start.
+  served.read_only = {{"diagnostics.", "the thresholds are read at start (restart)"}};
+  params::ParamHooks<config::FilterSettings> hooks;
+  hooks.validate = [](const config::FilterSettings& c) { return c.median.validate(); };
+  hooks.apply = [this](const config::FilterSettings& next) {
     std::lock_guard<std::mutex> lock(mutex_);  // on_scan holds it: between two scans
-    config_ = next;
+    config_ = next.median;
     log_->info("config_applied half_window={}", config_.half_window);
   };
   try {
-    params_ = std::make_unique<params::ParamServer>(*node_, served, config_, hooks, log_);
+    params_ = std::make_unique<params::ParamServer>(
+        *node_, served, config::FilterSettings{config_, diagnostics}, hooks, log_);
   } catch (const dds::DdsError& e) {  // e.g. permissions issued before rt/param_*
     log_->warn("params_unavailable error={}", e.what());
   }
@@ -34,12 +46,14 @@ FilterNode::FilterNode(const core::MedianFilterConfig& config, const dds::NodeOp
       [this](const sensor_msgs::msg::LaserScan& msg, const eprosima::fastdds::dds::SampleInfo&) {
         on_scan(msg);
       });
+  diagnostics_->start();
   log_->info("started domain={} half_window={} in={} out={}", node_->domain_id(),
              config_.half_window, dds::ScanTopic::name, dds::ScanFilteredTopic::name);
 }
 
 FilterNode::~FilterNode() {
   const uint64_t lost = reader_ != nullptr ? reader_->lost() : 0;
+  diagnostics_.reset();
   node_.reset();
   log_->info("stopped received={} published={} invalid={} write_failed={} lost={}",
              received_.load(), published_.load(), invalid_.load(), write_failed_.load(), lost);
@@ -61,7 +75,9 @@ void FilterNode::reject(const char* reason, const sensor_msgs::msg::LaserScan& m
 
 void FilterNode::on_scan(const sensor_msgs::msg::LaserScan& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
+  const auto start = std::chrono::steady_clock::now();
   ++received_;
+  diagnostics_->on_scan();
   core::ScanView view{};
   const dds::ScanCheck check = dds::to_scan_view(msg, &view);
   if (check != dds::ScanCheck::kOk) {
@@ -80,6 +96,10 @@ void FilterNode::on_scan(const sensor_msgs::msg::LaserScan& msg) {
   dds::to_laser_scan(filtered, &out_);
   // Same angles as the input, bit for bit (to_laser_scan recomputes angle_max).
   out_.angle_max(msg.angle_max());
+  diagnostics_->record_compute(
+      static_cast<uint32_t>(std::chrono::duration_cast<std::chrono::microseconds>(
+                                std::chrono::steady_clock::now() - start)
+                                .count()));
   if (writer_->write(out_)) {
     ++published_;
   } else {

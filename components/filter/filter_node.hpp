@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "components/common/dds/node.hpp"
+#include "components/common/diagnostics/scan_consumer_diagnostics.hpp"
 #include "components/common/params/param_server.hpp"
 #include "core/filter/median_filter.hpp"
 #include "sensor_msgs/msg/LaserScanPubSubTypes.h"
@@ -36,7 +37,8 @@ class FilterNode {
   /// Creates the participant and the topics; throws dds::DdsError. config must be valid;
   /// config_file is what `pasillo param set --save` rewrites ("" = none).
   FilterNode(const core::MedianFilterConfig& config, const dds::NodeOptions& options,
-             std::shared_ptr<spdlog::logger> logger, const std::string& config_file = "");
+             std::shared_ptr<spdlog::logger> logger, const std::string& config_file = "",
+             const diagnostics::ScanConsumerDiagnosticsConfig& diagnostics = {});
   /// Deletes the DDS entities (readers first), then logs the counters.
   ~FilterNode();
   FilterNode(const FilterNode&) = delete;
@@ -62,6 +64,7 @@ class FilterNode {
   dds::Writer<sensor_msgs::msg::LaserScanPubSubType>* writer_ = nullptr;
   dds::Reader<sensor_msgs::msg::LaserScanPubSubType>* reader_ = nullptr;
   std::unique_ptr<params::ParamServer> params_;  // after node_: deleted once node_ is gone
+  std::unique_ptr<diagnostics::ScanConsumerDiagnostics> diagnostics_;  // rt/diagnostics
 };
 
 }  // namespace filter

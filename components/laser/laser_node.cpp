@@ -41,6 +41,12 @@ LaserNode::LaserNode(const LaserOptions& options, const core::scip::SessionConfi
         on_command(msg);
       });
   start_param_server();
+  diagnostics_ = std::make_unique<LaserDiagnostics>(
+      *node_, diagnostics::node_name_of(node_options), options_.device, options_.diagnostics,
+      [this] {
+        return LaserHealthCounters{published_.load(), rejected_.load(), reconnects_.load(),
+                                   open_failures_.load(), state_.load()};
+      });
   if (session_config_.autostart) {
     commands_.push_back(cmd::INIT);
     commands_.push_back(cmd::START);
@@ -61,14 +67,15 @@ void LaserNode::start_param_server() {
   served.read_only = {{"session.", "the SCIP session is set up at init (restart with --config)"},
                       {"frame_id", "every scan and the mount carry it (restart with --config)"},
                       {"parent_frame_id", "rt/tf_static is published once at start (restart)"},
-                      {"mount.", "rt/tf_static is published once at start (restart)"}};
+                      {"mount.", "rt/tf_static is published once at start (restart)"},
+                      {"diagnostics.", "the thresholds are read at start (restart)"}};
   params::ParamHooks<config::LaserSettings> hooks;
   hooks.apply = [](const config::LaserSettings&) {};  // never called: every key is read only
   try {
     params_ = std::make_unique<params::ParamServer>(
         *node_, served,
         config::LaserSettings{session_config_, options_.frame_id, options_.parent_frame_id,
-                              options_.mount},
+                              options_.mount, options_.diagnostics},
         hooks, log_);
   } catch (const dds::DdsError& e) {  // e.g. permissions issued before rt/param_*
     log_->warn("params_unavailable error={}", e.what());
@@ -82,6 +89,7 @@ LaserNode::~LaserNode() {
   }
   wake_.notify_all();
   if (thread_.joinable()) thread_.join();
+  diagnostics_.reset();
   node_.reset();
   log_->info("stopped published={} rejected={} reconnects={} open_failures={}", published_.load(),
              rejected_.load(), reconnects_.load(), open_failures_.load());
@@ -140,6 +148,7 @@ void LaserNode::report(const std::string& error) {
   }
   state_ = state;
   last_error_ = error;
+  if (!error.empty()) diagnostics_->on_error(error);
   publish_state(error);
 }
 
@@ -170,6 +179,7 @@ bool LaserNode::initialise(std::string* error) {
       "AFRT {} ARES {}",
       session_->stats().baud, id.product, id.firmware, id.serial, session_->angle_model().amin,
       session_->angle_model().amax, session_->angle_model().afrt, session_->angle_model().ares);
+  diagnostics_->on_connected(id, session_->stats().baud, session_config_, session_->angle_model());
   return true;
 }
 
@@ -186,6 +196,7 @@ void LaserNode::publish_scan(const ScanSample& sample) {
   scan_msg_.time_increment(sample.geometry.time_increment_s);
   scan_msg_.scan_time(sample.geometry.scan_time_s);
   if (scan_writer_->write(scan_msg_)) ++published_;
+  diagnostics_->on_scan(sample.stamp_s - static_cast<double>(sample.sensor_time_ms) / 1000.0);
 }
 
 void LaserNode::publish_mount() {

@@ -21,7 +21,9 @@
 
 #include "components/common/config/config.hpp"
 #include "components/common/dds/node.hpp"
+#include "components/common/diagnostics/diagnostics_params.hpp"
 #include "components/common/params/param_server.hpp"
+#include "components/laser/laser_diagnostics.hpp"
 #include "components/laser/scip_session.hpp"
 #include "components/laser/serial_link.hpp"
 #include "core/link/messages.hpp"
@@ -35,12 +37,13 @@ namespace laser {
 
 /// Driver settings beyond the SCIP session's.
 struct LaserOptions {
-  std::string device;                         ///< serial device (or the emulator's pty link)
-  std::string frame_id = "laser";             ///< LaserScan.header.frame_id
-  std::string parent_frame_id = "base_link";  ///< rt/tf_static: the mount's parent frame
-  config::LaserMount mount;                   ///< rt/tf_static: parent -> frame_id
-  double backoff_min_s = 0.2;                 ///< first reconnect delay [s]
-  double backoff_max_s = 5.0;                 ///< longest reconnect delay [s]
+  std::string device;                               ///< serial device (or the emulator's pty link)
+  std::string frame_id = "laser";                   ///< LaserScan.header.frame_id
+  std::string parent_frame_id = "base_link";        ///< rt/tf_static: the mount's parent frame
+  config::LaserMount mount;                         ///< rt/tf_static: parent -> frame_id
+  double backoff_min_s = 0.2;                       ///< first reconnect delay [s]
+  double backoff_max_s = 5.0;                       ///< longest reconnect delay [s]
+  diagnostics::LaserDiagnosticsConfig diagnostics;  ///< rt/diagnostics thresholds
 };
 
 /// What the driver has done [counts].
@@ -102,6 +105,7 @@ class LaserNode {
   dds::Writer<pasillo::msg::LaserStatePubSubType>* state_writer_ = nullptr;
   dds::Writer<tf2_msgs::msg::TFMessagePubSubType>* tf_static_writer_ = nullptr;
   dds::Reader<pasillo::msg::LaserCommandPubSubType>* command_reader_ = nullptr;
+  std::unique_ptr<LaserDiagnostics> diagnostics_;  // rt/diagnostics (before node_ goes)
   std::thread thread_;
   std::unique_ptr<params::ParamServer> params_;  // deleted after node_ (its reader calls it)
 };

@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
       if (app.count("--frame-id") == 0) options.frame_id = file.frame_id;
       options.parent_frame_id = file.parent_frame_id;
       options.mount = file.mount;
+      options.diagnostics = file.diagnostics;
     } catch (const pasillo::config::ConfigError& e) {
       return usage_error(e.what(), false);
     }
@@ -73,7 +74,7 @@ int main(int argc, char** argv) {
   // The options end where the file's keys do: one check, the laser table's
   // ("session.start_step" -> --start-step, "frame_id" -> --frame-id).
   pasillo::config::LaserSettings settings{session, options.frame_id, options.parent_frame_id,
-                                          options.mount};
+                                          options.mount, options.diagnostics};
   const pasillo::core::ConfigCheck check =
       pasillo::core::params_check(pasillo::config::kLaserSettingsParams, &settings);
   if (!check.is_ok()) {

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "components/common/dds/node.hpp"
+#include "components/common/diagnostics/scan_consumer_diagnostics.hpp"
 #include "components/common/params/param_server.hpp"
 #include "components/navigator/command_hold.hpp"
 #include "components/navigator/selection.hpp"
@@ -40,6 +41,7 @@ struct NavigatorIdentity {
   uint32_t grid_every = 0;         ///< attach a potential grid every N scans, 0 = never [scans]
   HoldConfig hold;                 ///< copies of the last command for a lossy link
   std::string config_file;         ///< its YAML file (`pasillo param set --save`), "" = none
+  diagnostics::ScanConsumerDiagnosticsConfig diagnostics;  ///< rt/diagnostics thresholds
 };
 
 /// Counters since start [samples].
@@ -107,6 +109,9 @@ class NavigatorNode {
   dds::Reader<sensor_msgs::msg::LaserScanPubSubType>* scan_reader_ = nullptr;
   dds::Reader<pasillo::msg::NavigatorSelectPubSubType>* select_reader_ = nullptr;
   std::unique_ptr<params::ParamServer> params_;  // after node_: deleted once node_ is gone
+  std::atomic<uint8_t> situation_{static_cast<uint8_t>(core::Situation::kNoValidData)};
+  std::unique_ptr<diagnostics::ScanConsumerDiagnostics> diagnostics_;  // rt/diagnostics
+  void add_diagnostics(const dds::NodeOptions& options);
 };
 
 }  // namespace navigator

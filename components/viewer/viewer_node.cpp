@@ -40,10 +40,27 @@ ViewerNode::ViewerNode(const dds::NodeOptions& options, std::shared_ptr<spdlog::
   laser_writer_ = node_->make_writer<dds::LaserCmdTopic>();
   visit_viewed_topics(
       [this](auto topic, auto handler, bool wakes) { follow<decltype(topic)>(handler, wakes); });
+  monitor_ = std::make_unique<diagnostics::DiagnosticsMonitor>(*node_);
+  // Its own health: the samples it has received (a ground station has no threshold).
+  diagnostics_ = std::make_unique<diagnostics::DiagnosticsPublisher>(
+      *node_, diagnostics::node_name_of(options), diagnostics::host_name());
+  diagnostics_->add("topics", [this](diagnostics::StatusBuilder& b) {
+    const ViewerCounters c = counters();
+    b.summary(diagnostics::Level::kOk, c.scans > 0 ? "receiving" : "no scan yet");
+    b.add("scans", c.scans);
+    b.add("telemetry", c.telemetry);
+    b.add("yaw", c.yaw);
+    b.add("laser_state", c.laser_state);
+    b.add("firmware", c.firmware);
+    b.add("link", c.link);
+    b.add("sim_state", c.sim_state);
+  });
+  diagnostics_->start();
   log_->info("started domain={}", node_->domain_id());
 }
 
 ViewerNode::~ViewerNode() {
+  diagnostics_.reset();
   node_.reset();
   const ViewerCounters c = counters();
   log_->info(
@@ -61,6 +78,7 @@ void ViewerNode::update(ViewModel* model) {
   std::lock_guard<std::mutex> lock(mutex_);
   fresh_ = false;
   samples_.fill(model, steady_now());
+  model->health = monitor_->snapshot();
 }
 
 ViewerCounters ViewerNode::counters() const {

@@ -23,3 +23,7 @@ mount:                        # where the laser sits on the vehicle: rt/tf_stati
   roll_rad: 0.0               # [rad] about x
   pitch_rad: 0.0              # [rad] about y (after the roll)
   yaw_rad: 0.0                # [rad] about z (after roll and pitch): where the scan's x points
+diagnostics:                  # rt/diagnostics thresholds (docs/DIAGNOSTICS.md)
+  rate_tolerance: 0.1         # scan rate error allowed beyond the expected range (line and motor)
+  window_s: 5                 # [s] window of the scan rate and the bad frames
+  bad_frames_warn: 1          # [frames] rejected frames in the window that warn, 0 = off

@@ -220,6 +220,11 @@ TEST(MakeSecurity, IssuesEveryIdentityOfTheTableWithSignedPermissionsThatFollowI
   // The laser's mount for ROS 2 tools: the laser writes it, the viewer and observer read it.
   EXPECT_EQ(who_may(out, "publish", "rt/tf_static"), (Names{"laser"}));
   EXPECT_EQ(who_may(out, "subscribe", "rt/tf_static"), readers_of_all);
+  // rt/diagnostics: every identity but the read-only observer reports its health.
+  Names all_but_observer(kIdentities.begin(), kIdentities.end());
+  all_but_observer.erase("observer");
+  EXPECT_EQ(who_may(out, "publish", "rt/diagnostics"), all_but_observer);
+  EXPECT_EQ(who_may(out, "subscribe", "rt/diagnostics"), readers_of_all);
   // Fast DDS statistics (FASTDDS_STATISTICS): everyone may publish them (Fast DDS 2.9 crashes
   // when they are denied), only the observer read them; the observer publishes nothing else.
   const std::string statistics = "_fastdds_statistics_history2history_latency";

@@ -50,20 +50,45 @@ const core::ParamEntry kLaserEntries[] = {
     core::param_text("frame_id", "LaserScan.header.frame_id (default laser), not empty"),
     core::param_group("mount", offsetof(LaserSettings, mount), kLaserMountParams,
                       "where the laser sits on the vehicle: rt/tf_static parent -> frame_id"),
+    core::param_group("diagnostics", offsetof(LaserSettings, diagnostics),
+                      diagnostics::kLaserDiagnosticsParams,
+                      "rt/diagnostics thresholds (docs/DIAGNOSTICS.md)"),
 };
 
 const core::ParamEntry kFilterFileEntries[] = {
-    core::param_group("median", 0u, core::kMedianFilterParams, "median filter"),
+    core::param_group("median", offsetof(FilterSettings, median), core::kMedianFilterParams,
+                      "median filter"),
+    core::param_group("diagnostics", offsetof(FilterSettings, diagnostics),
+                      diagnostics::kScanConsumerDiagnosticsParams,
+                      "rt/diagnostics thresholds (docs/DIAGNOSTICS.md)"),
+};
+
+const core::ParamEntry kNavigatorFileEntries[] = {
+    core::param_include(offsetof(NavigatorSettings, nav), core::kNavigatorParams,
+                        "the navigator (the firmware's nav: section has the same keys)"),
+    core::param_group("diagnostics", offsetof(NavigatorSettings, diagnostics),
+                      diagnostics::kScanConsumerDiagnosticsParams,
+                      "rt/diagnostics thresholds (docs/DIAGNOSTICS.md)"),
 };
 
 }  // namespace
 
+const core::ParamTable kNavigatorFileParams = {
+    "navigator.yaml", kNavigatorFileEntries,
+    sizeof kNavigatorFileEntries / sizeof kNavigatorFileEntries[0], nullptr};
+
 const core::ParamTable kLaserSettingsParams = {
     "LaserSettings", kLaserEntries, sizeof kLaserEntries / sizeof kLaserEntries[0], laser_rules};
-const core::ParamTable kFilterFileParams = {"filter.yaml", kFilterFileEntries, 1u, nullptr};
+const core::ParamTable kFilterFileParams = {
+    "filter.yaml", kFilterFileEntries, sizeof kFilterFileEntries / sizeof kFilterFileEntries[0],
+    nullptr};
 
 core::MedianFilterConfig load_filter_config(const std::string& path) {
-  return load_params(path, kFilterFileParams, core::MedianFilterConfig{});
+  return load_filter_settings(path).median;
+}
+
+FilterSettings load_filter_settings(const std::string& path) {
+  return load_params(path, kFilterFileParams, FilterSettings{});
 }
 
 LaserSettings load_laser_config(const std::string& path) {
@@ -81,7 +106,11 @@ LaserSettings load_laser_config(const std::string& path) {
 }
 
 core::NavigatorConfig load_navigator_config(const std::string& path) {
-  return load_params(path, core::kNavigatorParams, core::NavigatorConfig{});
+  return load_navigator_settings(path).nav;
+}
+
+NavigatorSettings load_navigator_settings(const std::string& path) {
+  return load_params(path, kNavigatorFileParams, NavigatorSettings{});
 }
 
 }  // namespace config

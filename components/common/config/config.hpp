@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 
+#include "components/common/diagnostics/diagnostics_params.hpp"
 #include "components/common/yaml_section.hpp"
 #include "core/common/params.hpp"
 #include "core/filter/median_filter.hpp"
@@ -37,24 +38,43 @@ struct LaserMount {
 /// core::scip::kSessionParams), the frame id and the mount. Ranges and docs:
 /// kLaserSettingsParams.
 struct LaserSettings {
-  core::scip::SessionConfig session;          ///< scan request, rates, timeouts
-  std::string frame_id = "laser";             ///< LaserScan frame id, not empty
-  std::string parent_frame_id = "base_link";  ///< rt/tf_static parent, not empty nor frame_id
-  LaserMount mount;                           ///< the laser in the parent frame
+  core::scip::SessionConfig session;                ///< scan request, rates, timeouts
+  std::string frame_id = "laser";                   ///< LaserScan frame id, not empty
+  std::string parent_frame_id = "base_link";        ///< rt/tf_static parent, not empty nor frame_id
+  LaserMount mount;                                 ///< the laser in the parent frame
+  diagnostics::LaserDiagnosticsConfig diagnostics;  ///< rt/diagnostics thresholds
 };
 /// The description of LaserSettings, as laser.yaml lays it out (session.*, frame_id,
-/// mount.*).
+/// parent_frame_id, mount.*, diagnostics.*).
 extern const core::ParamTable kLaserSettingsParams;
-/// filter.yaml: `median:` holding MedianFilterConfig.
+/// Filter settings (deploy/config/filter.yaml): the median filter and the diagnostics.
+struct FilterSettings {
+  core::MedianFilterConfig median;                         ///< median:
+  diagnostics::ScanConsumerDiagnosticsConfig diagnostics;  ///< diagnostics: thresholds
+};
+/// filter.yaml: `median:` holding MedianFilterConfig, `diagnostics:` its thresholds.
 extern const core::ParamTable kFilterFileParams;
 
 /// Filter settings: `median: {half_window: K}` (missing keys keep their defaults).
 core::MedianFilterConfig load_filter_config(const std::string& path);
+/// The whole filter file (median and diagnostics); throws ConfigError.
+FilterSettings load_filter_settings(const std::string& path);
 /// Reads a laser settings file; throws ConfigError naming file, line and key.
 LaserSettings load_laser_config(const std::string& path);
+/// Navigator file (deploy/config/navigator.yaml): core::kNavigatorParams' keys at the top
+/// level (the firmware's nav: section has the same) and the host's `diagnostics:`.
+struct NavigatorSettings {
+  core::NavigatorConfig nav;                               ///< method, axis, potential, nd, yaw
+  diagnostics::ScanConsumerDiagnosticsConfig diagnostics;  ///< diagnostics: thresholds
+};
+/// The description of NavigatorSettings, as navigator.yaml lays it out.
+extern const core::ParamTable kNavigatorFileParams;
+
 /// Navigator settings: kNavigatorParams' keys (method, safety_radius_m, axis, potential,
-/// nd, yaw).
+/// nd, yaw); a diagnostics: section is read and left out.
 core::NavigatorConfig load_navigator_config(const std::string& path);
+/// The whole navigator file (navigator and diagnostics); throws ConfigError.
+NavigatorSettings load_navigator_settings(const std::string& path);
 
 }  // namespace config
 }  // namespace pasillo

@@ -57,7 +57,8 @@ void expect_sound(const core::ParamTable& table) {
 
 TEST(ParamTables, EveryComponentTableIsSound) {
   expect_sound<core::NavigatorConfig>(core::kNavigatorParams);
-  expect_sound<core::MedianFilterConfig>(config::kFilterFileParams);
+  expect_sound<config::FilterSettings>(config::kFilterFileParams);
+  expect_sound<config::NavigatorSettings>(config::kNavigatorFileParams);
   expect_sound<firmware::FirmwareConfig>(firmware::kFirmwareParams);
   expect_sound<gateway::GatewayConfig>(gateway::kGatewayParams);
   expect_sound<sim::SimModelConfig>(sim::kSimModelParams);
@@ -105,11 +106,15 @@ TEST(ParamTables, LaserSettingsTableIsSound) {
   std::set<std::string> session;
   for (const Leaf& l : leaves(core::scip::kSessionParams)) session.insert("session." + l.path);
   session.insert("frame_id");
-  // Beside it, the host's own keys: the mount published on rt/tf_static.
+  // Beside it, the host's own keys: the mount published on rt/tf_static and the
+  // rt/diagnostics thresholds (docs/DIAGNOSTICS.md).
   std::set<std::string> host = session;
   for (const char* key : {"mount.parent_frame_id", "mount.x_m", "mount.y_m", "mount.z_m",
                           "mount.roll_rad", "mount.pitch_rad", "mount.yaw_rad"}) {
     host.insert(key);
+  }
+  for (const Leaf& l : leaves(diagnostics::kLaserDiagnosticsParams)) {
+    host.insert("diagnostics." + l.path);
   }
   EXPECT_EQ(paths, host);
   std::set<std::string> firmware_laser;
