@@ -19,6 +19,12 @@ namespace pasillo {
 namespace logs {
 namespace {
 
+// A finite number that stays finite as a float (the scan's angles are floats): a
+// finite double beyond FLT_MAX would become inf.
+bool fits_float(double x) {
+  return std::isfinite(x) && std::fabs(x) <= static_cast<double>(std::numeric_limits<float>::max());
+}
+
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::size_t kDatFirstRange = 24;  // tokens before the 682 ranges
 constexpr std::size_t kDatReadings = 682;   // URG-04LX steps 44..725
@@ -232,7 +238,7 @@ bool ScanLogReader::parse(const std::string& line, LoggedScan* scan, std::string
     }
     double stamp = 0.0, amin = 0.0, ainc = 0.0;
     if (!to_double(f[0], &stamp) || !to_double(f[1], &amin) || !to_double(f[2], &ainc) ||
-        !std::isfinite(stamp) || !std::isfinite(amin) || !std::isfinite(ainc)) {
+        !std::isfinite(stamp) || !fits_float(amin) || !fits_float(ainc)) {
       *reason = "stamp_s, angle_min_rad and angle_increment_rad must be finite numbers";
       return false;
     }
@@ -339,6 +345,7 @@ bool ScanLogReader::parse(const std::string& line, LoggedScan* scan, std::string
     long n = 0;
     bool ok = t.size() > 9;
     for (int i = 0; ok && i < 7; ++i) ok = to_double(t[static_cast<std::size_t>(1 + i)], &v[i]);
+    ok = ok && fits_float(v[1]) && fits_float(v[3]);  // the angles, kept as floats
     if (!ok || !to_long(t[8], &n) || n <= 0 || n > static_cast<long>(core::kMaxScanReadings)) {
       *reason =
           "ROBOTLASER1: bad header (type start_angle fov resolution max_range accuracy mode n)";

@@ -48,7 +48,8 @@ TEST(SecureParams, OnlyGrantedIdentitiesSetParameters) {
     EXPECT_EQ(denied.status, 2) << identity << ": " << denied.out << denied.err;
   }
   const CliRun get =
-      param(env, {"get", "nav_main", "nd.security_distance_m", "--identity", "operator"});
+      param(env, {"get", "nav_main", "nd.security_distance_m", "--identity", "operator",
+                  "--timeout", "30"});  // a bound on failure: secure discovery on a busy machine
   EXPECT_EQ(get.out, "nd.security_distance_m: 0.5\n") << get.err;
   EXPECT_EQ(nav.stderr_text().find("params_unavailable"), std::string::npos) << nav.stderr_text();
   EXPECT_EQ(nav.terminate(), 0) << nav.stderr_text();

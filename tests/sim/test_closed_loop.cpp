@@ -101,6 +101,29 @@ TEST(ClosedLoop, EveryFamilyWithEveryMethodIsFlownAndSummarised) {
   }
 }
 
+// Issue 13, finding 7: the seeds that grazed under the simulated drift before the
+// drift estimate (two_obstacles 2000 runs, door 600) fly without a collision with it,
+// and with it off at least one of them still collides (the test sees the estimate).
+TEST(ClosedLoop, DriftSeedsOfFinding7) {
+  const struct {
+    const char* family;
+    std::vector<uint64_t> seeds;
+  } cases[] = {{"two_obstacles", {559, 1028, 1072, 1361, 1844, 1861}},
+               {"door", {165, 195, 333, 541}}};
+  LoopConfig off = loop(core::Method::kNd);
+  off.navigator.drift.enabled = false;
+  size_t off_collisions = 0;
+  for (const auto& c : cases) {
+    const ScenarioFamily f = family(c.family);
+    for (uint64_t seed : c.seeds) {
+      const BatchSummary on = run_batch(f, loop(core::Method::kNd), seed, 1);
+      EXPECT_EQ(on.collisions, 0u) << c.family << " seed " << seed << failures(on);
+      off_collisions += run_batch(f, off, seed, 1).collisions;
+    }
+  }
+  EXPECT_GT(off_collisions, 0u);
+}
+
 TEST(ClosedLoop, GalleryCentringIsTight) {
   const BatchSummary s = run_batch(family("gallery"), loop(core::Method::kNd), 1, 5);
   EXPECT_LT(s.rms_centering_m, 0.15);

@@ -157,6 +157,14 @@ TEST(ScanLog, BadInputNamesFileAndLine) {
   const std::string csv = write_temp("bad.csv", "0.1,-0.5,0.5,1.0\n0.2,-0.5,0.5,abc\n");
   EXPECT_NE(open_error(csv).find("bad.csv:2: reading 0"), std::string::npos) << open_error(csv);
 
+  // fuzz_scan_log's finding (22 Dec 2026): a finite angle beyond a float's range became
+  // an infinite angle_min_rad; it is now the finite-number error.
+  const std::string huge = write_temp("huge.csv", "0.1,1e300,0.5,1.0\n");
+  EXPECT_NE(open_error(huge).find("huge.csv:1: stamp_s, angle_min_rad and angle_increment_rad "
+                                  "must be finite numbers"),
+            std::string::npos)
+      << open_error(huge);
+
   const std::string flaser = write_temp("bad.log", "ODOM 0 0 0 0 0 0 0 h 0\nFLASER 3 1.0 2.0\n");
   EXPECT_NE(open_error(flaser).find("bad.log:2: FLASER"), std::string::npos) << open_error(flaser);
 

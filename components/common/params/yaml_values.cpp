@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -23,14 +22,29 @@ struct KeyLine {
   bool has_value = false;       // a scalar after the colon (not a section)
 };
 
+bool is_key_start(char c) {
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
+}
+bool is_key_char(char c) {
+  return is_key_start(c) || (c >= '0' && c <= '9');
+}
+
+// `^( *)([A-Za-z_][A-Za-z0-9_]*):( +|$)(.*)$`, by hand (GCC 12's <regex> trips its own
+// -Wmaybe-uninitialized under the sanitizers).
 bool parse_key_line(const std::string& line, KeyLine* out) {
-  static const std::regex re(R"(^( *)([A-Za-z_][A-Za-z0-9_]*):( +|$)(.*)$)");
-  std::smatch m;
-  if (!std::regex_match(line, m, re)) return false;
-  out->indent = static_cast<std::size_t>(m.length(1));
-  out->key = m[2].str();
-  const std::string rest = m[4].str();
-  out->value_start = static_cast<std::size_t>(m.position(4));
+  std::size_t i = 0;
+  while (i < line.size() && line[i] == ' ') ++i;
+  const std::size_t key_begin = i;
+  if (i >= line.size() || !is_key_start(line[i])) return false;
+  while (i < line.size() && is_key_char(line[i])) ++i;
+  if (i >= line.size() || line[i] != ':') return false;
+  const std::size_t key_end = i++;
+  if (i < line.size() && line[i] != ' ') return false;
+  while (i < line.size() && line[i] == ' ') ++i;
+  out->indent = key_begin;
+  out->key = line.substr(key_begin, key_end - key_begin);
+  out->value_start = i;
+  const std::string rest = line.substr(i);
   // The value ends at " #" (a comment) or the line's end, trailing spaces dropped.
   std::size_t end = rest.find(" #");
   if (!rest.empty() && rest[0] == '#') end = 0;

@@ -8,6 +8,8 @@
 // is refused with the table's reason and exit status 1, an unknown node times out (3).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <sys/wait.h>
 
 #include <atomic>
@@ -112,8 +114,13 @@ class ParamLive : public ::testing::Test {
   Run param(std::vector<std::string> args) {
     std::vector<std::string> argv = {PASILLO_CLI, "param"};
     argv.insert(argv.end(), args.begin(), args.end());
+    // A node's reply waits for the CLI's discovery: generous on a busy machine (a bound on
+    // failure, not a timing; the default 5 s once ran out under a parallel build).
+    if (std::find(args.begin(), args.end(), "--timeout") == args.end()) {
+      argv.insert(argv.end(), {"--timeout", "20"});
+    }
     kit::ChildProcess cli(argv, domain_->env());
-    const std::optional<int> status = cli.wait_exit(30.0);
+    const std::optional<int> status = cli.wait_exit(60.0);
     EXPECT_TRUE(status.has_value()) << "pasillo param did not end";
     const int code = status && WIFEXITED(*status) ? WEXITSTATUS(*status) : -1;
     return Run{code, cli.stdout_text(), cli.stderr_text()};
@@ -205,7 +212,7 @@ TEST_F(ParamLive, SafetyDistanceChangesInFlightWithoutALostCommandOrAnOwnerChang
   EXPECT_EQ(get.out, "{\"nd.security_distance_m\":\"0.5\",\"nd.margin_m\":\"0.15\"}\n");
   // The standby was not touched.
   const Run standby = param({"get", "nav_standby", "nd.security_distance_m"});
-  EXPECT_EQ(standby.out, "nd.security_distance_m: 0.8\n");
+  EXPECT_EQ(standby.out, "nd.security_distance_m: 0.8\n") << standby.status << " " << standby.err;
 
   std::this_thread::sleep_for(std::chrono::seconds(2));
   stop_scans();
