@@ -261,11 +261,16 @@ TEST_F(ParamLive, UnknownNodeTimesOutNamingIt) {
 TEST(ParamLiveFilter, HalfWindowSetSavedAndRefused) {
   kit::ShmGuard shm;
   const std::string yaml = ::testing::TempDir() + "param-filter-" + std::to_string(::getpid());
+  std::string original;
   {
     std::ifstream in(kit::source_path("deploy/config/filter.yaml"));
-    std::ofstream out(yaml);
-    out << in.rdbuf();
+    std::stringstream text;
+    text << in.rdbuf();
+    original = text.str();
+    std::ofstream(yaml) << original;
   }
+  const std::string k2 = "  half_window: 2  # K";
+  ASSERT_NE(original.find(k2), std::string::npos) << original;
   {
     kit::LoopbackDomain domain("test-param-filter");
     kit::ChildProcess filter({PASILLO_FILTER, "--config", yaml}, domain.env());
@@ -285,7 +290,8 @@ TEST(ParamLiveFilter, HalfWindowSetSavedAndRefused) {
               std::string::npos)
         << r.second;
     r = cli({"dump", "filter"});
-    EXPECT_EQ(r.second, "median:\n  half_window: 3\n");
+    // The running values in the file's layout: median first, then the thresholds.
+    EXPECT_EQ(r.second.rfind("median:\n  half_window: 3\ndiagnostics:\n", 0), 0u) << r.second;
     const std::string dump = yaml + ".dump";
     std::ofstream(dump) << r.second;
     r = cli({"load", "filter", dump});
@@ -296,10 +302,10 @@ TEST(ParamLiveFilter, HalfWindowSetSavedAndRefused) {
   std::ifstream in(yaml);
   std::stringstream text;
   text << in.rdbuf();
-  EXPECT_EQ(text.str(),
-            "# pasillo-filter: median filter of window 2K+1 over neighbouring readings.\n"
-            "median:\n"
-            "  half_window: 3  # K [readings], 0..15; 0 copies the scan\n");
+  // --save changed that one value in place; every other line and comment is the file's.
+  std::string expected = original;
+  expected.replace(expected.find(k2), k2.size(), "  half_window: 3  # K");
+  EXPECT_EQ(text.str(), expected);
   std::remove(yaml.c_str());
   EXPECT_TRUE(shm.new_files().empty());
 }
