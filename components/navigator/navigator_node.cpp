@@ -48,11 +48,14 @@ NavigatorNode::NavigatorNode(const core::NavigatorConfig& config, const Navigato
         on_select(msg);
       });
   start_param_server();
+  // Before the scan reader: on_scan feeds the diagnostics from the first scan on (a scan
+  // arriving while the node was still being built crashed it once in the soak).
+  add_diagnostics(options);
   scan_reader_ = node_->make_reader<dds::ScanFilteredTopic>(
       [this](const sensor_msgs::msg::LaserScan& msg, const eprosima::fastdds::dds::SampleInfo&) {
         on_scan(msg);
       });
-  add_diagnostics(options);
+  diagnostics_->start();  // its thread reads scan_reader_
   if (identity_.hold.hold_s > 0.0 || node_->secure()) {
     worker_thread_ = std::thread([this] { worker_loop(); });
   }
@@ -201,7 +204,6 @@ void NavigatorNode::add_diagnostics(const dds::NodeOptions& options) {
     b.add("commands", commands_.load());
     b.add("held", held_.load());
   });
-  diagnostics_->start();
 }
 
 Role NavigatorNode::role() const {

@@ -78,14 +78,33 @@ bool parse_compression(const std::string& name, Compression& compression) {
   return true;
 }
 
+namespace {
+
+// A zstd compression context, freed with its thread.
+struct ZstdContext {
+  ZSTD_CCtx* ctx = ZSTD_createCCtx();
+  ZstdContext() = default;
+  ZstdContext(const ZstdContext&) = delete;
+  ZstdContext& operator=(const ZstdContext&) = delete;
+  ~ZstdContext() { ZSTD_freeCCtx(ctx); }
+};
+
+}  // namespace
+
 bool compress(Compression compression, const uint8_t* data, std::size_t size, Bytes& out,
               std::string& error) {
   switch (compression) {
     case Compression::kNone: out.assign(data, data + size); return true;
     case Compression::kLz4: return lz4_compress(data, size, out, error);
     case Compression::kZstd: {
+      // One context per thread, reused: its tables are allocated once, so a recorder's heap
+      // does not step each time a chunk is larger than before (ZSTD_compress made a context
+      // per call, sized by the input). The output is the same bytes.
+      static thread_local ZstdContext zstd;
       out.resize(ZSTD_compressBound(size));
-      const std::size_t n = ZSTD_compress(out.data(), out.size(), data, size, 1);
+      const std::size_t n = zstd.ctx != nullptr
+                                ? ZSTD_compressCCtx(zstd.ctx, out.data(), out.size(), data, size, 1)
+                                : ZSTD_compress(out.data(), out.size(), data, size, 1);
       if (ZSTD_isError(n)) {
         error = std::string("zstd compression failed: ") + ZSTD_getErrorName(n);
         return false;

@@ -33,6 +33,14 @@ bool McapWriter::open(const std::string& path, const WriterOptions& options) {
     ::close(fd);
     return fail(std::string("cannot open: ") + std::strerror(errno));
   }
+  // The chunk's buffers at their largest from the start (resident: written once), so that a
+  // long recording's memory is flat from its first second on.
+  const std::size_t largest =
+      std::min<std::size_t>(options.chunk_size, std::size_t{8} << 20) + (64u << 10);
+  for (Bytes* buffer : {&chunk_, &compressed_, &scratch_}) {
+    buffer->resize(largest + largest / 64 + (64u << 10));
+    buffer->clear();
+  }
   Bytes start(kMagic, kMagic + sizeof(kMagic));
   append_record(start, Header{options.profile, options.library});
   return put(start);
