@@ -18,7 +18,9 @@ using diagnostics::Level;
 double steady_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
-const char* state_text(LaserStateCode s) {
+}  // namespace
+
+const char* laser_state_name(LaserStateCode s) {
   switch (s) {
     case LaserStateCode::kUninitialised: return "uninitialised";
     case LaserStateCode::kStopped: return "stopped";
@@ -26,7 +28,6 @@ const char* state_text(LaserStateCode s) {
   }
   return "unknown";
 }
-}  // namespace
 
 bool expected_scan_rate(const core::scip::SessionConfig& session, uint32_t baud,
                         const core::scip::AngleModel& model, double* min_hz, double* max_hz) {
@@ -118,7 +119,7 @@ void LaserDiagnostics::rate_task(diagnostics::StatusBuilder& b) {
   const LaserHealthCounters c = counters_();
   rate_.run(steady_s(), &b);  // keeps the window going whatever the state
   if (c.state != LaserStateCode::kSending) {
-    b.summary(Level::kWarn, std::string("not streaming: ") + state_text(c.state));
+    b.summary(Level::kWarn, std::string("not streaming: ") + laser_state_name(c.state));
   }
 }
 
@@ -128,10 +129,10 @@ void LaserDiagnostics::device_task(diagnostics::StatusBuilder& b) {
   if (c.state == LaserStateCode::kUninitialised) {
     b.summary(Level::kError, error_.empty() ? "not connected" : "not connected: " + error_);
   } else {
-    b.summary(Level::kOk, std::string(identity_.product) + " " + state_text(c.state));
+    b.summary(Level::kOk, std::string(identity_.product) + " " + laser_state_name(c.state));
   }
   b.add("device", device_);
-  b.add("state", std::string(state_text(c.state)));
+  b.add("state", std::string(laser_state_name(c.state)));
   b.add("vendor", std::string(identity_.vendor));
   b.add("product", std::string(identity_.product));
   b.add("firmware", std::string(identity_.firmware));

@@ -36,6 +36,9 @@ struct LaserHealthCounters {
 
 /// The expected scan rate range of a session [Hz]: min from the arrival period (the
 /// line's wire time or the motor, whichever is slower), max from the motor (PP SCAN).
+/// "uninitialised", "stopped" or "sending" (logs and statuses).
+const char* laser_state_name(core::link::LaserStateCode state);
+
 /// False when the settings give no timing.
 bool expected_scan_rate(const core::scip::SessionConfig& session, uint32_t baud,
                         const core::scip::AngleModel& model, double* min_hz, double* max_hz);

@@ -18,15 +18,6 @@ namespace cmd = pasillo::msg::LaserCommand_Constants;
 using core::link::LaserStateCode;
 constexpr int kPollMs = 50;  // driver thread wake-up while streaming [ms]
 
-const char* state_name(LaserStateCode s) {
-  switch (s) {
-    case LaserStateCode::kUninitialised: return "uninitialised";
-    case LaserStateCode::kStopped: return "stopped";
-    case LaserStateCode::kSending: return "sending";
-  }
-  return "unknown";
-}
-
 }  // namespace
 
 LaserNode::LaserNode(const LaserOptions& options, const core::scip::SessionConfig& session,
@@ -143,7 +134,7 @@ void LaserNode::drop_session() {
 void LaserNode::report(const std::string& error) {
   const LaserStateCode state = session_state();
   if (state_.load() != state) {
-    log_->info("state from={} to={}{}{}", state_name(state_.load()), state_name(state),
+    log_->info("state from={} to={}{}{}", laser_state_name(state_.load()), laser_state_name(state),
                error.empty() ? "" : " error=", error);
   }
   state_ = state;

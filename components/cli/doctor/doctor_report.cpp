@@ -1,6 +1,8 @@
 // Report output and exit status (see doctor_report.hpp).
 #include "components/cli/doctor/doctor_report.hpp"
 
+#include "components/cli/doctor/qos_compat.hpp"
+
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -9,16 +11,6 @@
 namespace pasillo {
 namespace doctor {
 namespace {
-
-const char* durability_name(int kind) {
-  static const char* const names[] = {"VOLATILE", "TRANSIENT_LOCAL", "TRANSIENT", "PERSISTENT"};
-  return kind >= 0 && kind < 4 ? names[kind] : "?";
-}
-
-const char* liveliness_name(int kind) {
-  static const char* const names[] = {"AUTOMATIC", "MANUAL_BY_PARTICIPANT", "MANUAL_BY_TOPIC"};
-  return kind >= 0 && kind < 3 ? names[kind] : "?";
-}
 
 nlohmann::ordered_json seconds_json(double s) {
   return std::isinf(s) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(s);

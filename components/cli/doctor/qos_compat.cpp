@@ -9,7 +9,6 @@
 
 namespace pasillo {
 namespace doctor {
-namespace {
 
 const char* durability_name(int kind) {
   static const char* const names[] = {"VOLATILE", "TRANSIENT_LOCAL", "TRANSIENT", "PERSISTENT"};
@@ -20,6 +19,8 @@ const char* liveliness_name(int kind) {
   static const char* const names[] = {"AUTOMATIC", "MANUAL_BY_PARTICIPANT", "MANUAL_BY_TOPIC"};
   return kind >= 0 && kind < 3 ? names[kind] : "?";
 }
+
+namespace {
 
 std::string seconds(double s) {
   if (std::isinf(s)) return "infinite";

@@ -20,6 +20,11 @@ struct QosMismatch {
   std::string detail;  ///< "writer BEST_EFFORT, reader RELIABLE"
 };
 
+/// "VOLATILE", "TRANSIENT_LOCAL", "TRANSIENT", "PERSISTENT" ("?" for another kind).
+const char* durability_name(int kind);
+/// "AUTOMATIC", "MANUAL_BY_PARTICIPANT", "MANUAL_BY_TOPIC" ("?" for another kind).
+const char* liveliness_name(int kind);
+
 /// Every policy on which `writer` does not offer what `reader` requests (same topic).
 std::vector<QosMismatch> incompatible_policies(const EndpointRecord& writer,
                                                const EndpointRecord& reader);
