@@ -28,6 +28,9 @@ packages=(
   # chaos flights' dds_delay / dds_reorder without sch_netem: iptables' NFQUEUE target and a
   # userspace delayer on libnetfilter_queue (components/cli/chaos/packet_delayer.cpp)
   iptables libnetfilter-queue-dev
+  # ARM targets: the firmware on an emulated Cortex-M4 (mps2-an386), the arm64 companion build run
+  # under qemu-user, its sysroot made from Debian's arm64 packages, and the .deb packages
+  qemu-system-arm qemu-user-static crossbuild-essential-arm64 mmdebstrap dpkg-dev fakeroot
 )
 
 missing=()
