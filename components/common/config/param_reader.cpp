@@ -1,56 +1,15 @@
 // Table-driven YAML reading (see the header).
 #include "components/common/config/param_reader.hpp"
 
-#include <cerrno>
-#include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <cstring>
+
+#include "components/common/params/param_text.hpp"
 
 namespace pasillo {
 namespace config {
 
 namespace {
-
-uint64_t storage_max(const core::ParamEntry& e) {
-  return e.size >= 8 ? UINT64_MAX : ((uint64_t{1} << (8u * e.size)) - 1u);
-}
-
-// "must be in (0, 20] m", "must be one of axis, potential, nd" (as core's checks say it).
-std::string range_reason(const core::ParamEntry& e) {
-  if (e.type == core::ParamType::kEnum) {
-    std::string s = "must be one of ";
-    for (uint8_t i = 0; i < e.choice_count; ++i)
-      s += (i > 0 ? ", " : "") + std::string(e.choices[i].name);
-    return s;
-  }
-  char range[160];
-  core::param_format_range(e, range, sizeof range);
-  std::string s = std::string("must be in ") + range;
-  if (e.unit[0] != '\0') s += std::string(" ") + e.unit;
-  return s;
-}
-
-void store(uint8_t* member, uint8_t size, uint64_t value) {
-  switch (size) {
-    case 1: {
-      const uint8_t x = static_cast<uint8_t>(value);
-      std::memcpy(member, &x, 1);
-      break;
-    }
-    case 2: {
-      const uint16_t x = static_cast<uint16_t>(value);
-      std::memcpy(member, &x, 2);
-      break;
-    }
-    case 4: {
-      const uint32_t x = static_cast<uint32_t>(value);
-      std::memcpy(member, &x, 4);
-      break;
-    }
-    default: std::memcpy(member, &value, 8); break;
-  }
-}
 
 // Checks the member just written; fails with the table's reason and the file's text.
 void check_entry(const YamlSection& section, const core::ParamEntry& e, const void* member,
@@ -92,42 +51,11 @@ void read_entry(YamlSection& section, const core::ParamEntry& e, uint8_t* base,
         section.fail(node, e.key, "not read by this program");
       }
       return;
-    case core::ParamType::kEnum:
-      for (uint8_t i = 0; i < e.choice_count; ++i) {
-        if (s == e.choices[i].name) {
-          store(member, e.size, e.choices[i].value);
-          return;
-        }
-      }
-      section.fail(node, e.key, range_reason(e) + ", got '" + s + "'");
-    case core::ParamType::kFloat:
-    case core::ParamType::kDouble: {
-      double value = 0.0;
-      try {
-        value = node.as<double>();
-      } catch (const YAML::Exception&) {
-        section.fail(node, e.key, "expected a number, " + range_reason(e) + ", got '" + s + "'");
-      }
-      if (e.type == core::ParamType::kDouble) {
-        std::memcpy(member, &value, sizeof value);
-      } else {
-        const float f = static_cast<float>(value);
-        std::memcpy(member, &f, sizeof f);
-      }
-      check_entry(section, e, member, node, s);
-      return;
-    }
     default: {
-      // Unsigned integers: decimal or 0x hex, within the storage, then the table's range.
-      errno = 0;
-      char* end = nullptr;
-      const unsigned long long value = std::strtoull(s.c_str(), &end, 0);
-      if (s.empty() || s[0] == '-' || s[0] == '+' || s[0] == ' ' || errno != 0 || *end != '\0' ||
-          value > storage_max(e)) {
-        section.fail(node, e.key, "expected an integer, " + range_reason(e) + ", got '" + s + "'");
-      }
-      store(member, e.size, value);
-      check_entry(section, e, member, node, s);
+      // Enums by name; numbers as `pasillo param set` reads them; then the table's range.
+      std::string reason;
+      if (!params::parse_value(e, s, member, &reason)) section.fail(node, e.key, reason);
+      if (e.type != core::ParamType::kEnum) check_entry(section, e, member, node, s);
       return;
     }
   }

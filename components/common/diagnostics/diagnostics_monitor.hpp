@@ -1,6 +1,7 @@
 // DiagnosticsMonitor: subscribes rt/diagnostics on a component's dds::Node and
 // keeps a DiagnosticsTable on the steady clock (a node silent for the timeout
-// reads STALE). Used by the viewer's status panel and `pasillo doctor`.
+// reads STALE). Used by the viewer's status panel; `pasillo doctor` keeps its own watch
+// (components/cli/doctor/diagnostics_watch), by participant and with clock offsets.
 #ifndef PASILLO_COMPONENTS_COMMON_DIAGNOSTICS_DIAGNOSTICS_MONITOR_HPP
 #define PASILLO_COMPONENTS_COMMON_DIAGNOSTICS_DIAGNOSTICS_MONITOR_HPP
 

@@ -64,7 +64,9 @@ TEST(ParamReader, EveryBadValueIsOneLineWithFileLineAndKey) {
   e = nav_error("method: nd\nsafety_radius_m: 30\n", &path);
   EXPECT_EQ(e, path + ":2: key 'safety_radius_m': must be in (0, 20] m, got '30'");
   e = nav_error("safety_radius_m: .nan\n", &path);
-  EXPECT_EQ(e, path + ":1: key 'safety_radius_m': must be in (0, 20] m, got '.nan'");
+  EXPECT_EQ(e, path +
+                   ":1: key 'safety_radius_m': expected a number, must be in (0, 20] m, "
+                   "got '.nan'");  // as `pasillo param set` says it (one parser)
   e = nav_error("axis:\n  min_points: 2.5\n", &path);
   EXPECT_EQ(e, path +
                    ":2: key 'axis.min_points': expected an integer, must be in 2..65535 points, "
