@@ -16,3 +16,8 @@ pasillo_target_warnings(pasillo_core)
 # pointers); -O3 lets GCC use it fully (the 100x100 potential grid runs ~3x
 # faster than at -O2; see docs/PERFORMANCE.md).
 target_compile_options(pasillo_core PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O3>)
+
+# Host-side evaluation (not part of the flown core, so not in core-only cross builds).
+if(NOT PASILLO_CORE_ONLY)
+  add_subdirectory(eval)
+endif()

@@ -22,7 +22,7 @@ struct ScipDecodeOptions {
 struct NavOfflineOptions {
   std::string path;                  ///< recorded log (format detected)
   std::string method = "nd";         ///< axis | potential | nd
-  std::string format = "summary";    ///< summary | csv
+  std::string format = "summary";    ///< summary | json | csv
   double fov_deg = 0.0;              ///< [deg] CARMEN field of view override, 0 = from beams
   int median_half_window = 2;        ///< K of the median filter (window 2K+1)
   std::string svg_path;              ///< write an SVG picture of one scan here ("" = none)

@@ -59,8 +59,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"axis", "potential", "nd"}));
   nav_offline
       ->add_option("--format", nav.format,
-                   "summary (readable, stdout) or csv (rows on stdout, summary on stderr)")
-      ->check(CLI::IsMember({"summary", "csv"}));
+                   "summary (readable, stdout), json (the summary as one object, stdout) or csv "
+                   "(rows on stdout, summary on stderr)")
+      ->check(CLI::IsMember({"summary", "json", "csv"}));
   nav_offline
       ->add_option("--fov-deg", nav.fov_deg,
                    "CARMEN FLASER field of view [deg] (default: from the beam count)")

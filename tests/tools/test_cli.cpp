@@ -189,6 +189,27 @@ TEST(Cli, NavOfflineSummaryIsReadable) {
   EXPECT_NE(r.out.find("breezyslam-dat"), std::string::npos) << r.out;
 }
 
+// The free-command share (core/eval/free_command.hpp) is the same number in the
+// readable summary and in the JSON object.
+TEST(Cli, NavOfflineFreeCommandShareInSummaryAndJson) {
+  const std::string log = kShared + "/data/real/carmen/aces-corrected.log.gz";
+  const CliRun text = run("nav offline " + log);
+  const CliRun json = run("nav offline --format json " + log);
+  ASSERT_EQ(text.status, 0) << text.err;
+  ASSERT_EQ(json.status, 0) << json.err;
+  const nlohmann::json j = nlohmann::json::parse(json.out);
+  const nlohmann::json& f = j.at("free_commands");
+  EXPECT_EQ(j.at("scans").get<int>(), 440);
+  EXPECT_EQ(f.at("counted").get<int>() + f.at("excluded_too_close").get<int>(), 440);
+  EXPECT_LE(f.at("free").get<int>(), f.at("counted").get<int>());
+  EXPECT_DOUBLE_EQ(f.at("clearance_m").get<double>(), 0.3);
+  char line[160];
+  std::snprintf(line, sizeof line, "free commands     %.1f %% (%d of %d scans",
+                100.0 * f.at("share").get<double>(), f.at("free").get<int>(),
+                f.at("counted").get<int>());
+  EXPECT_NE(text.out.find(line), std::string::npos) << line << "\n" << text.out;
+}
+
 TEST(Cli, BadInputIsOneLineAndExitTwo) {
   const std::string dat = kShared + "/data/real/urg04lx-breezyslam/exp1.dat";
   std::ifstream in(dat);

@@ -1,76 +1,25 @@
 // `pasillo nav offline`: the core scan pipeline (median filter, scan interval
 // from the log's stamps, navigator) over a scan source (a log, or a recording's
-// scan topic: nav_offline_open.cpp picks it), one CSV row per scan or a readable
-// summary.
+// scan topic: nav_offline_open.cpp picks it), one CSV row per scan, a readable
+// summary or its JSON (nav_offline_summary.cpp), with the free-command share.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "components/cli/commands.hpp"
 #include "components/cli/offline/nav_offline.hpp"
+#include "components/cli/offline/nav_offline_summary.hpp"
 #include "components/cli/offline/svg_scene.hpp"
+#include "core/eval/nav_command.hpp"
 #include "core/nav/scan_pipeline.hpp"
 
 namespace pasillo {
 namespace cli {
 namespace {
-
-struct Summary {
-  std::size_t scans = 0;
-  std::size_t non_finite_yaw = 0;
-  std::map<std::string, std::size_t> situations;
-  double sum_abs_yaw = 0.0;
-  double max_abs_yaw = 0.0;
-  double first_stamp_s = 0.0;
-  double last_stamp_s = 0.0;
-  std::vector<double> compute_us;
-};
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = p * static_cast<double>(v.size() - 1);
-  return v[static_cast<std::size_t>(std::lround(pos))];
-}
-
-void print_summary(std::FILE* out, const NavOfflineOptions& options, const ScanSource& source,
-                   const Summary& s) {
-  constexpr double kDeg = 180.0 / 3.14159265358979323846;
-  std::fprintf(out, "pasillo nav offline: %s\n", options.path.c_str());
-  std::fprintf(out, "  log format        %s (%zu non-scan lines skipped)\n",
-               source.format_name().c_str(), source.skipped());
-  if (source.filtered()) {
-    std::fprintf(out, "  method            %s, median filter skipped (scans already filtered)\n",
-                 options.method.c_str());
-  } else {
-    std::fprintf(out, "  method            %s, median filter K=%d\n", options.method.c_str(),
-                 options.median_half_window);
-  }
-  std::fprintf(out, "  scans             %zu over %.1f s\n", s.scans,
-               s.last_stamp_s - s.first_stamp_s);
-  std::fprintf(out, "  situations       ");
-  for (const auto& kv : s.situations) {
-    std::fprintf(out, " %s %zu (%.1f %%)", kv.first.c_str(), kv.second,
-                 100.0 * static_cast<double>(kv.second) / static_cast<double>(s.scans));
-  }
-  std::fprintf(out, "\n");
-  if (s.scans > 0) {
-    std::fprintf(out,
-                 "  yaw set-point     mean |yaw| %.2f deg, max |yaw| %.2f deg, non-finite %zu\n",
-                 kDeg * s.sum_abs_yaw / static_cast<double>(s.scans), kDeg * s.max_abs_yaw,
-                 s.non_finite_yaw);
-    std::fprintf(out,
-                 "  compute           median %.1f us, p95 %.1f us, max %.1f us per scan (filter + "
-                 "navigator)\n",
-                 percentile(s.compute_us, 0.5), percentile(s.compute_us, 0.95),
-                 percentile(s.compute_us, 1.0));
-  }
-}
 
 bool write_text(const std::string& path, const std::string& text) {
   std::FILE* f = std::fopen(path.c_str(), "w");
@@ -106,7 +55,7 @@ int run_nav_offline_on(const NavOfflineOptions& options, ScanSource& source) {
   const bool csv = options.format == "csv";
   if (csv) std::printf("index,stamp_s,yaw_rad,situation,compute_us\n");
 
-  Summary summary;
+  NavOfflineSummary summary;
   SourceScan next;
   const logs::LoggedScan& scan = next.scan;
   while (source.next(&next, &error)) {
@@ -134,9 +83,10 @@ int run_nav_offline_on(const NavOfflineOptions& options, ScanSource& source) {
       std::printf("%zu,%.6f,%.9g,%s,%.1f\n", summary.scans, scan.stamp_s,
                   static_cast<double>(result.yaw_rad), situation, compute_us);
     }
+    core::ScanView view = raw;  // what the navigator saw
+    view.range_m = filtered.data();
+    summary.free_commands.add(view, core::nav_command(result), summary.free_config);
     if (!options.svg_path.empty() && summary.scans == options.svg_scan) {
-      core::ScanView view = raw;
-      view.range_m = filtered.data();
       SvgSceneInfo info;
       info.title = options.path.substr(options.path.find_last_of('/') + 1) + ", scan " +
                    std::to_string(summary.scans);
@@ -169,7 +119,11 @@ int run_nav_offline_on(const NavOfflineOptions& options, ScanSource& source) {
                  options.svg_scan, options.path.c_str(), summary.scans);
     return kExitBadInput;
   }
-  print_summary(csv ? stderr : stdout, options, source, summary);
+  if (options.format == "json") {
+    print_nav_offline_json(stdout, options, source, summary);
+  } else {
+    print_nav_offline_summary(csv ? stderr : stdout, options, source, summary);
+  }
   return summary.non_finite_yaw == 0 ? 0 : 1;
 }
 
