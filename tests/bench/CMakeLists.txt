@@ -26,6 +26,7 @@ add_executable(kernel_instructions kernel_instructions.cpp)
 target_link_libraries(kernel_instructions PRIVATE pasillo::core pasillo_test_support)
 pasillo_target_warnings(kernel_instructions)
 add_subdirectory(chain)
+add_subdirectory(mrpt)
 
 # The viewer: render time and received vs rendered scan rate (docs/VIEWER.md), printed.
 if(TARGET pasillo-viewer)
