@@ -40,7 +40,11 @@ void FreeCommandTally::add(const ScanView& scan, const Command& command,
   ++scans;
   if (!scan_counts(scan, config)) return;
   ++counted;
-  if (!command.blocked && ray_is_free(scan, command.direction_rad, config)) ++free;
+  if (command.blocked) {
+    ++blocked;
+  } else if (ray_is_free(scan, command.direction_rad, config)) {
+    ++free;
+  }
 }
 
 double FreeCommandTally::share() const {

@@ -44,6 +44,7 @@ struct FreeCommandTally {
   size_t scans = 0;    ///< scans seen
   size_t counted = 0;  ///< scans that count (vehicle not too close)
   size_t free = 0;     ///< counted scans whose command is free
+  size_t blocked = 0;  ///< counted scans whose command was "blocked" (not free)
 
   /// Adds one scan and the command given on it.
   void add(const ScanView& scan, const Command& command, const FreeCommandConfig& config);
@@ -51,6 +52,8 @@ struct FreeCommandTally {
   double share() const;
   /// Scans left out (too close).
   size_t excluded() const { return scans - counted; }
+  /// Counted scans whose direction passes within the clearance of a reading.
+  size_t toward_reading() const { return counted - free - blocked; }
 };
 
 }  // namespace core

@@ -55,9 +55,10 @@ void print_nav_offline_summary(std::FILE* out, const NavOfflineOptions& options,
                  mean_abs_yaw_deg(s), kDeg * s.max_abs_yaw, s.non_finite_yaw);
     std::fprintf(out,
                  "  free commands     %.1f %% (%zu of %zu scans; %zu with a reading nearer than "
-                 "%.2f m left out)\n",
+                 "%.2f m left out; not free: %zu blocked, %zu toward a reading)\n",
                  100.0 * s.free_commands.share(), s.free_commands.free, s.free_commands.counted,
-                 s.free_commands.excluded(), static_cast<double>(s.free_config.too_close_m));
+                 s.free_commands.excluded(), static_cast<double>(s.free_config.too_close_m),
+                 s.free_commands.blocked, s.free_commands.toward_reading());
     std::fprintf(out,
                  "  compute           median %.1f us, p95 %.1f us, max %.1f us per scan (filter + "
                  "navigator)\n",
@@ -89,6 +90,8 @@ void print_nav_offline_json(std::FILE* out, const NavOfflineOptions& options,
         {"free", t.free},
         {"counted", t.counted},
         {"excluded_too_close", t.excluded()},
+        {"blocked", t.blocked},
+        {"toward_reading", t.toward_reading()},
         {"ray_length_m", decimal(s.free_config.ray_length_m)},
         {"clearance_m", decimal(s.free_config.clearance_m)},
         {"too_close_m", decimal(s.free_config.too_close_m)}}},

@@ -67,7 +67,6 @@ struct LogFigures {
   std::size_t scans = 0;
   std::vector<double> nd_ns, pipeline_ns, mrpt_ns;  // per pass: the median per scan
   core::FreeCommandTally ours, mrpt;
-  std::size_t ours_blocked = 0, mrpt_no_way = 0;
 };
 
 double median(std::vector<double> v) {
@@ -129,12 +128,8 @@ bool run_log(const std::string& path, int passes, bool disc, LogFigures* fig) {
       nd_ns.push_back(ns_between(t2, t3));
       mrpt_ns.push_back(ns_between(t4, t5));
       if (pass == 0) {
-        const core::Command mine = core::nav_command(ours.result);
-        const core::Command theirs = peer.command();
-        fig->ours.add(filtered, mine, metric);
-        fig->mrpt.add(filtered, theirs, metric);
-        fig->ours_blocked += mine.blocked ? 1 : 0;
-        fig->mrpt_no_way += theirs.blocked ? 1 : 0;
+        fig->ours.add(filtered, core::nav_command(ours.result), metric);
+        fig->mrpt.add(filtered, peer.command(), metric);
       }
     }
     fig->nd_ns.push_back(median(nd_ns));
@@ -147,7 +142,7 @@ bool run_log(const std::string& path, int passes, bool disc, LogFigures* fig) {
 void print_table(const std::vector<LogFigures>& figs, int passes, bool disc) {
   std::printf(
       "median wall time per scan [ns] (median of %d passes); free = free-command share "
-      "(core/eval); MRPT obstacles: %s\n",
+      "(core/eval); blk = blocked commands among the counted scans; MRPT obstacles: %s\n",
       passes, disc ? "disc clearance" : "nearest range");
   std::printf("%-6s %5s %9s %10s %10s %9s %12s %8s %8s %8s %8s\n", "log", "scans", "ND_ns",
               "filt+nav", "MRPT_ns", "MRPT/ND", "MRPT/f+n", "free_ND", "free_MR", "blk_ND",
@@ -156,12 +151,14 @@ void print_table(const std::vector<LogFigures>& figs, int passes, bool disc) {
     const double nd = median(f.nd_ns), pipe = median(f.pipeline_ns), mrpt = median(f.mrpt_ns);
     std::printf("%-6s %5zu %9.0f %10.0f %10.0f %8.2fx %11.2fx %7.1f%% %7.1f%% %8zu %8zu\n",
                 f.name.c_str(), f.scans, nd, pipe, mrpt, mrpt / nd, mrpt / pipe,
-                100.0 * f.ours.share(), 100.0 * f.mrpt.share(), f.ours_blocked, f.mrpt_no_way);
+                100.0 * f.ours.share(), 100.0 * f.mrpt.share(), f.ours.blocked, f.mrpt.blocked);
   }
   for (const LogFigures& f : figs) {
-    std::printf("%s: counted %zu of %zu scans (too close: %zu); free ND %zu, MRPT %zu\n",
-                f.name.c_str(), f.ours.counted, f.ours.scans, f.ours.excluded(), f.ours.free,
-                f.mrpt.free);
+    std::printf(
+        "%s: counted %zu of %zu scans (too close: %zu); free ND %zu, MRPT %zu; toward a reading "
+        "ND %zu, MRPT %zu\n",
+        f.name.c_str(), f.ours.counted, f.ours.scans, f.ours.excluded(), f.ours.free, f.mrpt.free,
+        f.ours.toward_reading(), f.mrpt.toward_reading());
   }
 }
 

@@ -141,6 +141,8 @@ TEST(FreeCommand, TallyCountsBlockedAsNotFreeAndSkipsTooClose) {
   EXPECT_EQ(tally.counted, 3u);
   EXPECT_EQ(tally.excluded(), 1u);
   EXPECT_EQ(tally.free, 1u);
+  EXPECT_EQ(tally.blocked, 1u);
+  EXPECT_EQ(tally.toward_reading(), 1u);
   EXPECT_DOUBLE_EQ(tally.share(), 1.0 / 3.0);
   EXPECT_DOUBLE_EQ(FreeCommandTally{}.share(), 0.0);
 }
