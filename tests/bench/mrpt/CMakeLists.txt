@@ -15,3 +15,8 @@ pasillo_add_test(test_mrpt_obstacles SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_mr
   ${CMAKE_CURRENT_SOURCE_DIR}/mrpt_obstacles.cpp)
 add_test(NAME nd_vs_mrpt_smoke COMMAND nd_vs_mrpt --passes 1
   ${PASILLO_SHARED_DIR}/data/real/carmen/aces-corrected.log.gz)
+if(TARGET pasillo)
+  add_test(NAME free_share_same_in_nav_offline_and_bench
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/same_share.sh $<TARGET_FILE:pasillo> $<TARGET_FILE:nd_vs_mrpt>
+            ${PASILLO_SHARED_DIR}/data/real/urg04lx-breezyslam/exp1.dat)
+endif()
