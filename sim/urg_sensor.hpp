@@ -70,6 +70,15 @@ class UrgSensor {
   /// Angle of reading i in the sensor frame [rad].
   double angle(size_t i) const;
   const UrgSensorConfig& config() const { return config_; }
+  /// Takes config's noise and fault rates from the next reading on (the steps, limits and
+  /// period stay; config passed validate()). A live change (pasillo param set sim ...).
+  void set_noise(const UrgSensorConfig& config) {
+    config_.sigma_near_m = config.sigma_near_m;
+    config_.near_limit_m = config.near_limit_m;
+    config_.sigma_relative = config.sigma_relative;
+    config_.spurious_rate = config.spurious_rate;
+    config_.error_rate = config.error_rate;
+  }
 
  private:
   UrgSensorConfig config_;

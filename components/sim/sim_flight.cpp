@@ -118,6 +118,7 @@ void SimFlight::open() {
   state_writer_ = node_->make_writer<dds::SimStateTopic>();
   world_writer_ = node_->make_writer<dds::SimWorldTopic>();
   add_diagnostics();
+  start_param_server();
   world_writer_->write(
       make_world_message(scenario_, options_.label, sim::footprint_radius_m(firmware_config_.nav)));
   node_->make_reader<dds::NavTelemetryTopic>(
@@ -226,6 +227,49 @@ void SimFlight::stop_emulator() {
   scan_source_ = nullptr;
   emulator_.reset();
   emulator_done_.store(false);
+}
+
+void SimFlight::start_param_server() {
+  params::ParamServerOptions options;
+  options.node = "sim";
+  options.table = &kSimLiveParams;
+  options.read_only = sim_read_only(options_.pilot);
+  params::ParamHooks<SimLiveParams> hooks;
+  hooks.validate = [](const SimLiveParams& p) { return p.validate(); };
+  hooks.apply = [this](const SimLiveParams& next) { apply_live_params(next); };
+  const SimLiveParams initial{vehicle_config_, scenario_.sensor, options_.pilot_config};
+  try {
+    params_ = std::make_unique<params::ParamServer>(*node_, options, initial, hooks, log_);
+  } catch (const dds::DdsError& e) {  // e.g. permissions issued before rt/param_*
+    log_->warn("params_unavailable error={}", e.what());
+  }
+}
+
+void SimFlight::apply_live_params(const SimLiveParams& next) {
+  // On a DDS thread: the flight loop takes it within a pass; before run() or after the
+  // flight it stays pending (taken when the loop runs).
+  std::unique_lock<std::mutex> lock(live_mutex_);
+  live_pending_ = next;
+  if (!live_cv_.wait_for(lock, std::chrono::milliseconds(500), [&] { return !live_pending_; })) {
+    log_->info("params_pending (the flight loop is not running)");
+  }
+}
+
+void SimFlight::take_live_params() {
+  std::lock_guard<std::mutex> lock(live_mutex_);
+  if (!live_pending_) return;
+  const SimLiveParams& p = *live_pending_;
+  vehicle_config_.speed_m_s = p.vehicle.speed_m_s;
+  if (!pilot_) vehicle_.set_speed(p.vehicle.speed_m_s);  // with --pilot: read only
+  scenario_.sensor = p.sensor;                           // a restarted emulator keeps it
+  if (scan_source_ != nullptr) scan_source_->set_noise(p.sensor);
+  log_->info(
+      "params_applied speed_m_s={} sigma_near_m={} sigma_relative={} spurious_rate={} "
+      "error_rate={}",
+      p.vehicle.speed_m_s, p.sensor.sigma_near_m, p.sensor.sigma_relative, p.sensor.spurious_rate,
+      p.sensor.error_rate);
+  live_pending_.reset();
+  live_cv_.notify_all();
 }
 
 double SimFlight::since_start_s() const {
@@ -375,6 +419,7 @@ FlightReport SimFlight::run(int stop_fd) {
       report.interrupted = true;
       break;
     }
+    take_live_params();
     app_->step();
     const auto now = SteadyClock::now();
     if (monitor_) {

@@ -11,10 +11,12 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -23,6 +25,7 @@
 #include "components/common/diagnostics/counter_window.hpp"
 #include "components/common/diagnostics/diagnostics_params.hpp"
 #include "components/common/diagnostics/diagnostics_publisher.hpp"
+#include "components/common/params/param_server.hpp"
 #include "components/common/serial/pseudo_terminal.hpp"
 #include "components/common/serial/serial_port.hpp"
 #include "components/sim/chaos_control.hpp"
@@ -31,6 +34,7 @@
 #include "components/sim/link_faults.hpp"
 #include "components/sim/pilot_model.hpp"
 #include "components/sim/shared_pose.hpp"
+#include "components/sim/sim_live_params.hpp"
 #include "components/sim/sim_scan_source.hpp"
 #include "components/urg_emulator/urg_emulator.hpp"
 #include "firmware/app/app.hpp"
@@ -127,6 +131,9 @@ class SimFlight {
   void apply_chaos(const ChaosCommand& c, double t_s);
   void lift_chaos(double t_s);
   void write_chaos_report(const FlightReport& report) const;
+  void start_param_server();
+  void apply_live_params(const SimLiveParams& next);
+  void take_live_params();
 
   sim::Scenario scenario_;
   firmware::FirmwareConfig firmware_config_;
@@ -165,6 +172,14 @@ class SimFlight {
   double laser_back_s_ = 0.0;
   double noise_end_s_ = -1.0;
   double link_fault_end_s_ = -1.0;
+
+  // Live parameters ("sim"): a set hands its values to the flight loop, which takes them
+  // at the top of its next pass (every 2 ms at most) before the reply goes out. The
+  // server is declared before node_, which goes first.
+  std::mutex live_mutex_;
+  std::condition_variable live_cv_;
+  std::optional<SimLiveParams> live_pending_;
+  std::unique_ptr<params::ParamServer> params_;
 
   std::unique_ptr<dds::Node> node_;
   dds::Writer<pasillo::msg::SimStatePubSubType>* state_writer_ = nullptr;

@@ -25,8 +25,18 @@ SimScanSource::SimScanSource(std::shared_ptr<const sim::World> world,
   if (!world_ || !pose_) throw std::invalid_argument("SimScanSource needs a world and a pose");
 }
 
+void SimScanSource::set_noise(const sim::UrgSensorConfig& sensor) {
+  std::lock_guard<std::mutex> lock(noise_mutex_);
+  noise_ = sensor;
+}
+
 bool SimScanSource::next_scan(std::vector<uint32_t>* raw_mm_out, std::string* error) {
   (void)error;
+  {
+    std::lock_guard<std::mutex> lock(noise_mutex_);
+    if (noise_) sensor_.set_noise(*noise_);
+    noise_.reset();
+  }
   sensor_.scan(*world_, pose_->get(), &scan_);
   *raw_mm_out = scan_.raw_mm;
   scans_.fetch_add(1);

@@ -7,6 +7,8 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,8 @@ class SimScanSource : public urg::ScanSource {
 
   /// Scans made so far [scans] (any thread).
   uint64_t scans() const { return scans_.load(); }
+  /// The noise and fault rates of sensor from the next scan on (any thread).
+  void set_noise(const sim::UrgSensorConfig& sensor);
 
  private:
   std::shared_ptr<const sim::World> world_;
@@ -39,6 +43,8 @@ class SimScanSource : public urg::ScanSource {
   sim::UrgSensor sensor_;
   sim::UrgScan scan_;
   std::atomic<uint64_t> scans_{0};
+  std::mutex noise_mutex_;
+  std::optional<sim::UrgSensorConfig> noise_;  // a change for the next scan
 };
 
 }  // namespace simproc

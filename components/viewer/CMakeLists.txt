@@ -15,6 +15,8 @@ add_library(pasillo_viewer_render STATIC
   render.cpp
   render_status.cpp
   render_world.cpp
+  render_tuning.cpp
+  param_tuner.cpp
   labels.cpp
   keys.cpp
   bag_control.cpp
@@ -34,9 +36,10 @@ add_library(pasillo_viewer_node STATIC
   frame_output.cpp
   viewer_node.cpp
   viewer_app.cpp
+  param_session.cpp
   bag_player.cpp
   bag_app.cpp)
-target_link_libraries(pasillo_viewer_node PUBLIC pasillo_viewer_render pasillo_mcap
+target_link_libraries(pasillo_viewer_node PUBLIC pasillo_viewer_render pasillo::params pasillo_mcap
   pasillo_recorded_message opencv_imgcodecs opencv_videoio opencv_highgui)
 pasillo_target_warnings(pasillo_viewer_node)
 

@@ -27,6 +27,11 @@ KeyAction action_for_key(int key) {
     case 'i': return {ActionKind::kLaser, l::INIT};
     case 's': return {ActionKind::kLaser, l::START};
     case 'x': return {ActionKind::kLaser, l::STOP};
+    case ']': return {ActionKind::kParamSelect, 1};
+    case '[': return {ActionKind::kParamSelect, 0};
+    case '+':
+    case '=': return {ActionKind::kParamStep, 1};
+    case '-': return {ActionKind::kParamStep, 0};
     case 'p': return {ActionKind::kSnapshot, 0};
     case 'q':
     case 27: return {ActionKind::kQuit, 0};
@@ -36,8 +41,11 @@ KeyAction action_for_key(int key) {
 
 std::vector<std::string> key_help() {
   return {"1 / 2 / 3  method axis / potential / nd (all)",
-          "n          next navigator takes rt/yaw_cmd", "i / s / x  laser init / start / stop",
-          "p          snapshot now (--snapshot)", "q, Esc     quit"};
+          "n          next navigator takes rt/yaw_cmd",
+          "i / s / x  laser init / start / stop",
+          "[ ] + -    pick / step a navigator parameter",
+          "p          snapshot now (--snapshot)",
+          "q, Esc     quit"};
 }
 
 pasillo::msg::NavigatorSelect method_selection(uint8_t method) {

@@ -1,7 +1,8 @@
 // The viewer's keys and what they send: a method for every navigator or the
 // next navigator as the active one (rt/nav_select, as `pasillo nav select`),
-// laser init / start / stop (rt/laser_cmd, as `pasillo laser ...`), a
-// snapshot, quit. Free of DDS entities, so that the mapping is unit-tested.
+// laser init / start / stop (rt/laser_cmd, as `pasillo laser ...`), the shown
+// navigator's parameter to tune and a step of it (rt/param_request, as `pasillo param
+// set`), a snapshot, quit. Free of DDS entities, so that the mapping is unit-tested.
 #ifndef PASILLO_COMPONENTS_VIEWER_KEYS_HPP
 #define PASILLO_COMPONENTS_VIEWER_KEYS_HPP
 
@@ -21,6 +22,8 @@ enum class ActionKind : uint8_t {
   kMethod,         ///< code: YawCommand method for every navigator
   kNextNavigator,  ///< make the next navigator seen on rt/nav_telemetry the active one
   kLaser,          ///< code: LaserCommand_Constants::INIT / START / STOP
+  kParamSelect,    ///< code 1: the next tuned parameter, 0: the previous one
+  kParamStep,      ///< code 1: step the selected parameter up, 0: down
   kSnapshot,       ///< write the --snapshot file now
   kQuit,           ///< end the viewer
 };

@@ -1,4 +1,4 @@
-// The three panels of a viewer frame, each drawn into its own region
+// The panels of a viewer frame, each drawn into its own region
 // (internal to pasillo_viewer_render).
 #ifndef PASILLO_COMPONENTS_VIEWER_RENDER_PARTS_HPP
 #define PASILLO_COMPONENTS_VIEWER_RENDER_PARTS_HPP
@@ -24,6 +24,8 @@ struct HeatRange {
 HeatRange draw_robot_view(cv::Mat roi, const ViewModel& model, const RenderOptions& options);
 /// The status panel and legends into roi.
 void draw_status_panel(cv::Mat roi, const ViewModel& model, const HeatRange& range);
+/// The tuned navigator's parameters and the last change's status into roi's lower right.
+void draw_tuning_box(cv::Mat roi, const TuningView& tuning);
 /// The simulated world, trajectory and vehicle into roi.
 void draw_world_panel(cv::Mat roi, const ViewModel& model);
 

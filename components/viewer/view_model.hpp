@@ -4,6 +4,7 @@
 #ifndef PASILLO_COMPONENTS_VIEWER_VIEW_MODEL_HPP
 #define PASILLO_COMPONENTS_VIEWER_VIEW_MODEL_HPP
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -85,6 +86,26 @@ struct Playback {
   uint64_t total = 0;     ///< drawable messages in the recording
 };
 
+/// One navigator parameter as the viewer shows it (from the node's list reply).
+struct TunedParam {
+  std::string key;         ///< key path ("nd.margin_m")
+  std::string value;       ///< running value, as a file writes it
+  std::string unit;        ///< "m", "rad/m", ... ("" when none)
+  std::string range;       ///< allowed values ("[0, 5]; 0 = off")
+  double step = 0.0;       ///< what + / - add (from the range) [unit]
+  bool read_only = false;  ///< the node refuses a change
+};
+
+/// The tuned navigator's parameters and the outcome of the last key (ParamTuner).
+struct TuningView {
+  std::string node;                ///< the navigator tuned ("" when none is shown)
+  std::vector<TunedParam> params;  ///< the tuned keys the node has, in tuned_keys() order
+  std::size_t selected = 0;        ///< index in params of the key + / - step
+  std::string status;              ///< last outcome ("accepted ...", "refused: ...", ...)
+  bool refused = false;            ///< status is a refusal or a missing reply
+  bool waiting = false;            ///< a request is out
+};
+
 /// A periodic topic older than this is drawn as stale [s].
 constexpr double kStaleAfterS = 1.5;
 
@@ -110,6 +131,8 @@ struct ViewModel {
   /// Every node's rt/diagnostics (DiagnosticsMonitor: worst level, STALE when silent);
   /// empty when none was heard (or a recording is played).
   std::vector<diagnostics::NodeSnapshot> health;
+  /// The shown navigator's parameters (live only: a recording has no parameter service).
+  std::optional<TuningView> tuning;
 };
 
 }  // namespace viewer

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <exception>
+#include <memory>
 
 #include "components/common/dds/component_main.hpp"
 #include "components/common/dds/shutdown_signal.hpp"
@@ -15,6 +16,7 @@
 #include "components/viewer/frame_sinks.hpp"
 #include "components/viewer/keys.hpp"
 #include "components/viewer/labels.hpp"
+#include "components/viewer/param_session.hpp"
 #include "components/viewer/viewer_node.hpp"
 
 namespace pasillo {
@@ -32,6 +34,22 @@ double seconds(Clock::duration d) {
 
 SampleTime steady_time(Clock::time_point t) {
   return std::chrono::duration_cast<SampleTime>(t.time_since_epoch());
+}
+
+// The shown navigator is tuned; its events and replies are taken (never waits).
+void poll_tuning(ViewerNode& node, ParamSession* tuning, const ViewModel& model,
+                 Clock::time_point now) {
+  tuning->follow(model.telemetry ? model.telemetry->source() : std::string(), now);
+  for (const pasillo::msg::ParamEvent& e : node.take_param_events()) tuning->take_event(e, now);
+  tuning->poll(now);
+}
+
+// The panel's copy, and the safety radius drawn as the node runs it.
+void show_tuning(const TuningView& view, ViewModel* model) {
+  model->tuning = view;
+  for (const TunedParam& p : view.params) {
+    if (p.key == "safety_radius_m") model->safety_radius_m = std::strtof(p.value.c_str(), nullptr);
+  }
 }
 
 }  // namespace
@@ -60,6 +78,10 @@ int run_viewer(const ViewerSettings& settings, const dds::NodeOptions& options,
     const Clock::time_point start = Clock::now();
     Clock::time_point last_render = start - std::chrono::hours(1);
     bool quit = false;
+    std::unique_ptr<ParamSession> tuning;
+    if (node.param_client() != nullptr) {
+      tuning = std::make_unique<ParamSession>(*node.param_client(), log);
+    }
 
     auto handle_key = [&](int key) {
       const KeyAction action = action_for_key(key);
@@ -88,6 +110,12 @@ int run_viewer(const ViewerSettings& settings, const dds::NodeOptions& options,
                                                    : "laser STOP";
           break;
         }
+        case ActionKind::kParamSelect:
+          if (tuning) tuning->select(action.code == 1 ? 1 : -1);
+          break;
+        case ActionKind::kParamStep:
+          if (tuning) tuning->step(action.code == 1 ? 1 : -1, Clock::now());
+          break;
         case ActionKind::kSnapshot:
           sinks.snapshot(pipeline.frame(), pipeline.frames(), "key");
           break;
@@ -104,6 +132,7 @@ int run_viewer(const ViewerSettings& settings, const dds::NodeOptions& options,
           std::clamp(forced_in, std::chrono::milliseconds(0), std::chrono::milliseconds(50)));
       if (window) handle_key(cv::waitKey(1));
       now = Clock::now();
+      if (tuning) poll_tuning(node, tuning.get(), model, now);
       if (!fresh && now - last_render < max_period) continue;
       if (now - last_render < min_period) {
         shutdown.wait_for(std::chrono::duration_cast<std::chrono::milliseconds>(
@@ -115,6 +144,7 @@ int run_viewer(const ViewerSettings& settings, const dds::NodeOptions& options,
       if (fresh) shutdown.wait_for(kCoalesce);
       last_render = Clock::now();
       node.update(&model);
+      if (tuning) show_tuning(tuning->view(), &model);
       const cv::Mat& frame = pipeline.draw(&model, steady_time(last_render));
       if (window) {
         cv::imshow(kWindow, frame);

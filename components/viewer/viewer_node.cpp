@@ -1,6 +1,8 @@
 // ViewerNode: latest samples in, key commands out (see viewer_node.hpp).
 #include "components/viewer/viewer_node.hpp"
 
+#include <unistd.h>
+
 #include "components/common/dds/topics.hpp"
 #include "components/viewer/keys.hpp"
 #include "components/viewer/labels.hpp"
@@ -56,7 +58,30 @@ ViewerNode::ViewerNode(const dds::NodeOptions& options, std::shared_ptr<spdlog::
     b.add("sim_state", c.sim_state);
   });
   diagnostics_->start();
+  start_params();
   log_->info("started domain={}", node_->domain_id());
+}
+
+void ViewerNode::start_params() {
+  try {
+    param_client_ = std::make_unique<params::ParamClient>(
+        *node_, "pasillo-viewer-" + std::to_string(::getpid()));
+    node_->make_reader<dds::ParamEventsTopic>(
+        [this](const pasillo::msg::ParamEvent& e, const SampleInfo&) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          param_events_.push_back(e);
+        });
+  } catch (const dds::DdsError& e) {  // e.g. permissions issued before rt/param_*
+    param_client_.reset();
+    log_->warn("params_unavailable error={}", e.what());
+  }
+}
+
+std::vector<pasillo::msg::ParamEvent> ViewerNode::take_param_events() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<pasillo::msg::ParamEvent> events;
+  events.swap(param_events_);
+  return events;
 }
 
 ViewerNode::~ViewerNode() {

@@ -1,6 +1,7 @@
 // ViewerNode: the viewer's DDS side. Readers hand every sample to LatestSamples
 // (the same handlers the recording player calls) with its steady-clock receive
-// time; writers send the keys' rt/nav_select and rt/laser_cmd samples.
+// time; writers send the keys' rt/nav_select and rt/laser_cmd samples; a ParamClient
+// asks the navigators' parameter servers, and rt/param_events are kept for the loop.
 #ifndef PASILLO_COMPONENTS_VIEWER_VIEWER_NODE_HPP
 #define PASILLO_COMPONENTS_VIEWER_VIEWER_NODE_HPP
 
@@ -12,10 +13,12 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "components/common/dds/node.hpp"
 #include "components/common/diagnostics/diagnostics_monitor.hpp"
 #include "components/common/diagnostics/diagnostics_publisher.hpp"
+#include "components/common/params/param_client.hpp"
 #include "components/viewer/latest_samples.hpp"
 #include "components/viewer/view_model.hpp"
 #include "pasillo/msg/FirmwareTelemetryPubSubTypes.h"
@@ -24,6 +27,7 @@
 #include "pasillo/msg/LinkStatusPubSubTypes.h"
 #include "pasillo/msg/NavTelemetryPubSubTypes.h"
 #include "pasillo/msg/NavigatorSelectPubSubTypes.h"
+#include "pasillo/msg/ParamEventPubSubTypes.h"
 #include "pasillo/msg/SimStatePubSubTypes.h"
 #include "pasillo/msg/SimWorldPubSubTypes.h"
 #include "pasillo/msg/YawCommandPubSubTypes.h"
@@ -56,6 +60,11 @@ class ViewerNode {
   void send_navigator(const std::string& id);
   /// A LaserCommand_Constants::* command on rt/laser_cmd.
   void send_laser(uint8_t command);
+  /// The client of the navigators' parameters; null when the participant may not ask
+  /// (permissions issued before rt/param_request existed).
+  params::ParamClient* param_client() { return param_client_.get(); }
+  /// The rt/param_events samples received since the last call.
+  std::vector<pasillo::msg::ParamEvent> take_param_events();
 
  private:
   // A reader of Topic whose samples go to samples_.*handler; wakes: wait_for_data returns.
@@ -72,6 +81,9 @@ class ViewerNode {
   dds::Writer<pasillo::msg::NavigatorSelectPubSubType>* select_writer_ = nullptr;
   dds::Writer<pasillo::msg::LaserCommandPubSubType>* laser_writer_ = nullptr;
   std::unique_ptr<diagnostics::DiagnosticsPublisher> diagnostics_;  // "viewer: topics"
+  std::unique_ptr<params::ParamClient> param_client_;
+  std::vector<pasillo::msg::ParamEvent> param_events_;  // under mutex_
+  void start_params();
 };
 
 }  // namespace viewer

@@ -26,49 +26,12 @@
 #include <vector>
 
 #include "components/common/dds/topics.hpp"
+#include "tests/components/params/steered_flight.hpp"
 #include "tests/kit/child_process.hpp"
 #include "tests/kit/loopback_domain.hpp"
 
 namespace pasillo {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-// A corridor 3 m wide with a post 1.2 m ahead: ND avoids it, so the safety distance counts.
-sensor_msgs::msg::LaserScan corridor_scan(uint64_t stamp_ns) {
-  constexpr int kBeams = 681;
-  sensor_msgs::msg::LaserScan scan;
-  scan.header().stamp().sec(static_cast<int32_t>(stamp_ns / 1000000000u));
-  scan.header().stamp().nanosec(static_cast<uint32_t>(stamp_ns % 1000000000u));
-  scan.header().frame_id("laser");
-  const float min = -2.0943951f;
-  const float inc = 4.1887902f / static_cast<float>(kBeams - 1);
-  scan.angle_min(min);
-  scan.angle_increment(inc);
-  scan.angle_max(min + inc * static_cast<float>(kBeams - 1));
-  scan.range_min(0.02f);
-  scan.range_max(5.6f);
-  std::vector<float> ranges(kBeams);
-  for (int i = 0; i < kBeams; ++i) {
-    const float a = min + inc * static_cast<float>(i);
-    const float s = std::fabs(std::sin(a));
-    ranges[static_cast<std::size_t>(i)] = s > 0.3f ? std::fmin(1.5f / s, 5.5f) : 5.5f;
-    if (a > -0.05f && a < 0.12f) ranges[static_cast<std::size_t>(i)] = 1.2f;
-  }
-  scan.ranges(ranges);
-  return scan;
-}
-
-struct Command {
-  uint64_t stamp_ns;
-  uint32_t sequence;
-  std::string source;
-  eprosima::fastrtps::rtps::InstanceHandle_t writer;
-};
-
-uint64_t ns_of(const builtin_interfaces::msg::Time& t) {
-  return uint64_t(uint32_t(t.sec())) * 1000000000u + t.nanosec();
-}
 
 class ParamLive : public ::testing::Test {
  protected:
@@ -76,28 +39,23 @@ class ParamLive : public ::testing::Test {
     domain_ = std::make_unique<kit::LoopbackDomain>("test-param-live");
     events_ = domain_->sample<pasillo::msg::ParamEventPubSubType>(dds::ParamEventsTopic::name,
                                                                   dds::ParamEventsTopic::qos);
-    domain_->node().make_reader<dds::YawCmdTopic>(
-        [this](const pasillo::msg::YawCommand& m, const eprosima::fastdds::dds::SampleInfo& info) {
-          std::lock_guard<std::mutex> lock(mutex_);
-          commands_.push_back(
-              Command{ns_of(m.stamp()), m.sequence_number(), m.source(), info.publication_handle});
-        });
-    scans_ = domain_->node().make_writer<dds::ScanFilteredTopic>();
+    flight_ = std::make_unique<test::SteeredFlight>(*domain_);
     active_ = start({PASILLO_NAVIGATOR, "--id", "nav_active", "--method", "nd", "--strength", "20",
                      "--active-strength", "1020"});
     standby_ = start({PASILLO_NAVIGATOR, "--id", "nav_standby", "--method", "nd", "--strength",
                       "10", "--active-strength", "1010"});
-    ASSERT_TRUE(kit::wait_until([&] { return scans_->matched() >= 2; }, 20.0))
+    ASSERT_TRUE(kit::wait_until([&] { return flight_->matched() >= 2; }, 20.0))
         << active_->stderr_text() << standby_->stderr_text();
   }
   void TearDown() override {
-    stop_scans();
+    flight_->stop();
     for (auto* p : {&active_, &standby_}) {
       if (*p && (*p)->running()) {
         EXPECT_EQ((*p)->terminate(), 0) << (*p)->stderr_text();
       }
     }
-    domain_.reset();
+    domain_.reset();  // before the flight: its reader's callback uses it
+    flight_.reset();
     EXPECT_TRUE(shm_.new_files().empty()) << "Fast DDS files left in /dev/shm";
   }
 
@@ -126,68 +84,28 @@ class ParamLive : public ::testing::Test {
     return Run{code, cli.stdout_text(), cli.stderr_text()};
   }
 
-  // Publishes a scan every 40 ms until stop_scans(); their stamps are kept.
-  void start_scans() {
-    running_ = true;
-    publisher_ = std::thread([this] {
-      uint64_t stamp = uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                    std::chrono::system_clock::now().time_since_epoch())
-                                    .count());
-      auto next = Clock::now();
-      while (running_) {
-        stamp += 40000000u;
-        const sensor_msgs::msg::LaserScan scan = corridor_scan(stamp);
-        if (scans_->write(scan)) {
-          std::lock_guard<std::mutex> lock(mutex_);
-          published_.push_back(stamp);
-        }
-        next += std::chrono::milliseconds(40);
-        std::this_thread::sleep_until(next);
-      }
-    });
-  }
-  void stop_scans() {
-    running_ = false;
-    if (publisher_.joinable()) publisher_.join();
-  }
-  std::size_t published() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return published_.size();
-  }
-
   kit::ShmGuard shm_;
   std::unique_ptr<kit::LoopbackDomain> domain_;
   std::shared_ptr<kit::Sampler<pasillo::msg::ParamEventPubSubType>> events_;
-  dds::Writer<sensor_msgs::msg::LaserScanPubSubType>* scans_ = nullptr;
+  std::unique_ptr<test::SteeredFlight> flight_;
   std::unique_ptr<kit::ChildProcess> active_, standby_;
-  std::mutex mutex_;
-  std::vector<Command> commands_;
-  std::vector<uint64_t> published_;
-  std::atomic<bool> running_{false};
-  std::thread publisher_;
 };
 
 TEST_F(ParamLive, SafetyDistanceChangesInFlightWithoutALostCommandOrAnOwnerChange) {
   // Warm up until nav_active owns rt/yaw_cmd at the test's reader; the scans never stop
   // (a pause longer than the 300 ms deadline hands ownership to whoever writes first).
-  start_scans();
-  ASSERT_TRUE(kit::wait_until(
-      [&] {
-        std::lock_guard<std::mutex> lock(mutex_);
-        return commands_.size() >= 10 && commands_.back().source == "nav_active";
-      },
-      20.0))
-      << active_->stderr_text();
+  flight_->start();
+  ASSERT_TRUE(flight_->wait_owner("nav_active", 10, 20.0)) << active_->stderr_text();
   std::this_thread::sleep_for(std::chrono::seconds(1));
-  const std::size_t window = published();  // judged from this scan on
+  const std::size_t window = flight_->published();  // judged from this scan on
   std::this_thread::sleep_for(std::chrono::seconds(2));
-  const std::size_t before = published() - window;
+  const std::size_t before = flight_->published() - window;
 
   const Run set = param({"set", "nav_active", "nd.security_distance_m=0.5", "nd.margin_m=0.15"});
   EXPECT_EQ(set.status, 0) << set.out << set.err;
   EXPECT_NE(set.out.find("nav_active: accepted"), std::string::npos) << set.out;
   EXPECT_NE(set.out.find("nd.security_distance_m: 0.5"), std::string::npos) << set.out;
-  const std::size_t at_change = published() - window;
+  const std::size_t at_change = flight_->published() - window;
 
   // The event is on the bus: who, what, old -> new.
   ASSERT_TRUE(events_->wait_for(1, 10.0));
@@ -215,28 +133,11 @@ TEST_F(ParamLive, SafetyDistanceChangesInFlightWithoutALostCommandOrAnOwnerChang
   EXPECT_EQ(standby.out, "nd.security_distance_m: 0.8\n") << standby.status << " " << standby.err;
 
   std::this_thread::sleep_for(std::chrono::seconds(2));
-  stop_scans();
+  flight_->stop();
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the last commands arrive
-
-  std::lock_guard<std::mutex> lock(mutex_);
   // Every scan of the window got exactly one command, from nav_active, through one writer.
-  const std::set<uint64_t> scans(published_.begin() + static_cast<std::ptrdiff_t>(window),
-                                 published_.end());
-  std::vector<Command> judged;
-  for (const Command& c : commands_) {
-    if (c.stamp_ns >= *scans.begin()) judged.push_back(c);
-  }
-  ASSERT_FALSE(judged.empty());
-  std::set<uint64_t> commanded;
-  for (const Command& c : judged) {
-    EXPECT_EQ(c.source, "nav_active");
-    EXPECT_EQ(c.writer, judged.front().writer) << "the rt/yaw_cmd writer changed";
-    EXPECT_TRUE(commanded.insert(c.stamp_ns).second) << "two commands for one scan";
-  }
-  EXPECT_EQ(commanded, scans) << "a scan without its command (or a command without a scan)";
-  for (std::size_t i = 1; i < judged.size(); ++i) {
-    EXPECT_EQ(judged[i].sequence, judged[i - 1].sequence + 1) << "sequence gap at " << i;
-  }
+  const std::size_t scans = flight_->published() - window;
+  const std::size_t judged = flight_->expect_one_command_per_scan(window, "nav_active");
   // No role or strength change in the navigators' own logs.
   EXPECT_EQ(active_->stderr_text().find("strength_applied"), std::string::npos);
   EXPECT_EQ(active_->stderr_text().find("selected"), std::string::npos);
@@ -244,7 +145,7 @@ TEST_F(ParamLive, SafetyDistanceChangesInFlightWithoutALostCommandOrAnOwnerChang
   std::printf(
       "[ figures  ] scans %zu (%zu before the set, %zu when it returned), commands from "
       "nav_active %zu, event changes %zu\n",
-      scans.size(), before, at_change, judged.size(), event.changes().size());
+      scans, before, at_change, judged, event.changes().size());
 }
 
 TEST_F(ParamLive, UnknownNodeTimesOutNamingIt) {

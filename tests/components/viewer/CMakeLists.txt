@@ -1,6 +1,6 @@
 # The viewer: its rendering and keys without DDS, and the real pasillo-viewer
 # process over loopback DDS (headless, and its window under Xvfb).
-pasillo_add_test(test_viewer_render SOURCES test_render.cpp test_keys.cpp
+pasillo_add_test(test_viewer_render SOURCES test_render.cpp test_keys.cpp test_param_tuner.cpp
   LIBS pasillo_viewer_render opencv_imgcodecs)
 target_include_directories(test_viewer_render PRIVATE ${PROJECT_SOURCE_DIR})
 
@@ -24,3 +24,13 @@ add_dependencies(test_viewer_bag pasillo-viewer)
 pasillo_add_test(test_viewer_bag_playback SOURCES test_bag_playback.cpp
   LIBS pasillo_viewer_node pasillo_mcap pasillo_scan_log)
 target_include_directories(test_viewer_bag_playback PRIVATE ${PROJECT_SOURCE_DIR})
+
+# The viewer tunes a real navigator in flight: keys under Xvfb step its safety radius
+# (the event on the bus, no lost command, no owner change), an out-of-range step refused.
+pasillo_add_test(test_viewer_tuning SOURCES test_viewer_tuning.cpp
+  LIBS pasillo_viewer_render pasillo_testkit_dds opencv_imgcodecs)
+target_include_directories(test_viewer_tuning PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_viewer_tuning PRIVATE
+  PASILLO_VIEWER="$<TARGET_FILE:pasillo-viewer>"
+  PASILLO_NAVIGATOR="$<TARGET_FILE:pasillo-navigator>")
+add_dependencies(test_viewer_tuning pasillo-viewer pasillo-navigator)

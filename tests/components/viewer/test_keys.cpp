@@ -29,7 +29,14 @@ TEST(Keys, EveryDocumentedKeyHasItsAction) {
   EXPECT_EQ(action_for_key('z').kind, ActionKind::kNone);
   // waitKey may report modifier bits above the low byte.
   EXPECT_EQ(action_for_key(0x100000 | '3').code, y::METHOD_ND);
-  EXPECT_EQ(key_help().size(), 5u);
+  EXPECT_EQ(action_for_key(']').kind, ActionKind::kParamSelect);
+  EXPECT_EQ(action_for_key(']').code, 1);
+  EXPECT_EQ(action_for_key('[').code, 0);
+  EXPECT_EQ(action_for_key('+').kind, ActionKind::kParamStep);
+  EXPECT_EQ(action_for_key('+').code, 1);
+  EXPECT_EQ(action_for_key('=').code, 1) << "+ without shift";
+  EXPECT_EQ(action_for_key('-').code, 0);
+  EXPECT_EQ(key_help().size(), 6u) << "two columns of three under the robot view";
 }
 
 TEST(Keys, MethodKeyBroadcastsLikeTheCli) {
