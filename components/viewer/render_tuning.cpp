@@ -14,9 +14,9 @@ namespace pasillo {
 namespace viewer {
 namespace {
 
-constexpr int kWidthPx = 390;      // box width [px]
+constexpr int kWidthPx = 460;      // box width [px]
 constexpr int kRowPx = 16;         // line height [px]
-constexpr std::size_t kWrap = 60;  // status characters per line
+constexpr std::size_t kWrap = 64;  // status characters per line
 
 // The status text cut into lines of at most kWrap characters, at spaces when possible.
 std::vector<std::string> wrap(const std::string& text) {

@@ -21,3 +21,10 @@ target_compile_definitions(test_flight_demo_launch PRIVATE
   PASILLO_CLI="$<TARGET_FILE:pasillo>"
   PASILLO_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(test_flight_demo_launch pasillo ${sim_chain_programs} pasillo-viewer)
+
+# pasillo-sim's live parameters through the real `pasillo param`.
+pasillo_add_test(test_sim_params SOURCES test_sim_params.cpp LIBS pasillo_testkit_dds)
+target_compile_definitions(test_sim_params PRIVATE
+  PASILLO_SIM="$<TARGET_FILE:pasillo-sim>"
+  PASILLO_CLI="$<TARGET_FILE:pasillo>")
+add_dependencies(test_sim_params pasillo-sim pasillo)

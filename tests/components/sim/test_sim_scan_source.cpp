@@ -4,6 +4,7 @@
 // thread moves it, and a sensor the emulator cannot serve is refused.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <memory>
@@ -112,6 +113,26 @@ TEST(SimScanSource, RefusesStepsTheEmulatorCannotServe) {
   c.end_step = 768;
   auto pose = std::make_shared<SharedPose>();
   EXPECT_THROW(SimScanSource(gallery(), c, 1, pose), std::invalid_argument);
+}
+
+// A live change (pasillo param set sim sensor.error_rate=1): every reading of the next
+// scan is an error code 1..19; back to 0, none is.
+TEST(SimScanSource, NoiseChangesFromTheNextScan) {
+  auto pose = std::make_shared<SharedPose>(sim::Pose{0.0, 0.0, 0.0});
+  SimScanSource source(gallery(), quiet_sensor(), 7, pose);
+  std::vector<uint32_t> raw;
+  std::string error;
+  auto errors = [&] {
+    EXPECT_TRUE(source.next_scan(&raw, &error));
+    return std::count_if(raw.begin(), raw.end(), [](uint32_t v) { return v >= 1 && v <= 19; });
+  };
+  EXPECT_EQ(errors(), 0);
+  sim::UrgSensorConfig faulty = quiet_sensor();
+  faulty.error_rate = 1.0;
+  source.set_noise(faulty);
+  EXPECT_EQ(errors(), static_cast<long>(raw.size()));
+  source.set_noise(quiet_sensor());
+  EXPECT_EQ(errors(), 0);
 }
 
 }  // namespace

@@ -135,7 +135,7 @@ TEST(ParamTuner, TheBoxIsDrawnInTheRobotViewOnly) {
   cv::cvtColor(diff, grey, cv::COLOR_BGR2GRAY);
   const cv::Rect view(0, 0, options.view_px, options.view_px);
   EXPECT_GT(cv::countNonZero(grey(view)), 500) << "the box is drawn";
-  EXPECT_EQ(cv::countNonZero(grey(cv::Rect(0, 0, options.view_px / 3, options.view_px))), 0)
+  EXPECT_EQ(cv::countNonZero(grey(cv::Rect(0, 0, options.view_px / 4, options.view_px))), 0)
       << "in the lower right corner only";
   EXPECT_EQ(cv::countNonZero(grey) - cv::countNonZero(grey(view)), 0) << "the panels unchanged";
 }

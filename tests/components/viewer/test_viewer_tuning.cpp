@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -55,7 +56,9 @@ class ViewerTuning : public ::testing::Test {
   void TearDown() override {
     flight_->stop();
     for (auto* p : {&viewer_, &active_, &standby_}) {
-      if (*p && (*p)->running()) EXPECT_EQ((*p)->terminate(), 0) << (*p)->stderr_text();
+      if (*p && (*p)->running()) {
+        EXPECT_EQ((*p)->terminate(), 0) << (*p)->stderr_text();
+      }
     }
     domain_.reset();  // before the flight: its reader's callback uses it
     flight_.reset();
@@ -92,7 +95,7 @@ class ViewerTuning : public ::testing::Test {
 // Pixels of the refusal's red text in the robot view's lower right corner (the tuning box).
 int red_text_pixels(const cv::Mat& screen) {
   const viewer::RenderOptions o;
-  const cv::Rect corner(o.view_px - 400, o.view_px / 2, 400, o.view_px / 2);
+  const cv::Rect corner(o.view_px - 470, o.view_px / 2, 470, o.view_px / 2);
   int n = 0;
   const cv::Mat area = screen(corner & cv::Rect(0, 0, screen.cols, screen.rows));
   for (int y = 0; y < area.rows; ++y) {
@@ -158,6 +161,7 @@ TEST_F(ViewerTuning, KeysStepTheSafetyRadiusInFlightAndShowARefusal) {
   ASSERT_EQ(test::run_tool({"/usr/bin/xwd", "-root", "-silent", "-out", shot}, display.name()), 0);
   const cv::Mat screen = test::read_xwd(shot);
   ASSERT_FALSE(screen.empty());
+  cv::imwrite(dir_ + "/screen.png", screen);  // for a look when it fails
   EXPECT_GT(red_text_pixels(screen), 40) << "the refusal is drawn (red) in the tuning box";
 
   std::this_thread::sleep_for(std::chrono::seconds(1));
