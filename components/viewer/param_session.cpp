@@ -70,8 +70,8 @@ void ParamSession::poll(Clock::time_point now) {
                  view().params.size());
     }
     if (list_due_) send_list(now);
-  } else if (now - out_->sent > std::chrono::duration<double>(kTimeoutS)) {
-    tuner_.no_reply(out_->is_set ? "the set of " + out_->change.key : "list", kTimeoutS);
+  } else if (out_->is_set && now - out_->sent > std::chrono::duration<double>(kTimeoutS)) {
+    tuner_.no_reply("the set of " + out_->change.key, kTimeoutS);
     out_.reset();
     tuner_.set_waiting(false);
   } else if (now - out_->last_send >= kResend) {

@@ -1,6 +1,8 @@
 // ParamSession: the viewer's requests to the shown navigator's ParamServer, never
 // waiting: a request is sent once (ParamClient::send), and every call of poll() takes
-// its reply if it came, re-sends it every 0.5 s, or gives up after a timeout. It lists
+// its reply if it came or re-sends it every 0.5 s; a set is given up after 10 s (the
+// status line says so), a list is re-sent until the node answers (a navigator without
+// a parameter service: nothing is shown, the box stays hidden). It lists
 // the node when it is first shown and again after each of its rt/param_events, and
 // sends the set of a + / - key (one request out at a time). The ParamTuner holds what
 // is shown.

@@ -264,7 +264,9 @@ cv::Mat render_view(const ViewModel& model, const RenderOptions& options) {
   cv::Mat frame(size, CV_8UC3, cv::Scalar(28, 24, 24));
   const HeatRange range =
       draw_robot_view(frame(cv::Rect(0, 0, options.view_px, options.view_px)), model, options);
-  if (model.tuning && !model.tuning->node.empty()) {
+  // Once the node answered or a key was pressed: a node without a parameter service hides nothing.
+  if (model.tuning && !model.tuning->node.empty() &&
+      (!model.tuning->params.empty() || !model.tuning->status.empty())) {
     draw_tuning_box(frame(cv::Rect(0, 0, options.view_px, options.view_px)), *model.tuning);
   }
   const std::vector<std::string> keys = model.playback ? bag_key_help() : key_help();

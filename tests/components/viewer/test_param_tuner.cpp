@@ -127,6 +127,10 @@ TEST(ParamTuner, TheBoxIsDrawnInTheRobotViewOnly) {
   ViewModel model;
   const RenderOptions options;
   const cv::Mat plain = render_view(model, options);
+  ParamTuner silent;
+  silent.follow("nav_b");  // no reply yet, no key pressed: nothing drawn
+  model.tuning = silent.view();
+  EXPECT_EQ(cv::norm(plain, render_view(model, options), cv::NORM_INF), 0.0);
   model.tuning = t.view();
   const cv::Mat tuned = render_view(model, options);
   cv::Mat diff;
