@@ -34,3 +34,8 @@ target_compile_definitions(test_viewer_tuning PRIVATE
   PASILLO_VIEWER="$<TARGET_FILE:pasillo-viewer>"
   PASILLO_NAVIGATOR="$<TARGET_FILE:pasillo-navigator>")
 add_dependencies(test_viewer_tuning pasillo-viewer pasillo-navigator)
+
+# ParamSession against an in-process ParamServer: never waits, lists, steps, follows events.
+pasillo_add_test(test_param_session SOURCES test_param_session.cpp
+  LIBS pasillo_viewer_node pasillo_testkit_dds)
+target_include_directories(test_param_session PRIVATE ${PROJECT_SOURCE_DIR})
