@@ -74,6 +74,7 @@ void ParamSession::poll(Clock::time_point now) {
     tuner_.no_reply("the set of " + out_->change.key, kTimeoutS);
     out_.reset();
     tuner_.set_waiting(false);
+    if (list_due_) send_list(now);
   } else if (now - out_->last_send >= kResend) {
     client_.resend(out_->id);  // a re-send is answered, not applied twice
     out_->last_send = now;
