@@ -51,10 +51,9 @@ if(NOT PASILLO_CORE_ONLY)
   unset(CMAKE_RUNTIME_OUTPUT_DIRECTORY)
   # `cmake --install build --prefix P`: the programs in P/bin, the deployment
   # files and docs in P/share/pasillo (deploy/install.sh puts a host's share in /etc).
-  install(DIRECTORY ${CMAKE_BINARY_DIR}/bin/ DESTINATION bin USE_SOURCE_PERMISSIONS)
-  install(DIRECTORY deploy/ DESTINATION share/pasillo/deploy USE_SOURCE_PERMISSIONS)
-  install(DIRECTORY docs/ DESTINATION share/pasillo/docs)
-  install(DIRECTORY sim/scenarios/ DESTINATION share/pasillo/sim/scenarios)
+  # One component per Debian package; `cpack` in the build folder makes the .debs.
+  include(PasilloInstall)
+  include(packaging)
   if(PASILLO_BUILD_TESTS OR PASILLO_BUILD_BENCHMARKS OR PASILLO_BUILD_FUZZERS)
     enable_testing()
     add_subdirectory(tests)

@@ -12,7 +12,12 @@ pasillo_forbid_dependency(pasillo_cli_offline fastrtps fastcdr pasillo_idl pasil
 # conversions, so this library links the IDL types and pasillo_dds, but never makes a
 # participant. The replay picture is SVG, and PNG when OpenCV's core/imgproc/imgcodecs
 # are found (the viewer is not linked).
-find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs)
+# PASILLO_CLI_PNG=OFF: a CLI without OpenCV (an amd64 companion board's package,
+# docs/DEPLOYMENT.md); the arm64 build finds no OpenCV and has none either.
+option(PASILLO_CLI_PNG "pasillo nav replay --png through OpenCV's imgcodecs" ON)
+if(PASILLO_CLI_PNG)
+  find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs)
+endif()
 add_library(pasillo_cli_recording STATIC
   recording.cpp mcap_scan_source.cpp nav_offline_open.cpp
   navigator_replay.cpp replay.cpp replay_config.cpp replay_output.cpp
