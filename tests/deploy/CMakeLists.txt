@@ -26,3 +26,10 @@ endforeach()
 add_test(NAME deploy_install
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(deploy_install PROPERTIES TIMEOUT 300)
+
+# The Debian packages: cpack, dpkg into a folder root, systemd-analyze --root (needs
+# root for dpkg's chroot; 77: skipped otherwise).
+add_test(NAME deploy_package
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_package.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(deploy_package deploy_install PROPERTIES RESOURCE_LOCK pasillo_install)
+set_tests_properties(deploy_package PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)

@@ -5,6 +5,7 @@
 # (unit syntax, and that every ExecStart program exists and is executable);
 # the host's edits are kept on a re-install; the installed launch files expand
 # against the installed configs; bad arguments give one line and exit 2.
+# The package mode (--package, --list) is tests/deploy/test_package.sh's.
 #   test_install.sh BUILD_DIR
 set -euo pipefail
 build=${1:?usage: test_install.sh BUILD_DIR}
@@ -61,4 +62,8 @@ set +e
 out=$("$source_dir/deploy/install.sh" ground --colour 2>&1); status=$?
 set -e
 [ "$status" -eq 2 ] && [ "$(echo "$out" | wc -l)" -eq 1 ] || fail "bad option: status $status, '$out'"
+set +e
+out=$("$source_dir/deploy/install.sh" --package pasillo 2>&1); status=$?
+set -e
+[ "$status" -eq 2 ] && [ "$(echo "$out" | wc -l)" -eq 1 ] || fail "--package without --destdir: status $status, '$out'"
 echo "install test passed"
