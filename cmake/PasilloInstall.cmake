@@ -11,12 +11,12 @@
 # leaves them to `deploy/install.sh ROLE`.
 
 # pasillo_install_programs(PACKAGE TARGET...): the targets into bin, as part of
-# PACKAGE; OPTIONAL: a cross build defines the bench programs but builds only the
-# companion's (tests/deploy/test_package.sh checks each package has its programs).
+# PACKAGE. A program not built stops the install (and cpack) rather than make a
+# package without it: from a partial build, `cpack -D CPACK_COMPONENTS_ALL=pasillo`.
 function(pasillo_install_programs package)
   foreach(program IN LISTS ARGN)
     if(TARGET ${program})
-      install(TARGETS ${program} RUNTIME DESTINATION bin COMPONENT ${package} OPTIONAL)
+      install(TARGETS ${program} RUNTIME DESTINATION bin COMPONENT ${package})
     endif()
   endforeach()
 endfunction()
@@ -43,8 +43,9 @@ if(TARGET pasillo-viewer)
   pasillo_install_deploy_files(pasillo-ground)
 endif()
 
-pasillo_install_programs(pasillo-sim pasillo-sim pasillo-firmware-host pasillo-firmware-task-costs
-  pasillo-urg-emulator pasillo-xbee-emulator)
-if(TARGET pasillo-sim)
+# The bench is x86: a cross build (the companion's programs only) leaves it out.
+if(NOT CMAKE_CROSSCOMPILING)
+  pasillo_install_programs(pasillo-sim pasillo-sim pasillo-firmware-host pasillo-firmware-task-costs
+    pasillo-urg-emulator pasillo-xbee-emulator)
   install(DIRECTORY sim/scenarios/ DESTINATION share/pasillo/sim/scenarios COMPONENT pasillo-sim)
 endif()

@@ -49,6 +49,11 @@ function(pasillo_debian_control package target_unit services)
   set(CPACK_DEBIAN_${upper}_PACKAGE_CONTROL_EXTRA "${control}" PARENT_SCOPE)
 endfunction()
 
+# The conffiles lists are made here: a changed layout.txt or a file added to
+# deploy/ re-runs the configure step at the next build.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/deploy/layout.txt)
+file(GLOB_RECURSE pasillo_deploy_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/deploy/*)
+
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME pasillo)
 set(CPACK_PACKAGE_VENDOR pasillo)
@@ -90,7 +95,7 @@ if(TARGET pasillo-viewer)
   pasillo_debian_control(pasillo-ground pasillo-ground.target pasillo-viewer@*.service)
 endif()
 
-if(TARGET pasillo-sim AND NOT CMAKE_CROSSCOMPILING)
+if(NOT CMAKE_CROSSCOMPILING)
   list(APPEND CPACK_COMPONENTS_ALL pasillo-sim)
   set(CPACK_DEBIAN_PASILLO-SIM_PACKAGE_NAME pasillo-sim)
   set(CPACK_COMPONENT_PASILLO-SIM_DESCRIPTION "pasillo's bench tools

@@ -76,8 +76,7 @@ apt-get install -s -o Dir::State::status="$work/empty_status" "${debs[@]}" > "$w
 for deb in "${debs[@]}"; do
   grep -q "^Inst $(field "$deb" Package) " "$work/apt.log" || fail "apt-get -s does not install $deb"
 done
-pulled=$(apt-get install -s -o Dir::State::status="$work/empty_status" "$pasillo_deb" 2> /dev/null | grep -c '^Inst')
-step "apt-get -s: the packages install on an empty system (pasillo alone: $pulled packages)"
+step "apt-get -s: the packages install on an empty system ($(grep -c '^Inst' "$work/apt.log") packages)"
 
 # dpkg into a clean root: the dependency check refuses, then (Depends recorded) installs.
 root=$work/root
@@ -98,6 +97,7 @@ for deb in "${debs[@]}"; do
   done
 done
 [ -z "$(dpkg --root="$root" --audit)" ] || fail "dpkg --audit: $(dpkg --root="$root" --audit)"
+if grep -rl '@[A-Z_]\{2,\}@' "$root/lib/systemd/system"/pasillo-* "$root/etc/pasillo"; then fail "placeholders left"; fi
 grep -q '^pasillo:x:[0-9]*:[0-9]*:.*:/usr/sbin/nologin$' "$root/etc/passwd" || fail "postinst made no pasillo user"
 grep -q '^dialout:.*pasillo' "$root/etc/group" || fail "pasillo is not in dialout"
 step "dpkg --root: refused without the Depends, installed with them; the pasillo user exists"
