@@ -34,7 +34,11 @@ endfunction()
 
 pasillo_install_programs(pasillo pasillo pasillo-laser pasillo-filter pasillo-navigator pasillo-gateway)
 install(PROGRAMS ${CMAKE_BINARY_DIR}/bin/pasillo-discovery-server DESTINATION bin COMPONENT pasillo)
-install(DIRECTORY deploy/ DESTINATION share/pasillo/deploy USE_SOURCE_PERMISSIONS COMPONENT pasillo)
+# deploy/ as the reference copy (security templates included); never security
+# material generated in the tree by mistake (deploy/security/.gitignore's patterns).
+install(DIRECTORY deploy/ DESTINATION share/pasillo/deploy USE_SOURCE_PERMISSIONS COMPONENT pasillo
+  PATTERN .gitignore EXCLUDE PATTERN *.pem EXCLUDE PATTERN *.p7s EXCLUDE PATTERN *.srl EXCLUDE
+  PATTERN *.csr EXCLUDE REGEX "/security/(material|out|identities|ca|private)(/|$)" EXCLUDE)
 install(DIRECTORY docs/ DESTINATION share/pasillo/docs COMPONENT pasillo)
 pasillo_install_deploy_files(pasillo)
 

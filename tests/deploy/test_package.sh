@@ -42,6 +42,7 @@ for deb in "${debs[@]}"; do
   depends=$(field "$deb" Depends)
   grep -q 'libc6' <<< "$depends" || fail "$package: Depends without shlibdeps' libc6: $depends"
   contents=$(dpkg-deb -c "$deb" | awk '{print $6}' | sed 's#^\./#/#')
+  if grep -E '\.(pem|p7s|srl|csr)$|/private/' <<< "$contents"; then fail "$package ships security material"; fi
   programs=$(sed -n 's#^/usr/bin/\(.\)#\1#p' <<< "$contents")
   [ -n "$programs" ] || fail "$package: no programs"
   packaged_programs+="$programs"$'\n'
