@@ -71,6 +71,17 @@ set(CPACK_DEBIAN_PACKAGE_SECTION misc)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_ENABLE_COMPONENT_DEPENDS ON)
 pasillo_debian_architecture(CPACK_DEBIAN_PACKAGE_ARCHITECTURE)
+# A cross build against a sysroot: dpkg-shlibdeps through cmake/debian/shlibdeps_sysroot.sh.in.
+if(CMAKE_CROSSCOMPILING AND CMAKE_SYSROOT)
+  set(PASILLO_DEB_SYSROOT ${CMAKE_SYSROOT})
+  set(PASILLO_DEB_OBJDUMP ${CMAKE_OBJDUMP})
+  set(PASILLO_DEB_SHLIBDEPS ${CMAKE_BINARY_DIR}/packaging/shlibdeps_sysroot.sh)
+  configure_file(${PROJECT_SOURCE_DIR}/cmake/debian/shlibdeps_sysroot.sh.in ${PASILLO_DEB_SHLIBDEPS} @ONLY
+    FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  configure_file(${PROJECT_SOURCE_DIR}/cmake/debian/cpack_project_config.cmake.in
+    ${CMAKE_BINARY_DIR}/packaging/cpack_project_config.cmake @ONLY)
+  set(CPACK_PROJECT_CONFIG_FILE ${CMAKE_BINARY_DIR}/packaging/cpack_project_config.cmake)
+endif()
 
 set(CPACK_COMPONENTS_ALL pasillo)
 set(CPACK_DEBIAN_PASILLO_PACKAGE_NAME pasillo)
