@@ -58,7 +58,6 @@ set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME pasillo)
 set(CPACK_PACKAGE_VENDOR pasillo)
 set(CPACK_PACKAGE_CONTACT "pasillo maintainers <pasillo@localhost>")
-set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "corridor-following yaw control for indoor quadcopters from a 2D laser")
 # /etc and /lib/systemd/system are absolute: everything is staged under DESTDIR,
 # the programs in /usr/bin (whatever CMAKE_INSTALL_PREFIX a source install uses).
 set(CPACK_SET_DESTDIR ON)
@@ -85,10 +84,10 @@ endif()
 
 set(CPACK_COMPONENTS_ALL pasillo)
 set(CPACK_DEBIAN_PASILLO_PACKAGE_NAME pasillo)
-set(CPACK_COMPONENT_PASILLO_DESCRIPTION "pasillo on the companion board
- The laser driver, median filter, ND navigator, F28335 gateway, the pasillo CLI
- and launcher, the Fast DDS profiles, default configs, launch files and systemd
- units. Enable with: systemctl enable --now pasillo-companion.target")
+set(CPACK_DEBIAN_PASILLO_DESCRIPTION "corridor-following yaw control from a 2D laser: the companion board
+The laser driver, median filter, ND navigator, F28335 gateway, the pasillo CLI
+and launcher, the Fast DDS profiles, default configs, launch files and systemd
+units. Enable with: systemctl enable --now pasillo-companion.target")
 # useradd (postinst); the Discovery Server wrapper runs `fastdds discovery`.
 set(CPACK_DEBIAN_PASILLO_PACKAGE_DEPENDS "passwd")
 set(CPACK_DEBIAN_PASILLO_PACKAGE_SUGGESTS "fastdds-tools")
@@ -98,10 +97,10 @@ if(TARGET pasillo-viewer)
   list(APPEND CPACK_COMPONENTS_ALL pasillo-ground)
   set(CPACK_DEBIAN_PASILLO-GROUND_PACKAGE_NAME pasillo-ground)
   set(CPACK_COMPONENT_PASILLO-GROUND_DEPENDS pasillo)
-  set(CPACK_COMPONENT_PASILLO-GROUND_DESCRIPTION "pasillo on the ground PC
- The OpenCV viewer, the ground PC's target (standby navigator, viewer,
- Discovery Server) and launch files. Enable with:
- systemctl enable --now pasillo-ground.target")
+  set(CPACK_DEBIAN_PASILLO-GROUND_DESCRIPTION "corridor-following yaw control from a 2D laser: the ground PC
+The OpenCV viewer, the ground PC's target (standby navigator, viewer,
+Discovery Server) and launch files. Enable with:
+systemctl enable --now pasillo-ground.target")
   set(CPACK_DEBIAN_PASILLO-GROUND_PACKAGE_RECOMMENDS "fastdds-tools")
   pasillo_debian_control(pasillo-ground pasillo-ground.target pasillo-viewer@*.service)
 endif()
@@ -109,9 +108,9 @@ endif()
 if(NOT CMAKE_CROSSCOMPILING)
   list(APPEND CPACK_COMPONENTS_ALL pasillo-sim)
   set(CPACK_DEBIAN_PASILLO-SIM_PACKAGE_NAME pasillo-sim)
-  set(CPACK_COMPONENT_PASILLO-SIM_DESCRIPTION "pasillo's bench tools
- The simulator (laser, F28335 and airframe), the firmware as a Linux process
- and the URG-04LX and XBee emulators, for rehearsals without the vehicle.")
+  set(CPACK_DEBIAN_PASILLO-SIM_DESCRIPTION "corridor-following yaw control from a 2D laser: the bench tools
+The simulator (laser, F28335 and airframe), the firmware as a Linux process
+and the URG-04LX and XBee emulators, for rehearsals without the vehicle.")
 endif()
 
 include(CPack)
