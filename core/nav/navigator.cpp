@@ -3,6 +3,7 @@
 #include "core/nav/navigator.hpp"
 
 #include "core/common/math.hpp"
+#include "core/nav/clear_heading.hpp"
 
 namespace pasillo {
 namespace core {
@@ -109,6 +110,7 @@ Status Navigator::step(const ScanView& scan, float dt_s, NavResult* out) {
   out->nd.obstacle_in_radius = false;
   out->nd.blocked = false;
   out->nd.safety_push_rad = 0.0f;
+  out->clear_turn_rad = 0.0f;
   out->drift = DriftEstimate{false, 0u, 0.0f, 0.0f, 0.0f, 0.0f};
   out->potential.valid = false;
   out->potential.path_count = 0;
@@ -176,6 +178,18 @@ Status Navigator::step(const ScanView& scan, float dt_s, NavResult* out) {
   } else {
     // Steer the track, not the nose: take the sideslip off the direction.
     target = wrap_angle(target - out->drift.crab_rad);
+    // ND's final check: the heading commanded keeps the footprint clear over Ds.
+    const float ds = config_.nd.security_distance_m;
+    if (situation == Situation::kGap && ds > 0.0f) {
+      // ND is done with its scratch: the blocked intervals replace its points.
+      const size_t n =
+          blocked_intervals(nd_ws_->angle_rad, nd_ws_->range_m, out->nd.obstacle_points,
+                            0.5f * config_.nd.vehicle_diameter_m, ds);
+      const ClearHeading check =
+          clear_heading(nd_ws_->angle_rad, nd_ws_->range_m, n, target, 0.5f * kPi);
+      out->clear_turn_rad = wrap_angle(check.direction_rad - target);
+      target = check.direction_rad;
+    }
     out->target_yaw_rad = target;
     out->yaw_rad = yaw_.update(target, dt_s);
   }

@@ -83,6 +83,7 @@ struct NavResult {
   AxisResult axis;                 ///< principal axis (always computed)
   NdResult nd;                     ///< ND result (method kNd)
   DriftEstimate drift;             ///< the drift estimate and the crab taken off the direction
+  float clear_turn_rad;            ///< turn ND's final heading check added (0: clear) [rad]
   PotentialResult potential;       ///< potential command (method kPotential, obstacle inside R)
 };
 

@@ -43,9 +43,21 @@ float box_dist2(const NdBox& a, const NdBox& b) {
   return dx * dx + dy * dy;
 }
 
+float point_box_dist2(Point2 p, const NdBox& b) {
+  const float dx = max_f(0.0f, max_f(b.x_min - p.x, p.x - b.x_max));
+  const float dy = max_f(0.0f, max_f(b.y_min - p.y, p.y - b.y_max));
+  return dx * dx + dy * dy;
+}
+
 // Angular half-width of the cone of directions passing within c of a point at range r.
 float clearance_angle(float c, float r) {
   return r <= c ? kHalfPi : asin_unit_approx(c / r);
+}
+
+// An upper bound of clearance_angle without the arcsine: asin(x) <= (pi/2) x,
+// plus the approximation's error (< 7e-5 rad), so skipping on it is exact.
+float clearance_bound(float c, float r) {
+  return r <= c ? kHalfPi : kHalfPi * (c / r) + 1e-4f;
 }
 
 // One side of a gap: an obstacle's points, or the FOV edge's virtual point.
@@ -101,6 +113,9 @@ float nd_min_distance(const Point2* lo, size_t n_lo, const Point2* hi, size_t n_
       const size_t end_lo = min_size(n_lo, (bl + 1) * kNdBlock);
       const size_t end_hi = min_size(n_hi, (bh + 1) * kNdBlock);
       for (size_t a = end_lo; a-- > bl * kNdBlock;) {
+        // No pair of this point with the block can beat the best (exact: float
+        // subtraction is monotone, so the box bound is a true lower bound).
+        if (point_box_dist2(lo[a], box_hi[bh]) >= best) continue;
         for (size_t b = bh * kNdBlock; b < end_hi; ++b) {
           const float d = dist2(lo[a], hi[b]);
           if (d < best) {
@@ -234,14 +249,17 @@ Status nd_compute(const NdConfig& config, const ScanView& scan, float safety_rad
     g.index_hi = hi.fov ? static_cast<uint16_t>(scan.count - 1) : ws.index[hi.points - ws.point];
 
     // Safe sector: rays at least `clearance` from every side point.
+    // The arcsine only where its cheap upper bound could move the bound.
     float sector_lo = -infinity_f();
     for (size_t a = lo.count; a-- > 0;) {
       if (lo.angle_rad[a] + kHalfPi <= sector_lo) break;
+      if (lo.angle_rad[a] + clearance_bound(clearance, lo.range_m[a]) <= sector_lo) continue;
       sector_lo = max_f(sector_lo, lo.angle_rad[a] + clearance_angle(clearance, lo.range_m[a]));
     }
     float sector_hi = infinity_f();
     for (size_t b = 0; b < hi.count; ++b) {
       if (hi.angle_rad[b] - kHalfPi >= sector_hi) break;
+      if (hi.angle_rad[b] - clearance_bound(clearance, hi.range_m[b]) >= sector_hi) continue;
       sector_hi = min_f(sector_hi, hi.angle_rad[b] - clearance_angle(clearance, hi.range_m[b]));
     }
     g.sector_lo_rad = sector_lo;

@@ -78,6 +78,49 @@ TEST(RealLog, Exp1AllMethodsGiveFiniteClampedYaw) {
   }
 }
 
+// ND's final heading check on every scan: an ND command keeps the footprint
+// radius from the filtered readings inside R over Ds (brute force), unless a
+// reading is inside the footprint already; count how often it moved the heading.
+TEST(RealLog, Exp1NdCommandsKeepTheFootprintClear) {
+  std::vector<double> stamps;
+  const auto scans = load_exp1(&stamps);
+  ASSERT_EQ(scans.size(), 756u);
+  core::NavigatorConfig config;
+  auto ws = std::make_unique<core::NavigatorWorkspace>();
+  core::Navigator nav(config, *ws);
+  auto out = std::make_unique<core::NavResult>();
+  std::vector<float> filtered(core::kMaxScanReadings);
+  const double rho = 0.5 * config.nd.vehicle_diameter_m;
+  const double length = config.nd.security_distance_m;
+  int moved = 0, gaps = 0, unclear = 0;
+  for (size_t k = 0; k < scans.size(); ++k) {
+    const core::ScanView raw = test::urg_view(scans[k]);
+    ASSERT_EQ(
+        core::median_filter(raw, core::MedianFilterConfig(), filtered.data(), filtered.size()),
+        core::Status::kOk);
+    core::ScanView v = raw;
+    v.range_m = filtered.data();
+    ASSERT_EQ(nav.step(v, 0.1f, out.get()), core::Status::kOk);
+    if (out->situation != core::Situation::kGap || out->nd.nearest_m <= rho) continue;
+    ++gaps;
+    moved += out->clear_turn_rad != 0.0f ? 1 : 0;
+    const double ux = std::cos(out->target_yaw_rad), uy = std::sin(out->target_yaw_rad);
+    double nearest = 1e9;
+    for (size_t i = 0; i < v.count; ++i) {
+      const float r = v.range_m[i];
+      if (!v.is_usable(i) || r >= config.safety_radius_m) continue;
+      const double px = r * std::cos(v.angle_at(i)), py = r * std::sin(v.angle_at(i));
+      const double t = std::fmin(std::fmax(px * ux + py * uy, 0.0), length);
+      nearest = std::fmin(nearest, std::hypot(px - t * ux, py - t * uy));
+    }
+    unclear += nearest < rho - 1e-3 ? 1 : 0;
+  }
+  std::printf("exp1 nd: %d gap scans, heading check moved %d, %d left within the footprint\n", gaps,
+              moved, unclear);
+  EXPECT_GT(moved, 0);
+  EXPECT_LE(unclear, gaps / 100);  // only where no heading within pi/2 of ND's is clear
+}
+
 }  // namespace
 }  // namespace pasillo
 
