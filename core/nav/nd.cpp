@@ -91,6 +91,10 @@ float safety_push(const NdWorkspace& ws, size_t np, float ds, float sol) {
   return push_right - push_left;
 }
 
+// nd_min_distance on boxes already filled (fill_boxes) for both sides.
+float min_distance_boxed(const Point2* lo, size_t n_lo, const Point2* hi, size_t n_hi,
+                         const NdBox* box_lo, const NdBox* box_hi, size_t* i_lo, size_t* i_hi);
+
 }  // namespace
 
 ConfigCheck NdConfig::validate() const {
@@ -99,11 +103,18 @@ ConfigCheck NdConfig::validate() const {
 
 float nd_min_distance(const Point2* lo, size_t n_lo, const Point2* hi, size_t n_hi, NdBox* box_lo,
                       NdBox* box_hi, size_t* i_lo, size_t* i_hi) {
+  fill_boxes(lo, n_lo, box_lo);
+  fill_boxes(hi, n_hi, box_hi);
+  return min_distance_boxed(lo, n_lo, hi, n_hi, box_lo, box_hi, i_lo, i_hi);
+}
+
+namespace {
+
+float min_distance_boxed(const Point2* lo, size_t n_lo, const Point2* hi, size_t n_hi,
+                         const NdBox* box_lo, const NdBox* box_hi, size_t* i_lo, size_t* i_hi) {
   size_t best_lo = n_lo - 1;
   size_t best_hi = 0;
   float best = dist2(lo[best_lo], hi[best_hi]);
-  fill_boxes(lo, n_lo, box_lo);
-  fill_boxes(hi, n_hi, box_hi);
   const size_t blocks_lo = (n_lo + kNdBlock - 1) / kNdBlock;
   const size_t blocks_hi = (n_hi + kNdBlock - 1) / kNdBlock;
   // Blocks nearest the gap first, so that a good bound is found early.
@@ -131,6 +142,8 @@ float nd_min_distance(const Point2* lo, size_t n_lo, const Point2* hi, size_t n_
   *i_hi = best_hi;
   return sqrt_f(best);
 }
+
+}  // namespace
 
 Status nd_compute(const NdConfig& config, const ScanView& scan, float safety_radius_m,
                   float goal_rad, NdState* state, NdWorkspace* workspace, NdResult* out) {
@@ -170,15 +183,22 @@ Status nd_compute(const NdConfig& config, const ScanView& scan, float safety_rad
   // Free evidence between obstacle points: a no-return or a reading at or
   // beyond R. Sensor errors (NaN) and too-near readings are unknown, never free.
   bool saw_free = false;
-  for (size_t i = 0; i < scan.count; ++i, rays.next()) {
-    const float r = scan.range_m[i];
-    if (!(r >= scan.range_min_m && r <= scan.range_max_m && r < radius)) {
+  // Locals: the workspace's float stores could alias the view's fields.
+  const float* const range = scan.range_m;
+  const size_t count = scan.count;
+  const float range_min = scan.range_min_m;
+  const float range_max = scan.range_max_m;
+  const float angle_min = scan.angle_min_rad;
+  const float increment = scan.angle_increment_rad;
+  for (size_t i = 0; i < count; ++i, rays.next()) {
+    const float r = range[i];
+    if (!(r >= range_min && r <= range_max && r < radius)) {
       if (is_inf(r) || r >= radius) saw_free = true;
       continue;
     }
     ws.point[np] = Point2{r * rays.cos(), r * rays.sin()};
     ws.range_m[np] = r;
-    ws.angle_rad[np] = scan.angle_at(i);
+    ws.angle_rad[np] = angle_min + static_cast<float>(i) * increment;  // scan.angle_at(i)
     ws.index[np] = static_cast<uint16_t>(i);
     ws.free_before[np] = saw_free ? 1u : 0u;
     saw_free = false;
@@ -229,6 +249,9 @@ Status nd_compute(const NdConfig& config, const ScanView& scan, float safety_rad
   const Side fov_hi_side{&fov_hi_point, &fov_range, &angle_hi, 1, true};
 
   const size_t side_count = m + (lead_gap ? 1u : 0u) + (trail_gap ? 1u : 0u);
+  // Each obstacle's boxes are filled once: a gap's upper side is the next gap's lower side.
+  NdBox* boxes_lo = ws.box_lo;
+  NdBox* boxes_hi = ws.box_hi;
   for (size_t s = 0; s + 1 < side_count; ++s) {
     const size_t o_lo = lead_gap ? s - 1 : s;  // obstacle index of side s (when not FOV)
     const Side lo = (lead_gap && s == 0) ? fov_lo_side : obstacle_side(o_lo);
@@ -236,8 +259,13 @@ Status nd_compute(const NdConfig& config, const ScanView& scan, float safety_rad
     NdGap& g = out->gaps[out->gap_count++];
 
     size_t i_lo = 0, i_hi = 0;
-    g.width_m = nd_min_distance(lo.points, lo.count, hi.points, hi.count, ws.box_lo, ws.box_hi,
-                                &i_lo, &i_hi);
+    if (s == 0) fill_boxes(lo.points, lo.count, boxes_lo);
+    fill_boxes(hi.points, hi.count, boxes_hi);
+    g.width_m = min_distance_boxed(lo.points, lo.count, hi.points, hi.count, boxes_lo, boxes_hi,
+                                   &i_lo, &i_hi);
+    NdBox* const filled = boxes_hi;
+    boxes_hi = boxes_lo;
+    boxes_lo = filled;
     g.closest_lo_m = lo.points[i_lo];
     g.closest_hi_m = hi.points[i_hi];
     const size_t e_lo = lo.count - 1;
