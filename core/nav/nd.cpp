@@ -43,9 +43,21 @@ float box_dist2(const NdBox& a, const NdBox& b) {
   return dx * dx + dy * dy;
 }
 
+float point_box_dist2(Point2 p, const NdBox& b) {
+  const float dx = max_f(0.0f, max_f(b.x_min - p.x, p.x - b.x_max));
+  const float dy = max_f(0.0f, max_f(b.y_min - p.y, p.y - b.y_max));
+  return dx * dx + dy * dy;
+}
+
 // Angular half-width of the cone of directions passing within c of a point at range r.
 float clearance_angle(float c, float r) {
   return r <= c ? kHalfPi : asin_unit_approx(c / r);
+}
+
+// An upper bound of clearance_angle without the arcsine: asin(x) <= (pi/2) x,
+// plus the approximation's error (< 7e-5 rad), so skipping on it is exact.
+float clearance_bound(float c, float r) {
+  return r <= c ? kHalfPi : kHalfPi * (c / r) + 1e-4f;
 }
 
 // One side of a gap: an obstacle's points, or the FOV edge's virtual point.
@@ -79,6 +91,10 @@ float safety_push(const NdWorkspace& ws, size_t np, float ds, float sol) {
   return push_right - push_left;
 }
 
+// nd_min_distance on boxes already filled (fill_boxes) for both sides.
+float min_distance_boxed(const Point2* lo, size_t n_lo, const Point2* hi, size_t n_hi,
+                         const NdBox* box_lo, const NdBox* box_hi, size_t* i_lo, size_t* i_hi);
+
 }  // namespace
 
 ConfigCheck NdConfig::validate() const {
@@ -87,11 +103,18 @@ ConfigCheck NdConfig::validate() const {
 
 float nd_min_distance(const Point2* lo, size_t n_lo, const Point2* hi, size_t n_hi, NdBox* box_lo,
                       NdBox* box_hi, size_t* i_lo, size_t* i_hi) {
+  fill_boxes(lo, n_lo, box_lo);
+  fill_boxes(hi, n_hi, box_hi);
+  return min_distance_boxed(lo, n_lo, hi, n_hi, box_lo, box_hi, i_lo, i_hi);
+}
+
+namespace {
+
+float min_distance_boxed(const Point2* lo, size_t n_lo, const Point2* hi, size_t n_hi,
+                         const NdBox* box_lo, const NdBox* box_hi, size_t* i_lo, size_t* i_hi) {
   size_t best_lo = n_lo - 1;
   size_t best_hi = 0;
   float best = dist2(lo[best_lo], hi[best_hi]);
-  fill_boxes(lo, n_lo, box_lo);
-  fill_boxes(hi, n_hi, box_hi);
   const size_t blocks_lo = (n_lo + kNdBlock - 1) / kNdBlock;
   const size_t blocks_hi = (n_hi + kNdBlock - 1) / kNdBlock;
   // Blocks nearest the gap first, so that a good bound is found early.
@@ -101,6 +124,9 @@ float nd_min_distance(const Point2* lo, size_t n_lo, const Point2* hi, size_t n_
       const size_t end_lo = min_size(n_lo, (bl + 1) * kNdBlock);
       const size_t end_hi = min_size(n_hi, (bh + 1) * kNdBlock);
       for (size_t a = end_lo; a-- > bl * kNdBlock;) {
+        // No pair of this point with the block can beat the best (exact: float
+        // subtraction is monotone, so the box bound is a true lower bound).
+        if (point_box_dist2(lo[a], box_hi[bh]) >= best) continue;
         for (size_t b = bh * kNdBlock; b < end_hi; ++b) {
           const float d = dist2(lo[a], hi[b]);
           if (d < best) {
@@ -116,6 +142,8 @@ float nd_min_distance(const Point2* lo, size_t n_lo, const Point2* hi, size_t n_
   *i_hi = best_hi;
   return sqrt_f(best);
 }
+
+}  // namespace
 
 Status nd_compute(const NdConfig& config, const ScanView& scan, float safety_radius_m,
                   float goal_rad, NdState* state, NdWorkspace* workspace, NdResult* out) {
@@ -155,15 +183,22 @@ Status nd_compute(const NdConfig& config, const ScanView& scan, float safety_rad
   // Free evidence between obstacle points: a no-return or a reading at or
   // beyond R. Sensor errors (NaN) and too-near readings are unknown, never free.
   bool saw_free = false;
-  for (size_t i = 0; i < scan.count; ++i, rays.next()) {
-    const float r = scan.range_m[i];
-    if (!(r >= scan.range_min_m && r <= scan.range_max_m && r < radius)) {
+  // Locals: the workspace's float stores could alias the view's fields.
+  const float* const range = scan.range_m;
+  const size_t count = scan.count;
+  const float range_min = scan.range_min_m;
+  const float range_max = scan.range_max_m;
+  const float angle_min = scan.angle_min_rad;
+  const float increment = scan.angle_increment_rad;
+  for (size_t i = 0; i < count; ++i, rays.next()) {
+    const float r = range[i];
+    if (!(r >= range_min && r <= range_max && r < radius)) {
       if (is_inf(r) || r >= radius) saw_free = true;
       continue;
     }
     ws.point[np] = Point2{r * rays.cos(), r * rays.sin()};
     ws.range_m[np] = r;
-    ws.angle_rad[np] = scan.angle_at(i);
+    ws.angle_rad[np] = angle_min + static_cast<float>(i) * increment;  // scan.angle_at(i)
     ws.index[np] = static_cast<uint16_t>(i);
     ws.free_before[np] = saw_free ? 1u : 0u;
     saw_free = false;
@@ -214,6 +249,9 @@ Status nd_compute(const NdConfig& config, const ScanView& scan, float safety_rad
   const Side fov_hi_side{&fov_hi_point, &fov_range, &angle_hi, 1, true};
 
   const size_t side_count = m + (lead_gap ? 1u : 0u) + (trail_gap ? 1u : 0u);
+  // Each obstacle's boxes are filled once: a gap's upper side is the next gap's lower side.
+  NdBox* boxes_lo = ws.box_lo;
+  NdBox* boxes_hi = ws.box_hi;
   for (size_t s = 0; s + 1 < side_count; ++s) {
     const size_t o_lo = lead_gap ? s - 1 : s;  // obstacle index of side s (when not FOV)
     const Side lo = (lead_gap && s == 0) ? fov_lo_side : obstacle_side(o_lo);
@@ -221,8 +259,13 @@ Status nd_compute(const NdConfig& config, const ScanView& scan, float safety_rad
     NdGap& g = out->gaps[out->gap_count++];
 
     size_t i_lo = 0, i_hi = 0;
-    g.width_m = nd_min_distance(lo.points, lo.count, hi.points, hi.count, ws.box_lo, ws.box_hi,
-                                &i_lo, &i_hi);
+    if (s == 0) fill_boxes(lo.points, lo.count, boxes_lo);
+    fill_boxes(hi.points, hi.count, boxes_hi);
+    g.width_m = min_distance_boxed(lo.points, lo.count, hi.points, hi.count, boxes_lo, boxes_hi,
+                                   &i_lo, &i_hi);
+    NdBox* const filled = boxes_hi;
+    boxes_hi = boxes_lo;
+    boxes_lo = filled;
     g.closest_lo_m = lo.points[i_lo];
     g.closest_hi_m = hi.points[i_hi];
     const size_t e_lo = lo.count - 1;
@@ -234,14 +277,17 @@ Status nd_compute(const NdConfig& config, const ScanView& scan, float safety_rad
     g.index_hi = hi.fov ? static_cast<uint16_t>(scan.count - 1) : ws.index[hi.points - ws.point];
 
     // Safe sector: rays at least `clearance` from every side point.
+    // The arcsine only where its cheap upper bound could move the bound.
     float sector_lo = -infinity_f();
     for (size_t a = lo.count; a-- > 0;) {
       if (lo.angle_rad[a] + kHalfPi <= sector_lo) break;
+      if (lo.angle_rad[a] + clearance_bound(clearance, lo.range_m[a]) <= sector_lo) continue;
       sector_lo = max_f(sector_lo, lo.angle_rad[a] + clearance_angle(clearance, lo.range_m[a]));
     }
     float sector_hi = infinity_f();
     for (size_t b = 0; b < hi.count; ++b) {
       if (hi.angle_rad[b] - kHalfPi >= sector_hi) break;
+      if (hi.angle_rad[b] - clearance_bound(clearance, hi.range_m[b]) >= sector_hi) continue;
       sector_hi = min_f(sector_hi, hi.angle_rad[b] - clearance_angle(clearance, hi.range_m[b]));
     }
     g.sector_lo_rad = sector_lo;
