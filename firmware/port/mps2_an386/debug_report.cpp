@@ -1,0 +1,77 @@
+// The debug UART's lines (see debug_report.hpp).
+#include "firmware/port/mps2_an386/debug_report.hpp"
+
+#include "firmware/port/mps2_an386/debug_line.hpp"
+
+namespace pasillo {
+namespace mps2 {
+
+namespace {
+constexpr uint32_t kNsPerTick = 1000u / TimerClock::kTicksPerUs;  // 40 ns
+}
+
+void DebugReport::boot() {
+  const firmware::PwmTiming& t = app_->pwm_timing();
+  const bool standalone = app_->config().mode == core::link::FirmwareMode::kStandalone;
+  DebugLine("boot")
+      .field("mode", standalone ? "standalone" : "companion")
+      .field("tbclk_hz", t.tbclk_hz)
+      .field("tbprd", t.tbprd)
+      .field("trip_age_ms", firmware::failsafe_trip_age_ms(app_->config(), app_->task_set()))
+      .field("timeout_ms", app_->config().failsafe.timeout_ms)
+      .send(out_);
+}
+
+void DebugReport::boot_failed(const core::ConfigCheck& check) {
+  DebugLine("boot_failed").field("field", check.field).field("reason", check.reason).send(out_);
+}
+
+void DebugReport::pulse_if_changed() {
+  if (pwm_->changes() == reported_changes_) return;
+  reported_changes_ = pwm_->changes();
+  const firmware::AppStatus s = app_->status();
+  DebugLine("pwm")
+      .field("t_us", pwm_->changed_us())
+      .field("pulse_us", pwm_->pulse_us())
+      .field("cmpa", pwm_->cmpa())
+      .field("failsafe", (s.flags & core::link::kTelemetryFailsafe) != 0u ? 1u : 0u)
+      .field("age_ms", s.setpoint_age_ms)
+      .field("trips", s.watchdog_trips)
+      .send(out_);
+}
+
+void DebugReport::decode_cost(uint32_t ticks, uint32_t irqs) {
+  decode_ticks_ = ticks;
+  decode_irqs_ = irqs;
+}
+
+void DebugReport::navigation_cost(uint32_t ticks, uint32_t irqs) {
+  ++scans_;
+  DebugLine("scan")
+      .field("n", scans_)
+      .field("decode_ticks", decode_ticks_)
+      .field("nav_ticks", ticks)
+      .field("total_ns", static_cast<uint64_t>(decode_ticks_ + ticks) * kNsPerTick)
+      .field("irqs", decode_irqs_ + irqs)
+      .send(out_);
+}
+
+void DebugReport::every_second() {
+  const uint32_t now = clock_->now_ms();
+  if (now - last_stat_ms_ < 1000u) return;
+  last_stat_ms_ = now;
+  const firmware::AppStatus s = app_->status();
+  const firmware::LinkStats& ls = app_->link_stats();
+  DebugLine("stat")
+      .field("t_us", clock_->now_us())
+      .field("scans", s.scans_received)
+      .field("navigated", s.scans_navigated)
+      .field("good", ls.messages_good)
+      .field("bad", ls.bad())
+      .field("trips", s.watchdog_trips)
+      .field("pulse_us", s.pulse_us)
+      .send(out_);
+}
+
+}  // namespace mps2
+}  // namespace pasillo
