@@ -34,6 +34,18 @@ if(TARGET pasillo_testkit_dds AND TARGET pasillo-firmware-host)
     PASILLO_XBEE_EMULATOR="$<TARGET_FILE:pasillo-xbee-emulator>")
   add_dependencies(test_end_to_end pasillo-gateway pasillo-firmware-host pasillo-urg-emulator
     pasillo-xbee-emulator)
+  # Issue 16: the same tests with the Cortex-M4 image in qemu's mps2-an386 (processor in the
+  # loop; scripts/firmware_qemu.sh stands in for pasillo-firmware-host), as qemu.EndToEnd.*:
+  # companion pulses, the failsafe on gateway loss (also measured over repeated kills on the
+  # board's clock) and standalone on exp1.dat. The fixture firmware_m4_image builds the image.
+  find_program(PASILLO_QEMU_ARM qemu-system-arm)
+  if(PASILLO_QEMU_ARM AND TARGET firmware-m4)
+    gtest_discover_tests(test_end_to_end DISCOVERY_TIMEOUT 60 TEST_PREFIX qemu.
+      TEST_FILTER "EndToEnd.YawCommand*:EndToEnd.GatewayLoss*:EndToEnd.Standalone*:EndToEnd.Failsafe*"
+      PROPERTIES ENVIRONMENT
+        "PASILLO_SHARED_DIR=${PASILLO_SHARED_DIR};PASILLO_FIRMWARE_PROGRAM=${PROJECT_SOURCE_DIR}/scripts/firmware_qemu.sh;PASILLO_FIRMWARE_M4_DIR=${PASILLO_FIRMWARE_M4_DIR}"
+        FIXTURES_REQUIRED firmware_m4 TIMEOUT 300)
+  endif()
 endif()
 
 # `pasillo topic echo/pub` of the two gateway topic types (the CLI's JSON code, compiled in).

@@ -8,15 +8,20 @@
 // emulator's scans (ND), and its NavSummary reaches rt/nav_telemetry;
 // (5) issue 7: the link signed at both ends, over lossy radios with a rogue
 // third radio injecting, and a gateway restart that keeps control.
+// With PASILLO_FIRMWARE_PROGRAM set (CTest's qemu.* tests: scripts/firmware_qemu.sh,
+// the Cortex-M4 image in qemu) the same tests run against the emulated board;
+// (6) then also measures the failsafe in emulated time over repeated gateway kills.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <memory>
 #include <random>
@@ -102,9 +107,15 @@ class EndToEnd : public test::GatewayTopicsTest {
     EXPECT_TRUE(shm_.new_files().empty()) << "Fast DDS files left in /dev/shm";
   }
 
-  void start_firmware(const std::string& mode) {
-    std::vector<std::string> argv = {PASILLO_FIRMWARE_HOST, "--link", b_link_, "--mode", mode,
-                                     "--pwm-log",           pwm_log_};
+  // pasillo-firmware-host, or the program of the same options in PASILLO_FIRMWARE_PROGRAM.
+  static std::string firmware_program() {
+    const char* program = std::getenv("PASILLO_FIRMWARE_PROGRAM");
+    return program != nullptr && *program != '\0' ? program : PASILLO_FIRMWARE_HOST;
+  }
+  void start_firmware(const std::string& mode, const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> argv = {firmware_program(), "--link", b_link_, "--mode", mode,
+                                     "--pwm-log",        pwm_log_};
+    argv.insert(argv.end(), extra.begin(), extra.end());
     if (mode == "standalone") {
       argv.push_back("--laser");
       argv.push_back(laser_link_);
@@ -346,6 +357,80 @@ TEST_F(EndToEnd, StandaloneNavigatesTheLaserAndPublishesNavSummaries) {
   ASSERT_TRUE(telemetry_->wait_for(1, 10.0));
   EXPECT_EQ(telemetry_->last()->mode(), 1u);
   EXPECT_EQ(telemetry_->last()->laser_state(), 2u);
+}
+
+// One "pwm" line of the emulated board's debug UART (firmware/port/mps2_an386/debug_report.hpp).
+struct DebugPulse {
+  long pulse_us;
+  int failsafe;
+  long age_ms;  // set-point age on the board's clock (emulated time) [ms]
+  long trips;
+};
+
+long debug_field(const std::string& line, const std::string& key) {
+  const size_t at = line.find(" " + key + "=");
+  return at == std::string::npos ? -1 : std::stol(line.substr(at + key.size() + 2));
+}
+
+std::vector<DebugPulse> read_debug_pulses(const std::string& path) {
+  std::vector<DebugPulse> out;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("pwm ", 0) != 0) continue;
+    out.push_back({debug_field(line, "pulse_us"), static_cast<int>(debug_field(line, "failsafe")),
+                   debug_field(line, "age_ms"), debug_field(line, "trips")});
+  }
+  return out;
+}
+
+// (6) The emulated board only: the gateway killed (kill -9) N times (PASILLO_FAILSAFE_RUNS,
+// default 10) and restarted; each time the set-point age at which the board went neutral, on
+// its own clock (qemu's virtual time), and the wall-clock kill -> neutral delay.
+TEST_F(EndToEnd, FailsafeDelayInEmulatedTimeOverRepeatedKills) {
+  if (std::getenv("PASILLO_FIRMWARE_PROGRAM") == nullptr) {
+    GTEST_SKIP() << "needs the emulated board's debug UART (PASILLO_FIRMWARE_PROGRAM)";
+  }
+  const char* runs_env = std::getenv("PASILLO_FAILSAFE_RUNS");
+  const int runs = runs_env != nullptr ? std::atoi(runs_env) : 10;
+  const std::string debug_log = pwm_log_ + "-debug.log";
+  start_firmware("companion", {"--debug-log", debug_log});
+  const long want = expected_pulse(0.4f);
+  publish_every(0.4f, 50);
+  std::vector<double> wall_ms;
+  for (int run = 0; run < runs; ++run) {
+    const double started = now_s();
+    start_uart_gateway();
+    ASSERT_GT(wait_pulse(want, started, 20.0), 0.0) << "run " << run << "\n" << logs();
+    const double killed = now_s();
+    gateway_->signal(SIGKILL);
+    ASSERT_TRUE(gateway_->wait_exit(10.0).has_value());
+    const double neutral = wait_pulse(1500, killed, 5.0);
+    ASSERT_GT(neutral, 0.0) << "run " << run << "\n" << logs();
+    wall_ms.push_back((neutral - killed) * 1e3);
+  }
+  std::vector<long> ages;
+  ASSERT_TRUE(kit::wait_until(
+      [&] {
+        ages.clear();
+        for (const DebugPulse& p : read_debug_pulses(debug_log)) {
+          if (p.failsafe == 1 && p.pulse_us == 1500 && p.trips > 0) ages.push_back(p.age_ms);
+        }
+        return ages.size() >= static_cast<size_t>(runs);
+      },
+      5.0))
+      << ages.size() << " failsafe entries in " << debug_log;
+  for (long age : ages) EXPECT_LT(age, 300) << "the neutral pulse must be out by 300 ms";
+  std::sort(ages.begin(), ages.end());
+  std::sort(wall_ms.begin(), wall_ms.end());
+  std::string all;
+  for (long age : ages) all += " " + std::to_string(age);
+  std::printf(
+      "[ figures  ] emulated board, %d gateway kills: set-point age at the neutral pulse (board "
+      "clock) min %ld median %ld max %ld ms (all:%s); wall clock kill -> neutral min %.1f "
+      "median %.1f max %.1f ms\n",
+      runs, ages.front(), ages[ages.size() / 2], ages.back(), all.c_str(), wall_ms.front(),
+      wall_ms[wall_ms.size() / 2], wall_ms.back());
+  std::remove(debug_log.c_str());
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include "firmware/port/mps2_an386/debug_report.hpp"
 
 #include "firmware/port/mps2_an386/debug_line.hpp"
+#include "firmware/port/mps2_an386/icount_calibration.hpp"
 
 namespace pasillo {
 namespace mps2 {
@@ -19,6 +20,12 @@ void DebugReport::boot() {
       .field("tbprd", t.tbprd)
       .field("trip_age_ms", firmware::failsafe_trip_age_ms(app_->config(), app_->task_set()))
       .field("timeout_ms", app_->config().failsafe.timeout_ms)
+      .send(out_);
+  const uint32_t ticks = time_calibration_loop();
+  DebugLine("calibration")
+      .field("instructions", kCalibrationInstructions)
+      .field("ticks", ticks)
+      .field("ns", static_cast<uint64_t>(ticks) * kNsPerTick)
       .send(out_);
 }
 

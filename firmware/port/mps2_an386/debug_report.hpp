@@ -1,5 +1,6 @@
 // What the firmware tells the debug UART (UART2), one line each:
-//   boot mode=companion|standalone tbclk_hz= tbprd= trip_age_ms=
+//   boot mode=companion|standalone tbclk_hz= tbprd= trip_age_ms= timeout_ms=
+//   calibration instructions= ticks= ns=                        (a timed loop, at boot)
 //   pwm t_us= pulse_us= cmpa= failsafe=0|1 age_ms= trips=      (every CMPA change)
 //   scan n= decode_ticks= nav_ticks= total_ns= irqs=            (each navigated scan)
 //   stat t_us= scans= navigated= good= bad= trips= dropped=      (every second)
