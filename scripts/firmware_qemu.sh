@@ -7,11 +7,14 @@
 # on the debug UART and this script writes the host port's PWM log from it
 # (t_s,pulse_us, t_s = wall-clock time of the report). The whole debug
 # output (emulated-time pulse, failsafe and per-scan cost lines) goes to
-# --debug-log. qemu runs with -icount shift=0: 1 instruction = 1 ns of
-# virtual time.
+# --debug-log. The board's clock is qemu's virtual clock: host time by
+# default (processor in the loop, with the gateway's real-time set-points),
+# or with --icount shift=0 one instruction = 1 ns (instruction counts; the
+# virtual clock then runs behind the host's).
 #
 #   firmware_qemu.sh --link DEV [--laser DEV] [--mode companion|standalone]
 #                    [--pwm-log FILE] [--debug-log FILE] [--images DIR] [--baud N]
+#                    [--icount SPEC]   (default $PASILLO_QEMU_ICOUNT, empty: off)
 #   --images: the images' directory (default $PASILLO_FIRMWARE_M4_DIR or
 #             ${PASILLO_BUILD_DIR:-build}/firmware-m4)
 # The image's configuration is compiled in (FirmwareConfig's defaults, those
@@ -21,6 +24,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 me=pasillo-firmware-qemu
 images=${PASILLO_FIRMWARE_M4_DIR:-${PASILLO_BUILD_DIR:-$root/build}/firmware-m4}
 link='' laser='' mode=companion pwm_log=/dev/null debug_log=/dev/null
+icount=${PASILLO_QEMU_ICOUNT:-}
 usage_error() { echo "$me: $1" >&2; exit 2; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
@@ -30,9 +34,10 @@ while [[ $# -gt 0 ]]; do
     --pwm-log) pwm_log=$2; shift 2 ;;
     --debug-log) debug_log=$2; shift 2 ;;
     --images) images=$2; shift 2 ;;
+    --icount) icount=$2; shift 2 ;;
     --baud) shift 2 ;;  # ptys carry any rate; the UARTs' divisors are the firmware's
     --config|--link-key) usage_error "option $1: the image's configuration is compiled in" ;;
-    -h|--help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,23p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) usage_error "unknown option $1" ;;
   esac
 done
@@ -78,7 +83,7 @@ read_debug() {
 }
 read_debug &
 reader_pid=$!
-qemu-system-arm -M mps2-an386 -nographic -monitor none -icount shift=0 -kernel "$image" \
+qemu-system-arm -M mps2-an386 -nographic -monitor none ${icount:+-icount "$icount"} -kernel "$image" \
   -chardev "serial,id=link,path=$link" "${laser_dev[@]}" -chardev "file,id=debug,path=$run/debug" \
   -serial chardev:link -serial chardev:laser -serial chardev:debug </dev/null &
 qemu_pid=$!

@@ -29,6 +29,7 @@ class ByteRing {
     return true;
   }
   bool empty() const { return tail_ == head_; }
+  bool full() const { return ((head_ + 1u) & (kCapacity - 1u)) == tail_; }
 
  private:
   uint8_t data_[kCapacity];

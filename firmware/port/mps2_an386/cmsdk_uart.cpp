@@ -24,6 +24,14 @@ bool CmsdkUart::set_baud(uint32_t baud) {
 size_t CmsdkUart::read(uint8_t* out, size_t capacity) {
   size_t n = 0;
   while (n < capacity && rx_.pop(&out[n])) ++n;
+  if (rx_held_ && n > 0u) {
+    // Room again: take what waits in the data register, then let the interrupt run.
+    const uint32_t key = irq_save();
+    rx_held_ = false;
+    drain_rx();
+    if (!rx_held_) uart(index_).ctrl |= kUartCtrlRxIrq;
+    irq_restore(key);
+  }
   return n;
 }
 
@@ -46,13 +54,26 @@ void CmsdkUart::start_tx() {
   }
 }
 
-void CmsdkUart::on_rx_interrupt() {
+void CmsdkUart::drain_rx() {
   UartRegs& r = uart(index_);
-  r.intstatus = kUartIntRx;
-  ++interrupts_;
   while ((r.state & kUartStateRxFull) != 0u) {
-    if (!rx_.push(static_cast<uint8_t>(r.data))) ++rx_dropped_;
+    if (rx_.full()) {
+      // Ring full: leave the byte in the data register and mask the interrupt (qemu then
+      // holds the rest in its character device; on a chip the next byte would overrun).
+      r.ctrl &= ~kUartCtrlRxIrq;
+      rx_held_ = true;
+      ++rx_holds_;
+      return;
+    }
+    rx_.push(static_cast<uint8_t>(r.data));
+    rx_bytes_ = rx_bytes_ + 1u;
   }
+}
+
+void CmsdkUart::on_rx_interrupt() {
+  uart(index_).intstatus = kUartIntRx;
+  ++interrupts_;
+  drain_rx();
 }
 
 void CmsdkUart::on_tx_interrupt() {

@@ -77,6 +77,9 @@ void DebugReport::every_second() {
       .field("bad", ls.bad())
       .field("trips", s.watchdog_trips)
       .field("pulse_us", s.pulse_us)
+      .field("laser_state", static_cast<uint64_t>(s.laser_state))
+      .field("laser_holds", laser_->rx_holds())
+      .field("laser_rx", laser_->rx_bytes())
       .send(out_);
 }
 

@@ -3,7 +3,9 @@
 //   calibration instructions= ticks= ns=                        (a timed loop, at boot)
 //   pwm t_us= pulse_us= cmpa= failsafe=0|1 age_ms= trips=      (every CMPA change)
 //   scan n= decode_ticks= nav_ticks= total_ns= irqs=            (each navigated scan)
-//   stat t_us= scans= navigated= good= bad= trips= dropped=      (every second)
+//   stat t_us= scans= navigated= good= bad= trips= pulse_us= laser_state= laser_holds=
+//        laser_rx=
+//                                                               (every second)
 // t_us is the board clock (virtual time in qemu); one timer tick is 40 ns, so
 // total_ns under `qemu -icount shift=0` is the instruction count of decode
 // (raw -> metres -> median filter) + navigation (axis + ND + yaw + PWM).
@@ -23,8 +25,9 @@ namespace mps2 {
 
 class DebugReport {
  public:
-  DebugReport(firmware::App* app, ReportedPwm* pwm, TimerClock* clock, CmsdkUart* out)
-      : app_(app), pwm_(pwm), clock_(clock), out_(out) {}
+  DebugReport(firmware::App* app, ReportedPwm* pwm, TimerClock* clock, const CmsdkUart* laser,
+              CmsdkUart* out)
+      : app_(app), pwm_(pwm), clock_(clock), laser_(laser), out_(out) {}
   void boot();
   void boot_failed(const core::ConfigCheck& check);
   /// A "pwm" line when CMPA changed since the last one.
@@ -39,6 +42,7 @@ class DebugReport {
   firmware::App* app_;
   ReportedPwm* pwm_;
   TimerClock* clock_;
+  const CmsdkUart* laser_;
   CmsdkUart* out_;
   uint32_t reported_changes_ = 0u;
   uint32_t decode_ticks_ = 0u;

@@ -23,6 +23,7 @@ const uint32_t kLaserBaud = 19200u;  // URG-04LX power-on rate; the app switches
 const uint32_t kLinkBaud = 115200u;
 const uint32_t kDebugBaud = 115200u;
 const uint32_t kTickUs = 1000u;  // the SYS/BIOS Clock tick of the F28335 port
+const uint32_t kTicksPerMs = 1000u / kTickUs;
 
 mps2::TimerClock g_clock;
 mps2::CmsdkUart g_link(0u);
@@ -52,7 +53,7 @@ const fw::hal::Hal g_hal = {&g_clock,
                             &g_scheduler.semaphore(fw::kDecodeTask),
                             &g_scheduler.semaphore(fw::kNavigationTask)};
 App g_app(g_config, g_hal);
-mps2::DebugReport g_report(&g_app, &g_pwm, &g_clock, &g_debug);
+mps2::DebugReport g_report(&g_app, &g_pwm, &g_clock, &g_laser, &g_debug);
 
 uint32_t interrupts_taken() {
   return g_ticks + g_link.interrupts() + g_laser.interrupts();
@@ -86,9 +87,11 @@ void timer0_isr() {
   mps2::acknowledge_tick_timer();
   const uint32_t t = g_ticks + 1u;
   g_ticks = t;
-  if (t % fw::kLaserTaskPeriodMs == 0u) g_scheduler.semaphore(fw::kLaserTask).post();
-  if (t % fw::kXbeeTaskPeriodMs == 0u) g_scheduler.semaphore(fw::kXbeeTask).post();
-  if (t % 1000u == 0u) g_clock.ticks();  // the 64-bit extension never misses a wrap
+  if (t % (fw::kLaserTaskPeriodMs * kTicksPerMs) == 0u) {
+    g_scheduler.semaphore(fw::kLaserTask).post();
+  }
+  if (t % (fw::kXbeeTaskPeriodMs * kTicksPerMs) == 0u) g_scheduler.semaphore(fw::kXbeeTask).post();
+  if (t % (1000u * kTicksPerMs) == 0u) g_clock.ticks();  // the 64-bit extension never misses a wrap
 }
 }
 
