@@ -19,13 +19,10 @@ add_subdirectory(port/host)
 
 # Issue 16: the Cortex-M4 images for qemu's mps2-an386 (firmware/port/mps2_an386), built by
 # scripts/firmware_m4.sh with arm-none-eabi-g++: `cmake --build B --target firmware-m4`, or the
-# CTest fixture firmware_m4_image (tests that run the image in qemu require it).
+# CTest fixture firmware_m4_image (tests/firmware; tests that run the image in qemu require it).
 find_program(PASILLO_ARM_NONE_EABI_GXX arm-none-eabi-g++)
 if(PASILLO_ARM_NONE_EABI_GXX)
   set(PASILLO_FIRMWARE_M4_DIR ${CMAKE_BINARY_DIR}/firmware-m4 CACHE INTERNAL "")
-  set(firmware_m4_command ${PROJECT_SOURCE_DIR}/scripts/firmware_m4.sh ${PROJECT_SOURCE_DIR}
-      ${PASILLO_FIRMWARE_M4_DIR})
-  add_custom_target(firmware-m4 COMMAND ${firmware_m4_command} USES_TERMINAL)
-  add_test(NAME firmware_m4_image COMMAND ${firmware_m4_command})
-  set_tests_properties(firmware_m4_image PROPERTIES FIXTURES_SETUP firmware_m4 TIMEOUT 600)
+  add_custom_target(firmware-m4 COMMAND ${PROJECT_SOURCE_DIR}/scripts/firmware_m4.sh
+    ${PROJECT_SOURCE_DIR} ${PASILLO_FIRMWARE_M4_DIR} USES_TERMINAL)
 endif()

@@ -23,7 +23,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 me=pasillo-firmware-qemu
 images=${PASILLO_FIRMWARE_M4_DIR:-${PASILLO_BUILD_DIR:-$root/build}/firmware-m4}
-link='' laser='' mode=companion pwm_log=/dev/null debug_log=/dev/null
+link="" laser="" mode=companion pwm_log=/dev/null debug_log=${PASILLO_QEMU_DEBUG_LOG:-/dev/null}
 icount=${PASILLO_QEMU_ICOUNT:-}
 usage_error() { echo "$me: $1" >&2; exit 2; }
 while [[ $# -gt 0 ]]; do

@@ -53,6 +53,14 @@ if(PASILLO_ARM_GXX)
   set_tests_properties(firmware_static_ram PROPERTIES TIMEOUT 600)
 endif()
 
+# Issue 16: the Cortex-M4 images for qemu's mps2-an386 (firmware/port/mps2_an386); the fixture
+# of the qemu.EndToEnd.* tests (tests/gateway).
+if(TARGET firmware-m4)
+  add_test(NAME firmware_m4_image COMMAND ${PROJECT_SOURCE_DIR}/scripts/firmware_m4.sh
+    ${PROJECT_SOURCE_DIR} ${PASILLO_FIRMWARE_M4_DIR})
+  set_tests_properties(firmware_m4_image PROPERTIES FIXTURES_SETUP firmware_m4 TIMEOUT 600)
+endif()
+
 # The F28335 port: register values by hand, and every file compiled without TI's tools.
 pasillo_add_test(test_firmware_f28335_registers SOURCES test_f28335_registers.cpp
   ${PROJECT_SOURCE_DIR}/firmware/port/f28335/register_values.cpp LIBS pasillo_firmware_app)

@@ -42,8 +42,9 @@ if(TARGET pasillo_testkit_dds AND TARGET pasillo-firmware-host)
   if(PASILLO_QEMU_ARM AND TARGET firmware-m4)
     gtest_discover_tests(test_end_to_end DISCOVERY_TIMEOUT 60 TEST_PREFIX qemu.
       TEST_FILTER "EndToEnd.YawCommand*:EndToEnd.GatewayLoss*:EndToEnd.Standalone*:EndToEnd.Failsafe*"
-      PROPERTIES ENVIRONMENT
-        "PASILLO_SHARED_DIR=${PASILLO_SHARED_DIR};PASILLO_FIRMWARE_PROGRAM=${PROJECT_SOURCE_DIR}/scripts/firmware_qemu.sh;PASILLO_FIRMWARE_M4_DIR=${PASILLO_FIRMWARE_M4_DIR}"
+      # One variable per property: a list here would be split into properties.
+      PROPERTIES ENVIRONMENT "PASILLO_FIRMWARE_PROGRAM=${PROJECT_SOURCE_DIR}/scripts/firmware_qemu.sh"
+        ENVIRONMENT_MODIFICATION "PASILLO_FIRMWARE_M4_DIR=set:${PASILLO_FIRMWARE_M4_DIR}"
         FIXTURES_REQUIRED firmware_m4 TIMEOUT 300)
   endif()
 endif()

@@ -323,8 +323,16 @@ TEST_F(EndToEnd, OverThePairOfXbeeRadiosWithLoss) {
 }
 
 TEST_F(EndToEnd, StandaloneNavigatesTheLaserAndPublishesNavSummaries) {
-  urg_ = std::make_unique<kit::ChildProcess>(std::vector<std::string>{
-      PASILLO_URG_EMULATOR, "--log", kLog, "--pty-link", laser_link_, "--baud", "115200"});
+  std::vector<std::string> urg = {PASILLO_URG_EMULATOR, "--log",  kLog,    "--pty-link",
+                                  laser_link_,          "--baud", "115200"};
+  // qemu's CMSDK UART model takes one byte per pass of qemu's main loop: a few KB/s on a
+  // loaded host, not the 14.6 KB/s of 10 scans a second (docs/FIRMWARE.md, "In qemu").
+  if (const char* period = std::getenv("PASILLO_URG_SCAN_PERIOD_MS")) {
+    urg.insert(urg.end(), {"--scan-period-ms", period});
+  } else if (std::getenv("PASILLO_FIRMWARE_PROGRAM") != nullptr) {
+    urg.insert(urg.end(), {"--scan-period-ms", "400"});
+  }
+  urg_ = std::make_unique<kit::ChildProcess>(urg);
   ASSERT_TRUE(kit::wait_until([&] { return ::access(laser_link_.c_str(), F_OK) == 0; }, 10.0));
   start_firmware("standalone");
   start_uart_gateway();
