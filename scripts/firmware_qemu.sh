@@ -15,6 +15,7 @@
 #   firmware_qemu.sh --link DEV [--laser DEV] [--mode companion|standalone]
 #                    [--pwm-log FILE] [--debug-log FILE] [--images DIR] [--baud N]
 #                    [--icount SPEC]   (default $PASILLO_QEMU_ICOUNT, empty: off)
+#   --link none / --laser none: the UART unconnected
 #   --images: the images' directory (default $PASILLO_FIRMWARE_M4_DIR or
 #             ${PASILLO_BUILD_DIR:-build}/firmware-m4)
 # The image's configuration is compiled in (FirmwareConfig's defaults, those
@@ -37,7 +38,7 @@ while [[ $# -gt 0 ]]; do
     --icount) icount=$2; shift 2 ;;
     --baud) shift 2 ;;  # ptys carry any rate; the UARTs' divisors are the firmware's
     --config|--link-key) usage_error "option $1: the image's configuration is compiled in" ;;
-    -h|--help) sed -n '2,23p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) usage_error "unknown option $1" ;;
   esac
 done
@@ -47,13 +48,16 @@ done
 image=$images/firmware_m4_$mode.elf
 [[ -f $image ]] || usage_error "no image $image (scripts/firmware_m4.sh builds it)"
 for dev in "$link" ${laser:+"$laser"}; do
-  [[ -e $dev ]] || usage_error "no such device $dev"
+  [[ $dev == none || -e $dev ]] || usage_error "no such device $dev"
 done
 
 run=$(mktemp -d "${TMPDIR:-/tmp}/pasillo-fw-qemu.XXXXXX")
 mkfifo "$run/debug"
+# "none": an unconnected UART (e.g. no gateway while counting instructions).
+link_dev=(-chardev "serial,id=link,path=$link")
+[[ $link == none ]] && link_dev=(-chardev null,id=link)
 laser_dev=(-chardev null,id=laser)
-[[ -n $laser ]] && laser_dev=(-chardev "serial,id=laser,path=$laser")
+[[ -n $laser && $laser != none ]] && laser_dev=(-chardev "serial,id=laser,path=$laser")
 qemu_pid=''
 stop() {
   [[ -n $qemu_pid ]] && kill "$qemu_pid" 2>/dev/null && wait "$qemu_pid" 2>/dev/null
@@ -84,7 +88,7 @@ read_debug() {
 read_debug &
 reader_pid=$!
 qemu-system-arm -M mps2-an386 -nographic -monitor none ${icount:+-icount "$icount"} -kernel "$image" \
-  -chardev "serial,id=link,path=$link" "${laser_dev[@]}" -chardev "file,id=debug,path=$run/debug" \
+  "${link_dev[@]}" "${laser_dev[@]}" -chardev "file,id=debug,path=$run/debug" \
   -serial chardev:link -serial chardev:laser -serial chardev:debug </dev/null &
 qemu_pid=$!
 status=0
