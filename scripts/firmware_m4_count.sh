@@ -40,10 +40,10 @@ grep '^calibration' "$run/debug.log"
 grep '^scan ' "$run/debug.log" | head -n "$scans" >"$run/scans"
 field() { sed -n "s/.* $1=\([0-9]*\).*/\1/p" "$run/scans"; }
 mean() { awk '{ s += $1 } END { printf "%.0f", s / NR }'; }
-field total_ns | sort -n | awk -v log="$(basename "$log")" '
+field total_ns | sort -n | awk -v name="$(basename "$log")" '
   { t[NR] = $1; s += $1 }
   END { printf "instructions per scan (%s, %d scans, -icount shift=0): mean %.0f median %d min %d max %d\n",
-        log, NR, s / NR, t[int((NR + 1) / 2)], t[1], t[NR] }'
+        name, NR, s / NR, t[int((NR + 1) / 2)], t[1], t[NR] }'
 echo "  decode (raw -> metres -> median filter) mean $(field decode_ticks | mean) ticks," \
   "navigation (drift + axis + ND + yaw + PWM) mean $(field nav_ticks | mean) ticks (40 ns each);" \
   "interrupts inside the timed spans: $(field irqs | awk '{ s += $1 } END { print s + 0 }')"
