@@ -59,6 +59,10 @@ if(TARGET firmware-m4)
   add_test(NAME firmware_m4_image COMMAND ${PROJECT_SOURCE_DIR}/scripts/firmware_m4.sh
     ${PROJECT_SOURCE_DIR} ${PASILLO_FIRMWARE_M4_DIR})
   set_tests_properties(firmware_m4_image PROPERTIES FIXTURES_SETUP firmware_m4 TIMEOUT 600)
+  # Its linker script fails the link when malloc or operator new is pulled in.
+  add_test(NAME firmware_m4_no_heap COMMAND ${PROJECT_SOURCE_DIR}/scripts/firmware_m4_no_heap_check.sh
+    ${PROJECT_SOURCE_DIR} ${PASILLO_FIRMWARE_M4_DIR})
+  set_tests_properties(firmware_m4_no_heap PROPERTIES FIXTURES_REQUIRED firmware_m4)
 endif()
 
 # The F28335 port: register values by hand, and every file compiled without TI's tools.
