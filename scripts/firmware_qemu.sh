@@ -69,7 +69,7 @@ trap stop TERM INT
 # Debug lines: copied to --debug-log; "pwm" lines also become PWM log rows.
 read_debug() {
   local line pulse booted=0
-  exec 3>>"$debug_log"
+  exec 3>"$debug_log"  # a fresh log per run (readers follow it from the start)
   while IFS= read -r line; do
     echo "$line" >&3
     case "$line" in

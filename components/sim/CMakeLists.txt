@@ -10,7 +10,7 @@ target_link_libraries(pasillo_sim_coupling PUBLIC pasillo_sim pasillo_urg_emulat
   pasillo_firmware_app)
 pasillo_target_warnings(pasillo_sim_coupling)
 
-add_library(pasillo_sim_flight STATIC sim_messages.cpp sim_flight.cpp)
+add_library(pasillo_sim_flight STATIC sim_messages.cpp sim_flight.cpp external_firmware.cpp)
 target_link_libraries(pasillo_sim_flight PUBLIC pasillo_sim_coupling pasillo::dds pasillo_config
   pasillo_firmware_host_port pasillo_serial pasillo::diagnostics)
 pasillo_target_warnings(pasillo_sim_flight)

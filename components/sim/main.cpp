@@ -59,6 +59,9 @@ int main(int argc, char** argv) {
   app.add_option("--laser-link", options.laser_link, "symlink made to the URG-04LX pty");
   app.add_option("--link", options.link, "symlink made to the firmware's link UART pty");
   app.add_option("--trajectory", options.trajectory_path, "CSV of the flight (20 rows/s)");
+  app.add_option("--external-firmware-log", options.external_firmware_log,
+                 "fly the pulse of a firmware outside the simulator: the debug log of "
+                 "scripts/firmware_qemu.sh (the Cortex-M4 image in qemu); companion mode");
   app.add_option("--config", config_path, "firmware YAML (deploy/config/firmware.yaml)");
   std::string link_key;
   app.add_option("--link-key", link_key,

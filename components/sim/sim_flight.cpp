@@ -184,6 +184,11 @@ void SimFlight::open() {
   firmware::hal::Hal hal{&clock_, link_port, laser_sci_.get(), pwm_.get(),
                          &gate_,  nullptr,   nullptr};
   app_ = std::make_unique<firmware::App>(firmware_config_, hal);
+  if (!options_.external_firmware_log.empty()) {
+    if (options_.standalone) throw SetupError("--external-firmware-log: companion mode only");
+    external_ = std::make_unique<ExternalFirmwarePulse>(options_.external_firmware_log,
+                                                        firmware_config_.pwm.neutral_us);
+  }
   const core::ConfigCheck started = app_->start();
   if (!started.is_ok()) {
     throw SetupError(std::string("--config: ") + started.field + ": " + started.reason);
@@ -304,9 +309,18 @@ void SimFlight::write_chaos_report(const FlightReport& report) const {
   std::fclose(f);
 }
 
+double SimFlight::flown_pulse_us() const {
+  return external_ ? static_cast<double>(external_->pulse_us()) : pwm_->pulse_us();
+}
+
+bool SimFlight::firmware_failsafe() const {
+  if (external_) return external_->failsafe();
+  return (app_->status().flags & core::link::kTelemetryFailsafe) != 0;
+}
+
 void SimFlight::publish_state(bool flying) {
   fill_state_message(options_.label, options_.seed, vehicle_.state(),
-                     flying ? vehicle_config_.speed_m_s : 0.0, pwm_->pulse_us(), judge_.status(),
+                     flying ? vehicle_config_.speed_m_s : 0.0, flown_pulse_us(), judge_.status(),
                      &state_msg_);
   state_writer_->write(state_msg_);
 }
@@ -317,9 +331,9 @@ void SimFlight::write_row() {
   const FlightStatus& s = judge_.status();
   const firmware::AppStatus a = app_->status();
   std::fprintf(trajectory_, "%.3f,%.4f,%.4f,%.4f,%.4f,%.1f,%.4f,%.4f,%.4f,%.4f,%d\n", s.time_s,
-               v.pose.x, v.pose.y, v.pose.yaw, v.yaw_rate_rad_s, pwm_->pulse_us(),
+               v.pose.x, v.pose.y, v.pose.yaw, v.yaw_rate_rad_s, flown_pulse_us(),
                static_cast<double>(a.yaw_rad), s.clearance_m, s.min_clearance_m, s.progress,
-               (a.flags & core::link::kTelemetryFailsafe) != 0 ? 1 : 0);
+               firmware_failsafe() ? 1 : 0);
 }
 
 void SimFlight::take_navigation() {
@@ -376,6 +390,7 @@ FlightReport SimFlight::run(int stop_fd) {
       break;
     }
     app_->step();
+    if (external_) external_->poll();
     const auto now = SteadyClock::now();
     if (monitor_) {
       const double t = seconds(now - chaos_epoch_);
@@ -386,8 +401,7 @@ FlightReport SimFlight::run(int stop_fd) {
     if (!flying) {
       // The gateway sends neutral set-points before any rt/yaw_cmd: the flight starts once the
       // firmware drives its output and a navigator is steering.
-      if ((app_->status().flags & core::link::kTelemetryFailsafe) == 0 &&
-          (options_.standalone || navigator_seen_.load())) {
+      if (!firmware_failsafe() && (options_.standalone || navigator_seen_.load())) {
         flying = true;
         flying_ = true;
         run_start = now;
@@ -407,8 +421,10 @@ FlightReport SimFlight::run(int stop_fd) {
           pilot_->step(static_cast<double>(report.steps) * options_.step_s, options_.step_s,
                        !monitor_->steering());
           vehicle_.set_speed(pilot_->speed_m_s(), pilot_->in_control() ? 0.0 : 1.0);
-          vehicle_.step(pilot_->in_control() ? firmware_config_.pwm.neutral_us : pwm_->pulse_us(),
+          vehicle_.step(pilot_->in_control() ? firmware_config_.pwm.neutral_us : flown_pulse_us(),
                         options_.step_s);
+        } else if (external_) {
+          vehicle_.step(external_->pulse_us(), options_.step_s);
         } else {
           driven.step(options_.step_s);
         }

@@ -27,6 +27,7 @@
 #include "components/common/serial/serial_port.hpp"
 #include "components/sim/chaos_control.hpp"
 #include "components/sim/chaos_monitor.hpp"
+#include "components/sim/external_firmware.hpp"
 #include "components/sim/flight_judge.hpp"
 #include "components/sim/link_faults.hpp"
 #include "components/sim/pilot_model.hpp"
@@ -71,6 +72,10 @@ struct SimFlightOptions {
   /// The firmware in standalone mode: it opens the emulated URG-04LX's pty itself (laser
   /// autostart) and navigates on-chip; no host navigator is waited for.
   bool standalone = false;
+  /// Issue 16: the debug log of a firmware outside the simulator (the Cortex-M4 image in qemu,
+  /// scripts/firmware_qemu.sh --debug-log) whose pulse flies the vehicle; the in-process app
+  /// then only serves --link (nobody needs to connect). Empty: the in-process app flies.
+  std::string external_firmware_log;
   /// Chaos flights (docs/RELIABILITY.md): the FIFO of the harness's fault lines; empty: none.
   std::string chaos_fifo;
   /// Chaos flights: the monitor's findings written here at the end; empty: none. Either
@@ -118,6 +123,10 @@ class SimFlight {
 
  private:
   void publish_state(bool flying);
+  /// The pulse the vehicle flies: the external firmware's, else the in-process app's [us].
+  double flown_pulse_us() const;
+  /// The failsafe flag of the firmware that flies (external or in-process).
+  bool firmware_failsafe() const;
   void write_row();
   void take_navigation();
   void start_emulator();
@@ -148,6 +157,7 @@ class SimFlight {
   firmware::host::NoGate gate_;
   std::unique_ptr<sim::PulseEpwm> pwm_;
   std::unique_ptr<firmware::App> app_;
+  std::unique_ptr<ExternalFirmwarePulse> external_;  // set: its pulse flies the vehicle
   std::unique_ptr<urg::UrgEmulator> emulator_;
   SimScanSource* scan_source_ = nullptr;  // owned by the emulator
   int emulator_stop_fd_ = -1;
