@@ -21,3 +21,14 @@ target_compile_definitions(test_flight_demo_launch PRIVATE
   PASILLO_CLI="$<TARGET_FILE:pasillo>"
   PASILLO_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(test_flight_demo_launch pasillo ${sim_chain_programs} pasillo-viewer)
+
+# Issue 16: the flight demo with the Cortex-M4 image in qemu as the firmware.
+find_program(PASILLO_QEMU_SYSTEM_ARM qemu-system-arm)
+if(PASILLO_QEMU_SYSTEM_ARM AND TARGET firmware-m4)
+  pasillo_add_test(test_flight_demo_qemu SOURCES test_flight_demo_qemu.cpp LIBS pasillo_testkit_dds)
+  target_compile_definitions(test_flight_demo_qemu PRIVATE
+    PASILLO_CLI="$<TARGET_FILE:pasillo>"
+    PASILLO_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    PASILLO_FIRMWARE_M4_DIR="${PASILLO_FIRMWARE_M4_DIR}")
+  add_dependencies(test_flight_demo_qemu pasillo ${sim_chain_programs})
+endif()
