@@ -46,6 +46,8 @@ void ExternalFirmwarePulse::parse(const std::string& line) {
   if (pulse <= 0 || pulse > 65535 || failsafe < 0) return;
   pulse_us_ = static_cast<uint16_t>(pulse);
   failsafe_ = failsafe != 0;
+  const long trips = field(line, "trips");
+  if (trips >= 0) trips_ = static_cast<uint32_t>(trips);
   ++reports_;
 }
 

@@ -29,6 +29,8 @@ class ExternalFirmwarePulse {
   bool failsafe() const { return failsafe_; }
   /// Pulse reports read.
   uint64_t reports() const { return reports_; }
+  /// Failsafe entries the firmware counted (its last report's trips=).
+  uint32_t trips() const { return trips_; }
 
  private:
   void parse(const std::string& line);
@@ -39,6 +41,7 @@ class ExternalFirmwarePulse {
   uint16_t pulse_us_;
   bool failsafe_ = true;
   uint64_t reports_ = 0;
+  uint32_t trips_ = 0;
 };
 
 }  // namespace simproc

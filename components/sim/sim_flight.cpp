@@ -478,6 +478,10 @@ FlightReport SimFlight::run(int stop_fd) {
   report.pwm_writes = pwm_->writes();
   report.setpoints = app_->link_stats().messages_good;
   report.watchdog_trips = app_->status().watchdog_trips;
+  if (external_) {  // the firmware that flew: its pulse reports and failsafe entries
+    report.pwm_writes = external_->reports();
+    report.watchdog_trips = static_cast<uint16_t>(external_->trips());
+  }
   if (trajectory_ != nullptr) std::fflush(trajectory_);
   return report;
 }

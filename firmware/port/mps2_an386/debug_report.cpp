@@ -34,14 +34,20 @@ void DebugReport::boot_failed(const core::ConfigCheck& check) {
 }
 
 void DebugReport::pulse_if_changed() {
-  if (pwm_->changes() == reported_changes_) return;
-  reported_changes_ = pwm_->changes();
   const firmware::AppStatus s = app_->status();
+  const bool failsafe = (s.flags & core::link::kTelemetryFailsafe) != 0u;
+  const bool cmpa_moved = pwm_->changes() != reported_changes_;
+  if (!cmpa_moved && failsafe == reported_failsafe_ && s.watchdog_trips == reported_trips_) {
+    return;
+  }
+  reported_changes_ = pwm_->changes();
+  reported_failsafe_ = failsafe;
+  reported_trips_ = s.watchdog_trips;
   DebugLine("pwm")
-      .field("t_us", pwm_->changed_us())
+      .field("t_us", cmpa_moved ? pwm_->changed_us() : clock_->now_us())
       .field("pulse_us", pwm_->pulse_us())
       .field("cmpa", pwm_->cmpa())
-      .field("failsafe", (s.flags & core::link::kTelemetryFailsafe) != 0u ? 1u : 0u)
+      .field("failsafe", failsafe ? 1u : 0u)
       .field("age_ms", s.setpoint_age_ms)
       .field("trips", s.watchdog_trips)
       .send(out_);

@@ -1,7 +1,9 @@
 // What the firmware tells the debug UART (UART2), one line each:
 //   boot mode=companion|standalone tbclk_hz= tbprd= trip_age_ms= timeout_ms=
 //   calibration instructions= ticks= ns=                        (a timed loop, at boot)
-//   pwm t_us= pulse_us= cmpa= failsafe=0|1 age_ms= trips=      (every CMPA change)
+//   pwm t_us= pulse_us= cmpa= failsafe=0|1 age_ms= trips=      (every change of CMPA,
+//                                   the failsafe flag or the trip count: a trip on a pulse
+//                                   that was neutral already is reported too)
 //   scan n= decode_ticks= nav_ticks= total_ns= irqs=            (each navigated scan)
 //   stat t_us= scans= navigated= good= bad= trips= pulse_us= laser_state= laser_holds=
 //        laser_rx=
@@ -30,7 +32,7 @@ class DebugReport {
       : app_(app), pwm_(pwm), clock_(clock), laser_(laser), out_(out) {}
   void boot();
   void boot_failed(const core::ConfigCheck& check);
-  /// A "pwm" line when CMPA changed since the last one.
+  /// A "pwm" line when CMPA, the failsafe flag or the trip count changed since the last one.
   void pulse_if_changed();
   /// Costs of the decode and navigation activations of one scan [timer ticks].
   void decode_cost(uint32_t ticks, uint32_t irqs);
@@ -45,6 +47,8 @@ class DebugReport {
   const CmsdkUart* laser_;
   CmsdkUart* out_;
   uint32_t reported_changes_ = 0u;
+  bool reported_failsafe_ = false;
+  uint32_t reported_trips_ = 0u;
   uint32_t decode_ticks_ = 0u;
   uint32_t decode_irqs_ = 0u;
   uint32_t scans_ = 0u;
