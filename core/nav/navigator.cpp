@@ -4,6 +4,7 @@
 
 #include "core/common/math.hpp"
 #include "core/nav/clear_heading.hpp"
+#include "core/nav/nd_pocket.hpp"
 
 namespace pasillo {
 namespace core {
@@ -109,6 +110,7 @@ Status Navigator::step(const ScanView& scan, float dt_s, NavResult* out) {
   out->nd.chosen = -1;
   out->nd.obstacle_in_radius = false;
   out->nd.blocked = false;
+  out->nd.pocket = false;
   out->nd.safety_push_rad = 0.0f;
   out->clear_turn_rad = 0.0f;
   out->drift = DriftEstimate{false, 0u, 0.0f, 0.0f, 0.0f, 0.0f};
@@ -149,6 +151,11 @@ Status Navigator::step(const ScanView& scan, float dt_s, NavResult* out) {
   if (config_.method == Method::kNd) {
     const Status s = nd_compute(config_.nd, scan, radius, goal, &nd_state_, nd_ws_, &out->nd);
     if (s != Status::kOk) return s;
+    if (out->nd.blocked) {
+      // Nothing passable at R: stop before a dead end, or steer out of a pocket.
+      const Status p = nd_pocket_retry(config_.nd, scan, goal, &nd_state_, nd_ws_, &out->nd);
+      if (p != Status::kOk) return p;
+    }
     if (out->nd.blocked) {
       situation = Situation::kBlocked;
     } else if (out->nd.obstacle_in_radius) {

@@ -160,6 +160,7 @@ Status nd_compute(const NdConfig& config, const ScanView& scan, float safety_rad
   out->obstacle_in_radius = false;
   out->blocked = false;
   out->truncated = false;
+  out->pocket = false;
   out->safety_push_rad = 0.0f;
   if (!config.validate().is_ok() || !is_finite(safety_radius_m) || safety_radius_m <= 0.0f ||
       safety_radius_m > 20.0f || !is_finite(goal_rad) || scan.count > kMaxScanReadings ||
