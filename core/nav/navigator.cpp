@@ -153,7 +153,8 @@ Status Navigator::step(const ScanView& scan, float dt_s, NavResult* out) {
     if (s != Status::kOk) return s;
     if (out->nd.blocked) {
       // Nothing passable at R: stop before a dead end, or steer out of a pocket.
-      const Status p = nd_pocket_retry(config_.nd, scan, goal, &nd_state_, nd_ws_, &out->nd);
+      const Status p =
+          nd_pocket_retry(config_.nd, scan, radius, goal, &nd_state_, nd_ws_, &out->nd);
       if (p != Status::kOk) return p;
     }
     if (out->nd.blocked) {

@@ -147,7 +147,7 @@ struct NdResult {
   bool obstacle_in_radius;  ///< some usable reading lies inside R
   bool blocked;             ///< obstacles inside R and no candidate gap
   bool truncated;           ///< obstacle capacity exceeded (extra obstacles merged)
-  bool pocket;              ///< blocked at R, found on the pocket horizon (nd_pocket.hpp)
+  bool pocket;              ///< blocked at R, steered by the pocket rule (nd_pocket.hpp)
 };
 
 /// Memory between scans for the hysteresis; zero-initialise, or reset().
