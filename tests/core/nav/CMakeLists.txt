@@ -8,6 +8,7 @@ pasillo_add_test(test_nav
     ${CMAKE_CURRENT_SOURCE_DIR}/test_potential_field.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_nd.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_clear_heading.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_nd_pocket.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_navigator.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_real_log.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_config.cpp
