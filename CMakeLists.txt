@@ -7,6 +7,7 @@ option(PASILLO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(PASILLO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PASILLO_BUILD_BENCHMARKS "Build the Google Benchmark kernels" ON)
 option(PASILLO_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(PASILLO_BUILD_VIEWER "Build pasillo-viewer, the OpenCV ground station (OFF: the arm64 companion build)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
@@ -49,6 +50,10 @@ if(NOT PASILLO_CORE_ONLY)
   configure_file(deploy/systemd/pasillo-discovery-server ${CMAKE_BINARY_DIR}/bin/pasillo-discovery-server
     COPYONLY)
   unset(CMAKE_RUNTIME_OUTPUT_DIRECTORY)
+  # What the companion board runs (docs/ARM64.md): the chain, the gateway, the CLI with
+  # `pasillo launch`'s supervisor.
+  add_custom_target(pasillo_companion DEPENDS pasillo-laser pasillo-filter pasillo-navigator
+    pasillo-gateway pasillo)
   # `cmake --install build --prefix P`: the programs in P/bin, the deployment
   # files and docs in P/share/pasillo (deploy/install.sh puts a host's share in /etc).
   install(DIRECTORY ${CMAKE_BINARY_DIR}/bin/ DESTINATION bin USE_SOURCE_PERMISSIONS)

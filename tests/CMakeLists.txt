@@ -1,18 +1,27 @@
 # Tests, fuzz targets and benchmarks, one folder per tier.
 find_package(GTest REQUIRED)
 
-# pasillo_add_test(NAME SOURCES src... [LIBS lib...]): a GoogleTest binary
-# registered with CTest, run from the build tree with PASILLO_SHARED_DIR set.
+# pasillo_add_test(NAME SOURCES src... [LIBS lib...] [ENV NAME=value...]): a GoogleTest
+# binary registered with CTest, run from the build tree with PASILLO_TEST_ENV (below) and ENV.
 function(pasillo_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;ENV" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE pasillo::core GTest::gtest GTest::gtest_main ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE PASILLO_SHARED_DIR="${PASILLO_SHARED_DIR}")
   pasillo_target_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "PASILLO_SHARED_DIR=${PASILLO_SHARED_DIR}")
+  set(environment ${PASILLO_TEST_ENV} ${ARG_ENV})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${environment}")
 endfunction()
 include(GoogleTest)
+# Every test's environment. Cross builds (docs/ARM64.md): the arm64 children a test
+# starts run under the same emulator, and the kit's waits are PASILLO_TEST_TIME_SCALE longer.
+set(PASILLO_TEST_TIME_SCALE 5 CACHE STRING "Wait stretch of the kit's timeouts under an emulator")
+set(PASILLO_TEST_ENV "PASILLO_SHARED_DIR=${PASILLO_SHARED_DIR}")
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  string(JOIN " " emulator_words ${CMAKE_CROSSCOMPILING_EMULATOR})
+  list(APPEND PASILLO_TEST_ENV "PASILLO_TEST_EMULATOR=${emulator_words}"
+    "PASILLO_TEST_TIME_SCALE=${PASILLO_TEST_TIME_SCALE}")
+endif()
 
 # The loopback test kit (processes, /dev/shm, domain ids).
 add_subdirectory(kit)
@@ -29,13 +38,37 @@ if(PASILLO_BUILD_TESTS)
       add_subdirectory(${dir})
     endif()
   endforeach()
+  # pasillo_core_tests, pasillo_component_tests: every test program of tests/core/*,
+  # tests/components/* (and the kit's), built in one go (the arm64 build, docs/ARM64.md).
+  add_custom_target(pasillo_core_tests)
+  add_custom_target(pasillo_component_tests)
+  foreach(dir ${test_dirs} ${CMAKE_CURRENT_SOURCE_DIR}/kit)
+    if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+      get_directory_property(dir_targets DIRECTORY ${dir} BUILDSYSTEM_TARGETS)
+      set(group pasillo_component_tests)
+      if(dir MATCHES "/tests/core/")
+        set(group pasillo_core_tests)
+      endif()
+      foreach(t ${dir_targets})
+        get_target_property(type ${t} TYPE)
+        if(type STREQUAL "EXECUTABLE")
+          add_dependencies(${group} ${t})
+        endif()
+      endforeach()
+    endif()
+  endforeach()
   # Bounded fuzzing in its own clang build tree.
   find_program(PASILLO_CLANGXX clang++)
   if(PASILLO_CLANGXX AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
     add_test(NAME fuzz_bounded COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh ${CMAKE_BINARY_DIR}/fuzz 10)
     set_tests_properties(fuzz_bounded PROPERTIES TIMEOUT 900)
   endif()
-  foreach(dir sim gateway firmware tools portability security deploy soak)
+  # tools/ and deploy/ run every program, the viewer among them: not without it.
+  set(system_test_dirs sim gateway firmware tools portability security deploy soak)
+  if(NOT PASILLO_BUILD_VIEWER)
+    list(REMOVE_ITEM system_test_dirs tools deploy)
+  endif()
+  foreach(dir ${system_test_dirs})
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
       add_subdirectory(${dir})
     endif()

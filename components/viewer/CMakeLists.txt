@@ -1,15 +1,19 @@
 # pasillo-viewer: the ground station (issue 6). The rendering is a library of
 # its own (a pure function of a ViewModel to a cv::Mat), tested without DDS;
 # the node and the main loop sit on top.
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio highgui)
-find_package(CLI11 CONFIG REQUIRED)
-
 # The settings and their parameter tables: no OpenCV, no DDS (`pasillo config describe`).
 add_library(pasillo_viewer_params STATIC viewer_params.cpp)
 target_include_directories(pasillo_viewer_params PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pasillo_viewer_params PUBLIC pasillo::core pasillo_config)
 pasillo_target_warnings(pasillo_viewer_params)
 pasillo_forbid_dependency(pasillo_viewer_params fastrtps fastcdr pasillo_idl pasillo_dds)
+
+# The rest needs OpenCV: left out with PASILLO_BUILD_VIEWER=OFF (the companion board).
+if(NOT PASILLO_BUILD_VIEWER)
+  return()
+endif()
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio highgui)
+find_package(CLI11 CONFIG REQUIRED)
 
 add_library(pasillo_viewer_render STATIC
   render.cpp

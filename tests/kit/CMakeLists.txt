@@ -1,6 +1,6 @@
 # The loopback test kit: child processes by pid, /dev/shm hygiene, fresh
 # domain ids (the DDS participant helpers join it with the DDS layer).
-add_library(pasillo_testkit STATIC child_process.cpp)
+add_library(pasillo_testkit STATIC child_process.cpp foreign_program.cpp)
 target_include_directories(pasillo_testkit PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pasillo_testkit PUBLIC GTest::gtest)
 pasillo_target_warnings(pasillo_testkit)

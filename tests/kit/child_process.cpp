@@ -20,6 +20,10 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <utility>
+
+#include "tests/kit/foreign_program.hpp"
+#include "tests/kit/time_scale.hpp"
 
 extern char** environ;
 
@@ -71,6 +75,7 @@ ChildProcess::ChildProcess(std::vector<std::string> argv, std::vector<std::strin
 
   // Everything the child needs is built before fork: after it, in a process
   // with DDS threads, only async-signal-safe calls are allowed.
+  argv = with_emulator(std::move(argv));  // an arm64 program of the cross build: under qemu
   std::vector<char*> args;
   for (std::string& a : argv) args.push_back(a.data());
   args.push_back(nullptr);
@@ -126,7 +131,8 @@ void ChildProcess::signal(int signal_number) {
 
 std::optional<int> ChildProcess::wait_exit(double timeout_s) {
   if (pid_ <= 0) return std::nullopt;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(scaled(timeout_s));
   while (!reaped_) {
     const pid_t r = waitpid(pid_, &status_, WNOHANG);
     if (r == pid_) {
@@ -195,7 +201,8 @@ void expect_refused(const std::vector<BadInvocation>& cases) {
 }
 
 bool wait_until(const std::function<bool()>& condition, double timeout_s) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  const auto end =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(scaled(timeout_s));
   while (!condition()) {
     if (std::chrono::steady_clock::now() >= end) return condition();
     std::this_thread::sleep_for(std::chrono::milliseconds(5));

@@ -30,7 +30,8 @@ class ChildProcess {
   pid_t pid() const { return pid_; }
   /// Sends `signal` to the child's pid (only while it runs).
   void signal(int signal_number);
-  /// Waits up to `timeout_s` for the child to end; its wait status if it did [s].
+  /// Waits up to `timeout_s` (times time_scale()) for the child to end; its wait status if it did
+  /// [s].
   std::optional<int> wait_exit(double timeout_s);
   /// SIGTERM, then up to `timeout_s` for a clean exit; the exit code, or
   /// nullopt if it had to be killed or died by a signal [s].
@@ -77,7 +78,8 @@ struct BadInvocation {
 /// Runs every invocation and checks it (GoogleTest expectations naming the case).
 void expect_refused(const std::vector<BadInvocation>& cases);
 
-/// Polls `condition` every 5 ms until it holds or `timeout_s` passes; its last value [s].
+/// Polls `condition` every 5 ms until it holds or `timeout_s` (times time_scale()) passes;
+/// its last value [s].
 bool wait_until(const std::function<bool()>& condition, double timeout_s);
 
 /// A DDS domain id in 1..200 that no other process of this machine holds:

@@ -14,6 +14,7 @@
 
 #include "components/common/dds/node.hpp"
 #include "tests/kit/child_process.hpp"
+#include "tests/kit/time_scale.hpp"
 
 namespace pasillo {
 namespace kit {
@@ -27,7 +28,7 @@ class Sampler {
   /// Waits until at least `n` samples arrived or `timeout_s` passed; true when they did [s].
   bool wait_for(std::size_t n, double timeout_s) {
     std::unique_lock<std::mutex> lock(mutex_);
-    return cv_.wait_for(lock, std::chrono::duration<double>(timeout_s),
+    return cv_.wait_for(lock, std::chrono::duration<double>(scaled(timeout_s)),
                         [&] { return samples_.size() >= n; });
   }
   /// A copy of the samples so far.

@@ -34,4 +34,7 @@ add_test(NAME chaos_flights_signed
 set_tests_properties(chaos_flights_signed PROPERTIES LABELS "chaos" TIMEOUT 300
   RUN_SERIAL TRUE)
 add_custom_target(chaos_programs DEPENDS pasillo pasillo-sim pasillo-laser pasillo-filter
-  pasillo-navigator pasillo-gateway pasillo-viewer)
+  pasillo-navigator pasillo-gateway)
+if(TARGET pasillo-viewer)
+  add_dependencies(chaos_programs pasillo-viewer)
+endif()

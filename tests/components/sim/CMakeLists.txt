@@ -15,9 +15,12 @@ target_compile_definitions(test_sim_flight PRIVATE
   PASILLO_GATEWAY="$<TARGET_FILE:pasillo-gateway>")
 add_dependencies(test_sim_flight ${sim_chain_programs})
 
-pasillo_add_test(test_flight_demo_launch SOURCES test_flight_demo_launch.cpp
-  LIBS pasillo_testkit_dds)
-target_compile_definitions(test_flight_demo_launch PRIVATE
-  PASILLO_CLI="$<TARGET_FILE:pasillo>"
-  PASILLO_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-add_dependencies(test_flight_demo_launch pasillo ${sim_chain_programs} pasillo-viewer)
+# The flight demo launches the viewer too: only where it is built.
+if(TARGET pasillo-viewer)
+  pasillo_add_test(test_flight_demo_launch SOURCES test_flight_demo_launch.cpp
+    LIBS pasillo_testkit_dds)
+  target_compile_definitions(test_flight_demo_launch PRIVATE
+    PASILLO_CLI="$<TARGET_FILE:pasillo>"
+    PASILLO_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  add_dependencies(test_flight_demo_launch pasillo ${sim_chain_programs} pasillo-viewer)
+endif()

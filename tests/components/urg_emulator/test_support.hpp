@@ -23,6 +23,8 @@
 #include "components/common/serial/serial_port.hpp"
 #include "core/common/scan.hpp"
 #include "core/scip/parser.hpp"
+#include "tests/kit/foreign_program.hpp"
+#include "tests/kit/time_scale.hpp"
 
 extern char** environ;
 
@@ -79,7 +81,7 @@ class EmulatorProcess {
   /// Starts the emulator with `args`, stdout and stderr to files in `dir`.
   EmulatorProcess(const TempDir& dir, const std::vector<std::string>& args)
       : out_(dir.file("stdout.txt")), err_(dir.file("stderr.txt")) {
-    std::vector<std::string> all{PASILLO_URG_EMULATOR};
+    std::vector<std::string> all = kit::with_emulator({PASILLO_URG_EMULATOR});  // arm64: qemu
     all.insert(all.end(), args.begin(), args.end());
     std::vector<char*> argv;
     for (std::string& a : all) argv.push_back(&a[0]);
@@ -105,7 +107,8 @@ class EmulatorProcess {
   bool started() const { return pid_ > 0; }
   /// Waits up to `timeout_ms` for `path` to exist [ms].
   bool wait_for_path(const std::string& path, int timeout_ms) const {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+    const auto end = std::chrono::steady_clock::now() +
+                     std::chrono::milliseconds(static_cast<int>(timeout_ms * kit::time_scale()));
     while (std::chrono::steady_clock::now() < end) {
       if (path_exists(path)) return true;
       std::this_thread::sleep_for(std::chrono::milliseconds(10));

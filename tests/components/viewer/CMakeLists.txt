@@ -1,5 +1,8 @@
 # The viewer: its rendering and keys without DDS, and the real pasillo-viewer
 # process over loopback DDS (headless, and its window under Xvfb).
+if(NOT PASILLO_BUILD_VIEWER)
+  return()
+endif()
 pasillo_add_test(test_viewer_render SOURCES test_render.cpp test_keys.cpp
   LIBS pasillo_viewer_render opencv_imgcodecs)
 target_include_directories(test_viewer_render PRIVATE ${PROJECT_SOURCE_DIR})
