@@ -13,7 +13,7 @@ jobs="${PASILLO_JOBS:-$(nproc)}"
 seconds() { date +%s; }
 t0=$(seconds)
 "$root/scripts/cross_arm64.sh" -j "$jobs" \
-  --targets "pasillo_core_tests pasillo-laser pasillo-filter pasillo-navigator"
+  --targets "pasillo_core_tests pasillo-laser pasillo-filter pasillo-navigator pasillo_qemu_socket_shim"
 t1=$(seconds)
 ctest --test-dir "$arm64_build/tests/core" --output-on-failure -j "$jobs" --timeout 600
 t2=$(seconds)

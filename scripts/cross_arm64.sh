@@ -14,7 +14,7 @@ mirror="${PASILLO_DEBIAN_MIRROR:-http://deb.debian.org/debian}"
 jobs=1
 sysroot_only=0
 run_tests=0
-targets="pasillo_companion"
+targets="pasillo_companion pasillo_qemu_socket_shim"
 ctest_args=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -54,9 +54,16 @@ sysroot_cmake_configs() {
       -e 's|"/usr/lib/aarch64-linux-gnu/lib|"${CMAKE_SYSROOT}/usr/lib/aarch64-linux-gnu/lib|g'
 }
 
+# qemu-aarch64 -L reads an absolute path from the sysroot whenever it exists there:
+# no device nodes, temporary folders or host files in it, so that /dev/shm, /dev/pts,
+# /tmp, /etc/resolv.conf and /etc/hostname stay the host's for the emulated programs.
+sysroot_host_paths() {
+  rm -rf "$1/dev" "$1/tmp" "$1/run" "$1/etc/resolv.conf" "$1/etc/hostname"
+}
+
 make_sysroot() {
   local stamp="$sysroot/.pasillo-sysroot" want
-  want="bookworm arm64 recipe 2 ${packages[*]}"
+  want="bookworm arm64 recipe 3 ${packages[*]}"
   if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ]; then
     echo "cross_arm64: sysroot $sysroot is up to date"
     return
@@ -72,6 +79,7 @@ make_sysroot() {
     "deb $mirror bookworm-updates main" "deb http://deb.debian.org/debian-security bookworm-security main"
   relative_symlinks "$sysroot.tmp"
   sysroot_cmake_configs "$sysroot.tmp"
+  sysroot_host_paths "$sysroot.tmp"
   rm -rf "$sysroot"
   mv "$sysroot.tmp" "$sysroot"
   echo "$want" >"$stamp"

@@ -1,26 +1,36 @@
 # Tests, fuzz targets and benchmarks, one folder per tier.
 find_package(GTest REQUIRED)
 
-# pasillo_add_test(NAME SOURCES src... [LIBS lib...] [ENV NAME=value...]): a GoogleTest
-# binary registered with CTest, run from the build tree with PASILLO_TEST_ENV (below) and ENV.
+# pasillo_add_test(NAME SOURCES src... [LIBS lib...]): a GoogleTest binary
+# registered with CTest, run from the build tree with PASILLO_SHARED_DIR set.
 function(pasillo_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;ENV" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE pasillo::core GTest::gtest GTest::gtest_main ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE PASILLO_SHARED_DIR="${PASILLO_SHARED_DIR}")
   pasillo_target_warnings(${name})
-  set(environment ${PASILLO_TEST_ENV} ${ARG_ENV})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${environment}")
+  if(CMAKE_CROSSCOMPILING_EMULATOR)
+    set_target_properties(${name} PROPERTIES CROSSCOMPILING_EMULATOR "${PASILLO_TEST_EXECUTOR}")
+    add_dependencies(${name} pasillo_qemu_socket_shim)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "PASILLO_SHARED_DIR=${PASILLO_SHARED_DIR}")
 endfunction()
 include(GoogleTest)
-# Every test's environment. Cross builds (docs/ARM64.md): the arm64 children a test
-# starts run under the same emulator, and the kit's waits are PASILLO_TEST_TIME_SCALE longer.
+# Cross builds (docs/ARM64.md): a test runs under the toolchain's emulator with
+# PASILLO_TEST_EMULATOR, so that the arm64 children it starts run under it too, and
+# PASILLO_TEST_TIME_SCALE, which stretches the kit's waits (set through env(1): a list of
+# ENVIRONMENT entries does not survive gtest_discover_tests in CMake 3.25).
 set(PASILLO_TEST_TIME_SCALE 5 CACHE STRING "Wait stretch of the kit's timeouts under an emulator")
-set(PASILLO_TEST_ENV "PASILLO_SHARED_DIR=${PASILLO_SHARED_DIR}")
+# The arm64 programs also preload tests/kit/qemu_socket_shim.c (qemu-user 7.2 lacks a
+# socket option Fast DDS sets).
 if(CMAKE_CROSSCOMPILING_EMULATOR)
-  string(JOIN " " emulator_words ${CMAKE_CROSSCOMPILING_EMULATOR})
-  list(APPEND PASILLO_TEST_ENV "PASILLO_TEST_EMULATOR=${emulator_words}"
-    "PASILLO_TEST_TIME_SCALE=${PASILLO_TEST_TIME_SCALE}")
+  find_program(PASILLO_ENV_PROGRAM env REQUIRED)
+  set(emulator ${CMAKE_CROSSCOMPILING_EMULATOR} -E
+    "LD_PRELOAD=${CMAKE_BINARY_DIR}/tests/kit/libpasillo_qemu_socket_shim.so")
+  string(JOIN " " emulator_words ${emulator})
+  set(PASILLO_TEST_EXECUTOR ${PASILLO_ENV_PROGRAM} "PASILLO_TEST_EMULATOR=${emulator_words}"
+    "PASILLO_TEST_TIME_SCALE=${PASILLO_TEST_TIME_SCALE}" ${emulator})
 endif()
 
 # The loopback test kit (processes, /dev/shm, domain ids).

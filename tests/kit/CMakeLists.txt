@@ -14,3 +14,10 @@ if(TARGET pasillo::dds)
   target_compile_definitions(pasillo_testkit_dds INTERFACE PASILLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   pasillo_add_test(test_testkit_dds SOURCES test_loopback_domain.cpp LIBS pasillo_testkit_dds)
 endif()
+
+# Cross builds: preloaded into the arm64 programs under qemu-user 7.2, which lacks
+# setsockopt(IP_MULTICAST_IF) (qemu_socket_shim.c, docs/ARM64.md).
+if(CMAKE_CROSSCOMPILING)
+  add_library(pasillo_qemu_socket_shim SHARED qemu_socket_shim.c)
+  target_link_libraries(pasillo_qemu_socket_shim PRIVATE ${CMAKE_DL_LIBS})
+endif()

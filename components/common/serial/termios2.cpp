@@ -1,5 +1,6 @@
 // Raw-mode and baud-rate set-up through the Linux termios2 interface (kept in
-// its own file: <asm/termbits.h> clashes with glibc's <termios.h>).
+// its own file: <asm/termbits.h> clashes with glibc's <termios.h>); classic termios
+// where termios2 is missing (termios_classic.cpp).
 #include <asm/termbits.h>
 #include <sys/ioctl.h>
 
@@ -7,6 +8,7 @@
 #include <cstring>
 
 #include "components/common/serial/serial_port.hpp"
+#include "components/common/serial/termios_classic.hpp"
 
 namespace pasillo {
 namespace serial {
@@ -22,6 +24,8 @@ bool configure_raw(int fd, uint32_t baud, const std::string& name, bool drain, s
   struct termios2 tio;
   std::memset(&tio, 0, sizeof(tio));
   if (ioctl(fd, TCGETS2, &tio) != 0) {
+    // ENOSYS: an emulator without termios2 (a kernel answers ENOTTY for a non-terminal).
+    if (errno == ENOSYS) return configure_raw_classic(fd, baud, name, drain, error);
     if (error != nullptr) *error = name + ": not a terminal: " + std::strerror(errno);
     return false;
   }
@@ -48,7 +52,7 @@ bool configure_raw(int fd, uint32_t baud, const std::string& name, bool drain, s
 uint32_t current_baud(int fd) {
   struct termios2 tio;
   std::memset(&tio, 0, sizeof(tio));
-  if (ioctl(fd, TCGETS2, &tio) != 0) return 0;
+  if (ioctl(fd, TCGETS2, &tio) != 0) return errno == ENOSYS ? current_baud_classic(fd) : 0;
   return static_cast<uint32_t>(tio.c_ospeed);
 }
 

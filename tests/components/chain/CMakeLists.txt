@@ -35,16 +35,17 @@ add_dependencies(test_pipeline_equivalence pasillo pasillo-urg-emulator pasillo-
 
 # The arm64 build on the wire (docs/ARM64.md): this machine's emulator and participant with
 # the arm64 laser, filter and navigator of a cross build (scripts/cross_arm64.sh) under
-# qemu-user. Registered when PASILLO_ARM64_BIN_DIR names that build's bin/ folder.
+# qemu-user (with that build's tests/kit socket shim). Registered when PASILLO_ARM64_BIN_DIR
+# names that build's bin/ folder.
 set(PASILLO_ARM64_BIN_DIR "" CACHE PATH "bin/ of the arm64 cross build, for test_chain_arm64")
 set(PASILLO_ARM64_SYSROOT "${PROJECT_SOURCE_DIR}/out/sysroot-arm64" CACHE PATH "The arm64 sysroot")
 if(PASILLO_ARM64_BIN_DIR AND NOT CMAKE_CROSSCOMPILING)
   find_program(PASILLO_QEMU_AARCH64 qemu-aarch64-static REQUIRED)
-  pasillo_add_test(test_chain_arm64 SOURCES test_chain_arm64.cpp LIBS pasillo_testkit_dds
-    ENV "PASILLO_TEST_EMULATOR=${PASILLO_QEMU_AARCH64} -L ${PASILLO_ARM64_SYSROOT}"
-        "PASILLO_TEST_TIME_SCALE=${PASILLO_TEST_TIME_SCALE}")
+  pasillo_add_test(test_chain_arm64 SOURCES test_chain_arm64.cpp LIBS pasillo_testkit_dds)
   target_compile_definitions(test_chain_arm64 PRIVATE
     PASILLO_URG_EMULATOR="$<TARGET_FILE:pasillo-urg-emulator>"
-    PASILLO_ARM64_BIN_DIR="${PASILLO_ARM64_BIN_DIR}")
+    PASILLO_ARM64_BIN_DIR="${PASILLO_ARM64_BIN_DIR}"
+    PASILLO_ARM64_EMULATOR="${PASILLO_QEMU_AARCH64} -L ${PASILLO_ARM64_SYSROOT} -E LD_PRELOAD=${PASILLO_ARM64_BIN_DIR}/../tests/kit/libpasillo_qemu_socket_shim.so"
+    PASILLO_ARM64_TIME_SCALE="${PASILLO_TEST_TIME_SCALE}")
   add_dependencies(test_chain_arm64 pasillo-urg-emulator)
 endif()

@@ -1,14 +1,16 @@
 // The arm64 build on the wire (docs/ARM64.md): the cross-built pasillo-laser,
-// pasillo-filter and pasillo-navigator under qemu-aarch64 ($PASILLO_TEST_EMULATOR,
+// pasillo-filter and pasillo-navigator under qemu-aarch64 (PASILLO_ARM64_EMULATOR, through
 // tests/kit/foreign_program.hpp) with this machine's URG emulator on a pty and
 // this test as the x86 participant, over loopback UDP. Checks both directions:
 // arm64 scans, filtered scans (equal to the x86 median filter of the same raw
 // scan) and yaw commands reach x86; an x86 rt/nav_select changes the arm64
 // navigator's method; every arm64 process stops cleanly on SIGTERM.
 #include <gtest/gtest.h>
+#include <stdlib.h>
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -57,11 +59,13 @@ bool same_ranges(const std::vector<float>& a, const std::vector<float>& b) {
 class Arm64Chain : public ::testing::Test {
  protected:
   void SetUp() override {
+    // The kit runs the arm64 programs under qemu, its waits stretched (before its first wait).
+    ::setenv("PASILLO_TEST_EMULATOR", PASILLO_ARM64_EMULATOR, 0);
+    ::setenv("PASILLO_TEST_TIME_SCALE", PASILLO_ARM64_TIME_SCALE, 0);
     for (const char* name : {"pasillo-laser", "pasillo-filter", "pasillo-navigator"}) {
       ASSERT_TRUE(kit::is_aarch64_program(kArm64Bin + "/" + name))
           << kArm64Bin << "/" << name << " is not an arm64 program (scripts/cross_arm64.sh)";
     }
-    ASSERT_NE(std::getenv("PASILLO_TEST_EMULATOR"), nullptr) << "no PASILLO_TEST_EMULATOR";
     link_ = ::testing::TempDir() + "arm64-chain-urg-" + std::to_string(getpid());
     emulator_ = start({PASILLO_URG_EMULATOR, "--log", kLog, "--pty-link", link_});
     ASSERT_FALSE(kit::is_aarch64_program(PASILLO_URG_EMULATOR));
@@ -79,9 +83,13 @@ class Arm64Chain : public ::testing::Test {
 
   void TearDown() override {
     for (auto* p : {&navigator_, &filter_, &laser_}) {
-      if (*p && (*p)->running()) EXPECT_EQ((*p)->terminate(10.0), 0) << (*p)->stderr_text();
+      if (*p && (*p)->running()) {
+        EXPECT_EQ((*p)->terminate(10.0), 0) << (*p)->stderr_text();
+      }
     }
-    if (emulator_ && emulator_->running()) EXPECT_EQ(emulator_->terminate(), 0);
+    if (emulator_ && emulator_->running()) {
+      EXPECT_EQ(emulator_->terminate(), 0);
+    }
   }
 
   std::unique_ptr<kit::ChildProcess> start(std::vector<std::string> argv) {
@@ -121,6 +129,8 @@ TEST_F(Arm64Chain, ScansFilteredScansAndYawCommandsReachX86AndNavSelectReachesAr
     ++compared;
   }
   EXPECT_GE(compared, 10u) << raw_->count() << " raw, " << filtered_->count() << " filtered";
+  std::printf("arm64 chain: %zu raw scans, %zu filtered (%zu equal to x86's filter), %zu yaw\n",
+              raw_->count(), filtered_->count(), compared, yaw_->count());
 
   for (const auto& c : yaw_->samples()) {
     EXPECT_EQ(c.source(), "arm64");
