@@ -52,8 +52,9 @@ if(NOT PASILLO_CORE_ONLY)
   unset(CMAKE_RUNTIME_OUTPUT_DIRECTORY)
   # What the companion board runs (docs/ARM64.md): the chain, the gateway, the CLI with
   # `pasillo launch`'s supervisor.
+  # pasillo_ros2_package: `cmake --install` installs it.
   add_custom_target(pasillo_companion DEPENDS pasillo-laser pasillo-filter pasillo-navigator
-    pasillo-gateway pasillo)
+    pasillo-gateway pasillo pasillo_ros2_package)
   # `cmake --install build --prefix P`: the programs in P/bin, the deployment
   # files and docs in P/share/pasillo (deploy/install.sh puts a host's share in /etc).
   install(DIRECTORY ${CMAKE_BINARY_DIR}/bin/ DESTINATION bin USE_SOURCE_PERMISSIONS)

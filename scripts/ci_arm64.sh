@@ -15,7 +15,10 @@ t0=$(seconds)
 "$root/scripts/cross_arm64.sh" -j "$jobs" \
   --targets "pasillo_core_tests pasillo-laser pasillo-filter pasillo-navigator pasillo_qemu_socket_shim"
 t1=$(seconds)
-ctest --test-dir "$arm64_build/tests/core" --output-on-failure -j "$jobs" --timeout 600
+for dir in "$arm64_build"/tests/core/*; do
+  [ -f "$dir/CTestTestfile.cmake" ] || continue
+  ctest --test-dir "$dir" --output-on-failure -j "$jobs" --timeout 600
+done
 t2=$(seconds)
 
 # The interop test lives in the host build, pointed at the arm64 programs.

@@ -99,8 +99,9 @@ cmake --build "$build_dir" -j "$jobs" --target $targets
 
 # The tests of the core and the components, each arm64 binary under qemu-aarch64.
 if [ "$run_tests" -eq 1 ]; then
-  for dir in tests/kit tests/core tests/components; do
-    ctest --test-dir "$build_dir/$dir" --output-on-failure "${ctest_args[@]}" || status=$?
+  for dir in "$build_dir"/tests/kit "$build_dir"/tests/core/* "$build_dir"/tests/components/*; do
+    [ -f "$dir/CTestTestfile.cmake" ] || continue
+    ctest --test-dir "$dir" --output-on-failure "${ctest_args[@]}" || status=$?
   done
   exit "${status:-0}"
 fi
