@@ -15,17 +15,22 @@ jobs=1
 sysroot_only=0
 run_tests=0
 targets="pasillo_companion pasillo_qemu_socket_shim"
-ctest_args=()
+targets_given=0
+ctest_args=(--timeout 900)
 while [ $# -gt 0 ]; do
   case "$1" in
     --sysroot-only) sysroot_only=1 ;;
-    --targets) targets="$2"; shift ;;
+    --targets) targets="$2"; targets_given=1; shift ;;
     -j) jobs="$2"; shift ;;
-    --test) run_tests=1; shift; ctest_args=("$@"); break ;;
+    --test) run_tests=1; shift; ctest_args+=("$@"); break ;;
     *) echo "cross_arm64: unknown argument $1" >&2; exit 2 ;;
   esac
   shift
 done
+# --test alone builds what it runs.
+if [ "$run_tests" -eq 1 ] && [ "$targets_given" -eq 0 ]; then
+  targets="$targets pasillo_core_tests pasillo_component_tests"
+fi
 
 # Debian 12 arm64 packages of the sysroot: the C/C++ runtime and every library
 # the companion programs and their tests link (their dependencies come along).
