@@ -11,11 +11,6 @@ add_library(pasillo::core ALIAS pasillo_core)
 target_include_directories(pasillo_core PUBLIC ${PROJECT_SOURCE_DIR})
 set_target_properties(pasillo_core PROPERTIES CXX_STANDARD 14 CXX_EXTENSIONS OFF)
 target_compile_options(pasillo_core PRIVATE -fno-exceptions -fno-rtti)
-# No fused multiply-add contraction: the same bits on every target (GCC contracts
-# a*b+c into one FMA on arm64 and Cortex-M4F, not on baseline x86-64), so the arm64
-# companion's navigator and the x86 ground navigator agree, and so do the core's
-# equal-by-construction paths (tests/core/nav/test_real_log.cpp; docs/ARM64.md).
-target_compile_options(pasillo_core PRIVATE -ffp-contract=off)
 pasillo_target_warnings(pasillo_core)
 # The kernels are written for the vectoriser (unrolled rows, restrict
 # pointers); -O3 lets GCC use it fully (the 100x100 potential grid runs ~3x

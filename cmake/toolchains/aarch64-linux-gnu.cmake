@@ -5,6 +5,11 @@ set(CMAKE_SYSTEM_NAME Linux)
 set(CMAKE_SYSTEM_PROCESSOR aarch64)
 set(CMAKE_C_COMPILER aarch64-linux-gnu-gcc)
 set(CMAKE_CXX_COMPILER aarch64-linux-gnu-g++)
+# No fused multiply-add contraction: GCC contracts a*b+c into one FMA on arm64, never
+# on baseline x86-64, so without this the arm64 build computes other last bits than
+# the x86 ground station (and than the tests' expected values, docs/ARM64.md).
+set(CMAKE_C_FLAGS_INIT "-ffp-contract=off")
+set(CMAKE_CXX_FLAGS_INIT "-ffp-contract=off")
 
 # The sysroot: -DPASILLO_ARM64_SYSROOT=..., else $PASILLO_ARM64_SYSROOT, else out/sysroot-arm64.
 if(NOT PASILLO_ARM64_SYSROOT)
