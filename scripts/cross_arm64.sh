@@ -93,8 +93,12 @@ make_sysroot() {
 make_sysroot
 [ "$sysroot_only" -eq 1 ] && exit 0
 
-# Configure once (again when the toolchain file changes): no viewer, no benchmarks.
-if [ ! -f "$build_dir/build.ninja" ] || [ "$root/cmake/toolchains/aarch64-linux-gnu.cmake" -nt "$build_dir/build.ninja" ]; then
+# Configure once (again when the toolchain file changes): no viewer, no benchmarks. The
+# toolchain's flags (-ffp-contract=off) only reach a fresh cache: an older one is dropped.
+if [ -f "$build_dir/CMakeCache.txt" ] && ! grep -q 'CMAKE_CXX_FLAGS:.*-ffp-contract=off' "$build_dir/CMakeCache.txt"; then
+  rm -f "$build_dir/CMakeCache.txt"
+fi
+if [ ! -f "$build_dir/CMakeCache.txt" ] || [ "$root/cmake/toolchains/aarch64-linux-gnu.cmake" -nt "$build_dir/build.ninja" ]; then
   cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/aarch64-linux-gnu.cmake" \
     -DPASILLO_ARM64_SYSROOT="$sysroot" -DPASILLO_BUILD_VIEWER=OFF -DPASILLO_BUILD_BENCHMARKS=OFF
