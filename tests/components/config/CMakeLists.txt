@@ -14,9 +14,10 @@ add_test(NAME parameters_doc
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/parameters_doc.sh $<TARGET_FILE:pasillo>
           ${PROJECT_SOURCE_DIR}/docs/PARAMETERS.md)
 
-# The text table of one component, and an unknown component (one line, exit 2).
-add_test(NAME config_describe_table COMMAND $<TARGET_FILE:pasillo> config describe navigator)
+# The text table of one component, and an unknown component (one line, exit 2). COMMAND
+# names the target, so a cross build runs it under its emulator.
+add_test(NAME config_describe_table COMMAND pasillo config describe navigator)
 set_tests_properties(config_describe_table PROPERTIES PASS_REGULAR_EXPRESSION
   "nd\\.security_distance_m +float +1 +m +\\[0, 5\\]; 0 = off +Ds: ")
-add_test(NAME config_describe_unknown COMMAND $<TARGET_FILE:pasillo> config describe bogus)
+add_test(NAME config_describe_unknown COMMAND pasillo config describe bogus)
 set_tests_properties(config_describe_unknown PROPERTIES WILL_FAIL TRUE)
