@@ -15,12 +15,15 @@ target_compile_definitions(test_sim_flight PRIVATE
   PASILLO_GATEWAY="$<TARGET_FILE:pasillo-gateway>")
 add_dependencies(test_sim_flight ${sim_chain_programs})
 
-pasillo_add_test(test_flight_demo_launch SOURCES test_flight_demo_launch.cpp
-  LIBS pasillo_testkit_dds)
-target_compile_definitions(test_flight_demo_launch PRIVATE
-  PASILLO_CLI="$<TARGET_FILE:pasillo>"
-  PASILLO_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-add_dependencies(test_flight_demo_launch pasillo ${sim_chain_programs} pasillo-viewer)
+# The flight demo launches the viewer too: only where it is built.
+if(TARGET pasillo-viewer)
+  pasillo_add_test(test_flight_demo_launch SOURCES test_flight_demo_launch.cpp
+    LIBS pasillo_testkit_dds)
+  target_compile_definitions(test_flight_demo_launch PRIVATE
+    PASILLO_CLI="$<TARGET_FILE:pasillo>"
+    PASILLO_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  add_dependencies(test_flight_demo_launch pasillo ${sim_chain_programs} pasillo-viewer)
+endif()
 
 # pasillo-sim's live parameters through the real `pasillo param`.
 pasillo_add_test(test_sim_params SOURCES test_sim_params.cpp LIBS pasillo_testkit_dds)
